@@ -1,0 +1,41 @@
+# mlps_ros: the two commands are `make demo` and `make test`; both do their own set-up.
+SHELL := /bin/bash
+# catkin must see Debian's python3 (with catkin_pkg), not a pyenv shim.
+export PATH := /usr/bin:/bin:$(PATH)
+export OPENBLAS_NUM_THREADS := 1
+export OMP_NUM_THREADS := 1
+JOBS ?= 2
+BUILD_TYPE ?= Release
+CATKIN := catkin_make -j$(JOBS) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+	-DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DCATKIN_ENABLE_TESTING=ON
+SETUP := source devel/setup.bash
+
+.PHONY: deps build test demo bench clean format
+
+deps:
+	@bash scripts/ensure_deps.sh
+
+build: deps
+	@$(CATKIN) > build.log 2>&1 || { tail -n 80 build.log; echo "build failed (full log: build.log)"; exit 1; }
+	@ln -sf build/compile_commands.json compile_commands.json
+	@echo "build ok"
+
+# Builds every unit (gtest) and integration (rostest) test, runs them all and prints
+# one closing line `N passed, M failed`; exits non-zero on any failure or when nothing ran.
+test: build
+	@rm -rf build/test_results
+	@$(SETUP) && $(CATKIN) tests > build-tests.log 2>&1 || { tail -n 80 build-tests.log; echo "test build failed"; exit 1; }
+	@$(SETUP) && $(CATKIN) run_tests -j1 > test.log 2>&1; true
+	@/usr/bin/python3 scripts/test_summary.py build/test_results test.log
+
+demo: build
+	@$(SETUP) && bash scripts/demo.sh
+
+bench: build
+	@$(SETUP) && bash bench/run_all.sh
+
+format:
+	@find src bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf build devel install build.log build-tests.log test.log compile_commands.json

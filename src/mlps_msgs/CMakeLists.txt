@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(mlps_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_msgs)
+add_message_files(FILES LayoutEntry.msg Observation.msg Command.msg Transition.msg SkillInfo.msg)
+add_service_files(FILES ResetEnv.srv SetTask.srv Pause.srv ListSkills.srv)
+add_action_files(FILES ExecuteSkill.action)
+generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs actionlib_msgs)

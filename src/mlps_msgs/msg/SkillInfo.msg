@@ -1,0 +1,10 @@
+string name
+# Index of the skill in the library (the discrete action k).
+uint32 k
+# "parameterized" or "discrete"
+string kind
+uint32 z_dim
+float64[] z_lower
+float64[] z_upper
+# Default duration T in low-level steps.
+uint32 duration

@@ -1,0 +1,169 @@
+#include "mlps_sim/config_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace mlps_sim {
+
+std::string joinStrings(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
+  return out;
+}
+
+ConfigReader::ConfigReader(YAML::Node node, std::string path)
+    : node_(std::move(node)), path_(std::move(path)), seen_(std::make_shared<std::set<std::string>>()) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    throw ConfigError("config '" + (path_.empty() ? std::string("<root>") : path_) +
+                      "' must be a map of keys");
+  }
+}
+
+ConfigReader ConfigReader::fromFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError("cannot open config file '" + file + "'");
+  try {
+    return ConfigReader(YAML::LoadFile(file), "");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("config file '" + file + "': " + e.what());
+  }
+}
+
+ConfigReader ConfigReader::fromString(const std::string& yaml, const std::string& path) {
+  try {
+    return ConfigReader(YAML::Load(yaml), path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("config '" + path + "': " + e.what());
+  }
+}
+
+std::string ConfigReader::keyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool ConfigReader::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node ConfigReader::lookup(const std::string& key) const {
+  seen_->insert(key);
+  if (!node_ || !node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& value,
+                        const std::string& allowed) const {
+  throw ConfigError("config key '" + keyPath(key) + "': value '" + value + "' is invalid; " +
+                    allowed);
+}
+
+namespace {
+template <class T>
+T convert(const ConfigReader& r, const std::string& key, const YAML::Node& n, const char* type) {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    std::stringstream ss;
+    ss << n;
+    r.fail(key, ss.str(), std::string("expected ") + type);
+  }
+}
+}  // namespace
+
+void ConfigReader::get(const std::string& key, bool& value) const {
+  auto n = lookup(key);
+  if (n && !n.IsNull()) value = convert<bool>(*this, key, n, "true or false");
+}
+
+void ConfigReader::get(const std::string& key, std::string& value) const {
+  auto n = lookup(key);
+  if (n && !n.IsNull()) value = convert<std::string>(*this, key, n, "a string");
+}
+
+void ConfigReader::get(const std::string& key, int& value, int lo, int hi) const {
+  auto n = lookup(key);
+  if (!n || n.IsNull()) return;
+  long v = convert<long>(*this, key, n, "an integer");
+  if (v < lo || v > hi) {
+    fail(key, std::to_string(v), "allowed: integer in [" + std::to_string(lo) + ", " +
+                                     std::to_string(hi) + "]");
+  }
+  value = static_cast<int>(v);
+}
+
+void ConfigReader::get(const std::string& key, unsigned long& value) const {
+  auto n = lookup(key);
+  if (n && !n.IsNull()) value = convert<unsigned long>(*this, key, n, "a non-negative integer");
+}
+
+void ConfigReader::get(const std::string& key, double& value, double lo, double hi) const {
+  auto n = lookup(key);
+  if (!n || n.IsNull()) return;
+  double v = convert<double>(*this, key, n, "a number");
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::stringstream ss;
+    ss << "allowed: number in [" << lo << ", " << hi << "]";
+    std::stringstream vs;
+    vs << v;
+    fail(key, vs.str(), ss.str());
+  }
+  value = v;
+}
+
+void ConfigReader::get(const std::string& key, std::vector<double>& value) const {
+  auto n = lookup(key);
+  if (!n || n.IsNull()) return;
+  if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& e : n) {
+    double v = convert<double>(*this, key, e, "a list of numbers");
+    if (!std::isfinite(v)) fail(key, YAML::Dump(n), "expected finite numbers");
+    out.push_back(v);
+  }
+  value = out;
+}
+
+void ConfigReader::get(const std::string& key, std::vector<std::string>& value) const {
+  auto n = lookup(key);
+  if (!n || n.IsNull()) return;
+  if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of strings");
+  std::vector<std::string> out;
+  for (const auto& e : n) out.push_back(convert<std::string>(*this, key, e, "a list of strings"));
+  value = out;
+}
+
+void ConfigReader::getChoice(const std::string& key, std::string& value,
+                             const std::vector<std::string>& choices) const {
+  std::string v = value;
+  get(key, v);
+  for (const auto& c : choices) {
+    if (c == v) {
+      value = v;
+      return;
+    }
+  }
+  fail(key, v, "valid choices: " + joinStrings(choices));
+}
+
+ConfigReader ConfigReader::child(const std::string& key) const {
+  auto n = lookup(key);
+  if (n && !n.IsNull() && !n.IsMap()) fail(key, YAML::Dump(n), "expected a map of keys");
+  return ConfigReader(n && !n.IsNull() ? n : YAML::Node(YAML::NodeType::Map), keyPath(key));
+}
+
+void ConfigReader::rejectUnknownKeys() const {
+  if (!node_ || !node_.IsMap()) return;
+  std::vector<std::string> unknown;
+  for (const auto& kv : node_) {
+    auto k = kv.first.as<std::string>();
+    if (!seen_->count(k)) unknown.push_back(keyPath(k));
+  }
+  if (!unknown.empty()) {
+    std::vector<std::string> known(seen_->begin(), seen_->end());
+    throw ConfigError("unknown config key(s) " + joinStrings(unknown) + "; known keys under '" +
+                      (path_.empty() ? std::string("<root>") : path_) + "': " + joinStrings(known));
+  }
+}
+
+}  // namespace mlps_sim
