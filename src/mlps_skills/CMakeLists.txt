@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(mlps_skills)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(catkin REQUIRED COMPONENTS roscpp mlps_sim mlps_msgs)
+find_package(Torch REQUIRED)  # Debian libtorch-dev 1.13, CPU only
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Downstream packages (mlps_hps) get libtorch's API headers too; /usr/include itself is left out
+# because a -I/usr/include breaks the compiler's #include_next chain.
+set(MLPS_EXPORT_INCLUDES include ${EIGEN3_INCLUDE_DIR})
+foreach(dir ${TORCH_INCLUDE_DIRS})
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND MLPS_EXPORT_INCLUDES ${dir})
+  endif()
+endforeach()
+catkin_package(
+  INCLUDE_DIRS ${MLPS_EXPORT_INCLUDES}
+  LIBRARIES mlps_skills_core
+  CATKIN_DEPENDS roscpp mlps_sim mlps_msgs
+)
+
+set(MLPS_WARNINGS -Wall -Wextra -Werror)
+set(MLPS_BENCH_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)
+
+# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file).
+file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
+list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/ros/.*")
+list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
+add_library(mlps_skills_core ${CORE_SOURCES})
+target_include_directories(mlps_skills_core PUBLIC include ${catkin_INCLUDE_DIRS})
+# libtorch and Eigen headers warn under -Wextra: include them as system headers.
+target_include_directories(mlps_skills_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(mlps_skills_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp)
+target_compile_options(mlps_skills_core PRIVATE ${MLPS_WARNINGS})
+if(TARGET mlps_sim_core)  # same-workspace build: make sure it is built first
+  add_dependencies(mlps_skills_core mlps_sim_core)
+endif()
+
+# One CLI per src/tools/<name>.cpp, named <name> (mlps_train, mlps_eval, ...).
+file(GLOB TOOL_SOURCES src/tools/*.cpp)
+foreach(src ${TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} mlps_skills_core)
+  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+endforeach()
+
+# Benchmarks (top-level bench/bench_mlps_<x>.cpp -> target bench_mlps_<x>); not tests.
+file(GLOB BENCH_SOURCES ${MLPS_BENCH_DIR}/bench_mlps_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} mlps_skills_core)
+  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+endforeach()
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB CORE_TESTS test/test_*.cpp)
+  if(CORE_TESTS)
+    catkin_add_gtest(mlps_skills_core_test ${CORE_TESTS})
+    target_link_libraries(mlps_skills_core_test mlps_skills_core gtest_main)
+    target_compile_options(mlps_skills_core_test PRIVATE ${MLPS_WARNINGS})
+  endif()
+endif()

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>mlps_skills</name>
+  <version>0.1.0</version>
+  <description>MLPS learning core (ROS-free): networks, PEARL-style SAC, context encoders, InfoNCE,
+    DTW smoothness, replay buffers, parameter bounds and skill artifacts; training and evaluation
+    CLIs; later the skill_server and trainer nodes.</description>
+  <maintainer email="dev@mlps-ros.invalid">mlps_ros developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>mlps_sim</depend>
+  <depend>mlps_msgs</depend>
+</package>
