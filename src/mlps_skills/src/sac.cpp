@@ -1,0 +1,100 @@
+#include "mlps_skills/sac.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+namespace mlps_skills {
+
+namespace {
+std::vector<torch::Tensor> concat(std::vector<torch::Tensor> a, const std::vector<torch::Tensor>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+void setRequiresGrad(torch::nn::Module& m, bool on) {
+  for (auto& p : m.parameters()) p.requires_grad_(on);
+}
+}  // namespace
+
+Sac::Sac(int obs_dim, int act_dim, int z_dim, const SacConfig& cfg)
+    : cfg_(cfg), gen_(at::make_generator<at::CPUGeneratorImpl>(0)) {
+  actor = TanhGaussianActor(obs_dim, z_dim, act_dim, cfg.hidden);
+  q1 = QNetwork(obs_dim, act_dim, z_dim, cfg.hidden);
+  q2 = QNetwork(obs_dim, act_dim, z_dim, cfg.hidden);
+  v = VNetwork(obs_dim, 0, z_dim, cfg.hidden);
+  v_target = VNetwork(obs_dim, 0, z_dim, cfg.hidden);
+  hardUpdate(*v_target, *v);
+  auto opts = torch::optim::AdamOptions(cfg.lr);
+  actor_opt_ = std::make_unique<torch::optim::Adam>(actor->parameters(), opts);
+  q_opt_ = std::make_unique<torch::optim::Adam>(concat(q1->parameters(), q2->parameters()), opts);
+  v_opt_ = std::make_unique<torch::optim::Adam>(v->parameters(), opts);
+}
+
+void Sac::setNormalizer(const torch::Tensor& mean, const torch::Tensor& std) {
+  actor->setNormalizer(mean, std);
+  for (auto* c : {&q1, &q2, &v, &v_target}) (*c)->setNormalizer(mean, std);
+}
+
+std::vector<std::pair<std::string, torch::nn::Module*>> Sac::modules() {
+  return {{"actor", actor.get()}, {"q1", q1.get()}, {"q2", q2.get()},
+          {"v", v.get()}, {"v_target", v_target.get()}};
+}
+
+std::vector<std::pair<std::string, torch::optim::Optimizer*>> Sac::optimizers() {
+  return {{"actor_opt", actor_opt_.get()}, {"q_opt", q_opt_.get()}, {"v_opt", v_opt_.get()}};
+}
+
+SacStats Sac::update(const SacBatch& b, const torch::Tensor& z, const torch::Tensor& encoder_loss,
+                     torch::optim::Optimizer* encoder_opt) {
+  SacStats st;
+  const bool has_z = z.defined() && z.size(-1) > 0;
+  torch::Tensor zd = has_z ? z.detach() : torch::Tensor();
+
+  // Q loss; its gradient also reaches the encoder through z (PEARL).
+  torch::Tensor q1_pred = q1->forward(b.obs, b.action, has_z ? z : torch::Tensor());
+  torch::Tensor q2_pred = q2->forward(b.obs, b.action, has_z ? z : torch::Tensor());
+  torch::Tensor q_target;
+  {
+    torch::NoGradGuard ng;
+    torch::Tensor tv = v_target->forward(b.next_obs, torch::Tensor(), zd);
+    q_target = b.reward * cfg_.reward_scale + (1.0 - b.terminal) * cfg_.discount * tv;
+  }
+  torch::Tensor q_loss = (q1_pred - q_target).pow(2).mean() + (q2_pred - q_target).pow(2).mean();
+  torch::Tensor total = q_loss;
+  if (encoder_loss.defined()) total = total + encoder_loss;
+  q_opt_->zero_grad();
+  if (encoder_opt) encoder_opt->zero_grad();
+  total.backward();
+  q_opt_->step();
+  if (encoder_opt) encoder_opt->step();
+
+  // V and actor with z detached; Q is evaluated after its step, as PEARL does.
+  ActorOutput pi = actor->forward(b.obs, zd, false, gen_);
+  torch::Tensor v_pred = v->forward(b.obs, torch::Tensor(), zd);
+  // The actor's gradient needs dQ/da only: freezing Q's weights skips their weight gradients.
+  setRequiresGrad(*q1, false);
+  setRequiresGrad(*q2, false);
+  torch::Tensor q_new = torch::min(q1->forward(b.obs, pi.action, zd), q2->forward(b.obs, pi.action, zd));
+  torch::Tensor v_loss = (v_pred - (q_new - pi.log_prob).detach()).pow(2).mean();
+  v_opt_->zero_grad();
+  v_loss.backward();
+  v_opt_->step();
+  softUpdate(*v_target, *v, cfg_.tau);
+
+  torch::Tensor policy_loss = (pi.log_prob - q_new).mean() +
+                              cfg_.policy_mean_reg * pi.mean.pow(2).mean() +
+                              cfg_.policy_std_reg * pi.log_std.pow(2).mean();
+  actor_opt_->zero_grad();
+  policy_loss.backward();
+  actor_opt_->step();
+  setRequiresGrad(*q1, true);
+  setRequiresGrad(*q2, true);
+
+  st.q_loss = q_loss.item<double>();
+  st.v_loss = v_loss.item<double>();
+  st.policy_loss = policy_loss.item<double>();
+  st.log_pi = pi.log_prob.mean().item<double>();
+  st.q_mean = q1_pred.mean().item<double>();
+  if (encoder_loss.defined()) st.encoder_loss = encoder_loss.item<double>();
+  return st;
+}
+
+}  // namespace mlps_skills
