@@ -12,8 +12,8 @@ find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
-  LIBRARIES mlps_sim_core
-  CATKIN_DEPENDS roscpp mlps_msgs
+  LIBRARIES mlps_sim_core mlps_sim_ros
+  CATKIN_DEPENDS roscpp mlps_msgs geometry_msgs visualization_msgs
 )
 
 set(MLPS_WARNINGS -Wall -Wextra -Werror)
@@ -41,4 +41,47 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(mlps_sim_core_test ${CORE_TESTS})
   target_link_libraries(mlps_sim_core_test mlps_sim_core gtest_main)
   target_compile_options(mlps_sim_core_test PRIVATE ${MLPS_WARNINGS})
+endif()
+
+# ---- ROS layer (src/ros/): sim_node, the demo controller and the message conversions; the only
+# code here that includes ros/ headers. See README.md for the nodes' interfaces.
+get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+add_library(mlps_sim_ros src/ros/conversions.cpp src/ros/xmlrpc_yaml.cpp src/ros/sim_node.cpp)
+target_include_directories(mlps_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(mlps_sim_ros PUBLIC mlps_sim_core ${catkin_LIBRARIES})
+target_compile_options(mlps_sim_ros PRIVATE ${MLPS_WARNINGS})
+add_dependencies(mlps_sim_ros ${catkin_EXPORTED_TARGETS})
+foreach(exe sim_node:sim_node_main doorway_controller:doorway_controller_node)
+  string(REPLACE ":" ";" exe ${exe})
+  list(GET exe 0 name)
+  list(GET exe 1 src)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/${src}.cpp)
+    add_executable(${name} src/ros/${src}.cpp)
+    target_link_libraries(${name} mlps_sim_ros)
+    target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+  endif()
+endforeach()
+
+if(CATKIN_ENABLE_TESTING)
+  # Conversions and rosparam -> YAML, no roscore needed.
+  file(GLOB ROS_UNIT_TESTS test/ros/test_*.cpp)
+  if(ROS_UNIT_TESTS)
+    catkin_add_gtest(mlps_sim_ros_test ${ROS_UNIT_TESTS})
+    target_link_libraries(mlps_sim_ros_test mlps_sim_ros gtest_main)
+    target_compile_options(mlps_sim_ros_test PRIVATE ${MLPS_WARNINGS})
+    target_compile_definitions(mlps_sim_ros_test PRIVATE MLPS_ROOT="${MLPS_ROOT}")
+  endif()
+  # Integration tests of the running graph live in the top-level test/ directory. rostest looks
+  # test scripts up as executables of this package, so they are linked into its devel lib dir.
+  find_package(rostest REQUIRED)
+  file(GLOB ROSTEST_SCRIPTS ${MLPS_ROOT}/test/*.py)
+  file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  foreach(script ${ROSTEST_SCRIPTS})
+    get_filename_component(script_name ${script} NAME)
+    file(CREATE_LINK ${script} ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/${script_name} SYMBOLIC)
+  endforeach()
+  file(GLOB ROSTESTS ${MLPS_ROOT}/test/*.test)
+  foreach(t ${ROSTESTS})
+    add_rostest(${t} DEPENDENCIES sim_node doorway_controller)
+  endforeach()
 endif()

@@ -6,3 +6,9 @@ uint32 step
 float64[] data
 # Named layout so consumers pick dims by name (x, y, proprio, coins, ...).
 LayoutEntry[] layout
+# Outcome of the step that led here (reward 0 and done false right after a reset), so that a
+# lockstep peer needs only this topic. reason: "" while running; success, timeout, fell, ...
+float64 reward
+bool done
+bool success
+string reason

@@ -1,0 +1,259 @@
+#include "sim_node.h"
+
+#include <mlps_msgs/Observation.h>
+#include <mlps_msgs/Transition.h>
+#include <rosgraph_msgs/Clock.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+
+#include "mlps_sim/ros/conversions.h"
+#include "mlps_sim/ros/xmlrpc_yaml.h"
+
+namespace mlps_sim {
+
+SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue params;
+  YAML::Node root(YAML::NodeType::Map);
+  if (ros::param::get(pnh.getNamespace(), params)) root = ros_conv::xmlRpcToYaml(params);
+  try {
+    return readSimConfig(ConfigReader(root, ""));
+  } catch (const ConfigError& e) {
+    throw ConfigError("sim_node parameters under " + pnh.getNamespace() + ": " + e.what());
+  }
+}
+
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
+    : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)), env_(makeSimEnv(cfg_)), task_id_(cfg_.task_id) {
+  task_ = initialTaskParams(cfg_, env_->family());
+  held_.assign(env_->actionDim(), 0.0);
+  // The observation and markers are latched so that a late peer gets the current state at once.
+  obs_pub_ = pnh_.advertise<mlps_msgs::Observation>("observation", 10, true);
+  if (cfg_.publish_transitions) transition_pub_ = pnh_.advertise<mlps_msgs::Transition>("transition", 100);
+  if (cfg_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  if (cfg_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+
+  std::string error;
+  if (!startEpisode(task_, cfg_.seed, error)) throw ConfigError(error);
+  dt_ = env_->controlDt();
+
+  cmd_sub_ = pnh_.subscribe("command", 10, &SimNode::onCommand, this,
+                            ros::TransportHints().tcpNoDelay());
+  reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
+  set_task_srv_ = pnh_.advertiseService("set_task", &SimNode::onSetTask, this);
+  pause_srv_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
+  if (cfg_.mode == SimMode::Realtime) {
+    step_timer_ = nh_.createWallTimer(ros::WallDuration(dt_ / cfg_.realtime_factor),
+                                      &SimNode::onStepTimer, this);
+  }
+  if (cfg_.marker_rate > 0) {
+    marker_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / cfg_.marker_rate),
+                                        &SimNode::onMarkerTimer, this);
+  }
+  ROS_INFO("sim_node: robot %s, family %s, task [%s], mode %s (control dt %.4f s)",
+           cfg_.robot.c_str(), cfg_.family.c_str(),
+           joinStrings([&] {
+             std::vector<std::string> s;
+             for (double v : task_) s.push_back(std::to_string(v));
+             return s;
+           }()).c_str(),
+           toString(cfg_.mode), dt_);
+}
+
+bool SimNode::throttle(ros::WallTime& last) const {
+  const ros::WallTime now = ros::WallTime::now();
+  if (!last.isZero() && (now - last).toSec() < 1.0) return false;
+  last = now;
+  return true;
+}
+
+ros::Time SimNode::tick() {
+  ++ticks_;
+  // Before the first reset the control dt is not known yet; the model is compiled by then.
+  stamp_ = ros_conv::simTime(ticks_, env_->controlDt());
+  if (cfg_.publish_clock) {
+    rosgraph_msgs::Clock c;
+    c.clock = stamp_;
+    clock_pub_.publish(c);
+  }
+  return stamp_;
+}
+
+bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::string& error) {
+  try {
+    env_->family().validate(params);
+    env_->reset(params, seed);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  task_ = params;
+  ++episodes_;
+  waiting_reset_ = false;
+  last_reason_.clear();
+  // A reset is a tick too: sim time moves forward (never back), and tf never sees two poses
+  // with one stamp.
+  tick();
+  publishState(nullptr);
+  publishMarkers();
+  return true;
+}
+
+void SimNode::publishState(const StepResult* result) {
+  ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), result};
+  obs_pub_.publish(ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
+                                              cfg_.world_frame));
+  // After an unstable step MuJoCo's state is garbage; the observation is the last finite one.
+  const bool unstable = result && result->reason == "unstable";
+  if (tf_ && !unstable) {
+    tf_->sendTransform(ros_conv::baseTransform(env_->robot(), env_->data(), stamp_,
+                                               cfg_.world_frame, cfg_.base_frame));
+  }
+}
+
+void SimNode::publishMarkers() {
+  auto arr = ros_conv::sceneMarkers(env_->scene(), env_->model(), env_->data(), stamp_,
+                                    cfg_.world_frame);
+  visualization_msgs::Marker robot;
+  robot.header = arr.markers.front().header;
+  robot.ns = "robot";
+  robot.id = static_cast<int>(arr.markers.size());
+  robot.type = visualization_msgs::Marker::SPHERE;
+  const Eigen::Vector3d p = env_->robot().basePosition(env_->data());
+  if (p.allFinite()) {
+    robot.pose.position.x = p.x();
+    robot.pose.position.y = p.y();
+    robot.pose.position.z = p.z();
+    robot.pose.orientation.w = 1.0;
+    robot.scale.x = robot.scale.y = robot.scale.z = 0.6;
+    robot.color.r = 0.9f;
+    robot.color.g = 0.3f;
+    robot.color.b = 0.1f;
+    robot.color.a = 1.0f;
+    arr.markers.push_back(robot);
+  }
+  marker_pub_.publish(arr);
+}
+
+void SimNode::step(const std::vector<double>& action) {
+  std::vector<double> obs;
+  if (cfg_.publish_transitions) obs = env_->observation();
+  StepResult r;
+  try {
+    r = env_->step(action);
+  } catch (const std::exception& e) {
+    // Validated before; anything here is a core bug, reported but not fatal for the graph.
+    ROS_ERROR("sim_node: step failed: %s", e.what());
+    return;
+  }
+  tick();
+  publishState(&r);
+  if (cfg_.publish_transitions) {
+    mlps_msgs::Transition t;
+    t.header.stamp = stamp_;
+    t.header.frame_id = cfg_.world_frame;
+    t.robot = cfg_.robot;
+    t.family = cfg_.family;
+    t.episode = episodes_ - 1;
+    t.task_id = task_id_;
+    t.step = static_cast<std::uint32_t>(env_->episodeStep());
+    t.obs = std::move(obs);
+    t.action = action;
+    t.reward = r.reward;
+    t.next_obs = env_->observation();
+    t.done = r.done;
+    t.success = r.success;
+    t.reason = r.reason;
+    transition_pub_.publish(t);
+  }
+  if (!r.done) return;
+  ROS_INFO("sim_node: episode %lu ended after %d steps: %s", static_cast<unsigned long>(episodes_ - 1),
+           env_->episodeStep(), r.reason.c_str());
+  if (r.reason == "unstable") ROS_WARN("sim_node: unstable simulation step; the episode ended");
+  last_reason_ = r.reason;
+  waiting_reset_ = true;
+  if (cfg_.auto_reset) {
+    std::string error;
+    if (!startEpisode(task_, cfg_.seed + episodes_, error)) ROS_ERROR("sim_node: auto reset failed: %s", error.c_str());
+  }
+}
+
+void SimNode::onCommand(const mlps_msgs::Command::ConstPtr& msg) {
+  std::string error;
+  auto action = ros_conv::commandToAction(*msg, env_->actionDim(), error);
+  if (!action) {
+    if (throttle(last_error_)) ROS_ERROR("sim_node: rejected %s: %s", pnh_.resolveName("command").c_str(), error.c_str());
+    return;
+  }
+  if (cfg_.mode == SimMode::Realtime) {
+    held_ = *action;
+    return;
+  }
+  if (paused_ || waiting_reset_) {
+    if (throttle(last_warn_)) {
+      ROS_WARN("sim_node: command ignored: %s", paused_ ? "paused (call ~pause with pause: false)"
+                                                        : ("the episode ended (" + last_reason_ +
+                                                           "); call ~reset").c_str());
+    }
+    return;
+  }
+  step(*action);
+}
+
+void SimNode::onStepTimer(const ros::WallTimerEvent&) {
+  if (paused_) return;
+  if (waiting_reset_) {
+    if (throttle(last_warn_)) ROS_WARN("sim_node: the episode ended (%s); call ~reset", last_reason_.c_str());
+    return;
+  }
+  step(held_);
+}
+
+void SimNode::onMarkerTimer(const ros::WallTimerEvent&) { publishMarkers(); }
+
+bool SimNode::onReset(mlps_msgs::ResetEnv::Request& req, mlps_msgs::ResetEnv::Response& res) {
+  TaskParams params = task_;
+  if (!req.hidden_params.empty()) {
+    params = req.hidden_params;
+  } else if (req.use_seed) {
+    Rng rng(req.seed);
+    params = env_->family().sample(rng);
+  }
+  const std::uint64_t seed = req.use_seed ? req.seed : cfg_.seed + episodes_;
+  std::string error;
+  res.success = startEpisode(params, seed, error);
+  res.message = res.success ? "episode " + std::to_string(episodes_ - 1) + " started" : error;
+  ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), nullptr};
+  res.observation = ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
+                                               cfg_.world_frame);
+  if (!res.success) ROS_ERROR("sim_node: reset rejected: %s", error.c_str());
+  return true;
+}
+
+bool SimNode::onSetTask(mlps_msgs::SetTask::Request& req, mlps_msgs::SetTask::Response& res) {
+  TaskParams params = req.hidden_params;
+  if (params.empty()) {
+    Rng rng(req.seed);
+    params = env_->family().sample(rng);
+  }
+  std::string error;
+  res.success = startEpisode(params, cfg_.seed + episodes_, error);
+  if (res.success) task_id_ = req.task_id;
+  res.message = res.success ? "task " + std::to_string(task_id_) + " set" : error;
+  res.hidden_params = task_;
+  ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), nullptr};
+  res.observation = ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
+                                               cfg_.world_frame);
+  if (!res.success) ROS_ERROR("sim_node: set_task rejected: %s", error.c_str());
+  return true;
+}
+
+bool SimNode::onPause(mlps_msgs::Pause::Request& req, mlps_msgs::Pause::Response& res) {
+  paused_ = req.pause;
+  res.paused = paused_;
+  ROS_INFO("sim_node: %s", paused_ ? "paused" : "running");
+  return true;
+}
+
+}  // namespace mlps_sim

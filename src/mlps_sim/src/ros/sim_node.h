@@ -1,0 +1,71 @@
+// sim_node: serves one mlps_sim Env to a ROS graph. Converts messages to core calls and back;
+// all simulation logic lives in the core (Env), all message shaping in conversions.h.
+#pragma once
+
+#include <mlps_msgs/Command.h>
+#include <mlps_msgs/Pause.h>
+#include <mlps_msgs/ResetEnv.h>
+#include <mlps_msgs/SetTask.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_sim/sim_config.h"
+
+namespace mlps_sim {
+
+class SimNode {
+ public:
+  // The private namespace's parameters, converted to YAML and validated by readSimConfig.
+  // Throws ConfigError naming the key, the value and what is allowed.
+  static SimConfig loadConfig(const ros::NodeHandle& pnh);
+
+  // Starts the first episode and publishes its observation. Throws on a bad config.
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg);
+
+ private:
+  void onCommand(const mlps_msgs::Command::ConstPtr& msg);
+  void onStepTimer(const ros::WallTimerEvent&);
+  void onMarkerTimer(const ros::WallTimerEvent&);
+  bool onReset(mlps_msgs::ResetEnv::Request& req, mlps_msgs::ResetEnv::Response& res);
+  bool onSetTask(mlps_msgs::SetTask::Request& req, mlps_msgs::SetTask::Response& res);
+  bool onPause(mlps_msgs::Pause::Request& req, mlps_msgs::Pause::Response& res);
+
+  // Validates the parameters, starts an episode and publishes it; false with `error` on failure
+  // (the running episode is then left untouched).
+  bool startEpisode(const TaskParams& params, std::uint64_t seed, std::string& error);
+  void step(const std::vector<double>& action);
+  ros::Time tick();  // advances sim time by one control step and publishes /clock
+  void publishState(const StepResult* result);
+  void publishMarkers();
+  // Rate-limited by wall time: sim time may stand still while commands are rejected.
+  bool throttle(ros::WallTime& last) const;
+
+  ros::NodeHandle nh_, pnh_;
+  SimConfig cfg_;
+  std::unique_ptr<Env> env_;
+  TaskParams task_;           // the task of this and later resets
+  std::uint32_t task_id_ = 0;
+  std::uint64_t episodes_ = 0;  // started so far; the current one is episodes_ - 1
+  std::uint64_t ticks_ = 0;     // control steps + resets since start: sim time = ticks_ * dt
+  double dt_ = 0.0;
+  ros::Time stamp_;
+  bool paused_ = false;
+  bool waiting_reset_ = false;  // the episode ended; commands are rejected until ~reset
+  std::vector<double> held_;    // realtime: the last valid command
+  std::string last_reason_;
+  ros::WallTime last_error_, last_warn_;
+
+  ros::Publisher obs_pub_, transition_pub_, clock_pub_, marker_pub_;
+  ros::Subscriber cmd_sub_;
+  ros::ServiceServer reset_srv_, set_task_srv_, pause_srv_;
+  ros::WallTimer step_timer_, marker_timer_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+};
+
+}  // namespace mlps_sim
