@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <string>
+#include <vector>
+
+#include "mlps_sim/sim_config.h"
+
+namespace mlps_sim {
+namespace {
+
+// <repo>/config/sim, found from this file's path (the tests run from the build tree).
+std::string simConfigDir() {
+  std::string here = __FILE__;
+  return here.substr(0, here.rfind("/src/mlps_sim/test/")) + "/config/sim";
+}
+
+SimConfig fromYaml(const std::string& yaml) { return readSimConfig(ConfigReader::fromString(yaml)); }
+
+// The ConfigError message of loading `yaml`, or "" when it loads.
+std::string errorOf(const std::string& yaml) {
+  try {
+    fromYaml(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectMentions(const std::string& msg, const std::vector<std::string>& parts) {
+  ASSERT_FALSE(msg.empty()) << "expected a ConfigError";
+  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+}
+
+TEST(SimConfig, DefaultsArePointGoalLockstep) {
+  SimConfig c = fromYaml("{}");
+  EXPECT_EQ(c.robot, "point");
+  EXPECT_EQ(c.family, "goal");
+  EXPECT_EQ(c.mode, SimMode::Lockstep);
+  EXPECT_EQ(c.base_frame, "point_base");
+  EXPECT_TRUE(c.hidden_params.empty());
+}
+
+TEST(SimConfig, EveryExampleFileLoadsAndItsEnvSteps) {
+  std::vector<std::string> files;
+  DIR* dir = opendir(simConfigDir().c_str());
+  ASSERT_NE(dir, nullptr) << simConfigDir();
+  while (dirent* e = readdir(dir)) {
+    std::string n = e->d_name;
+    if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml") files.push_back(simConfigDir() + "/" + n);
+  }
+  closedir(dir);
+  ASSERT_GE(files.size(), 3u);
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    SimConfig c = loadSimConfigFile(f);
+    auto env = makeSimEnv(c);
+    env->reset(initialTaskParams(c, env->family()), c.seed);
+    auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
+    EXPECT_FALSE(r.done) << r.reason;
+  }
+}
+
+TEST(SimConfig, PointGoalFileHasItsTask) {
+  SimConfig c = loadSimConfigFile(simConfigDir() + "/point_goal.yaml");
+  EXPECT_EQ(c.robot, "point");
+  EXPECT_EQ(c.family, "goal");
+  ASSERT_EQ(c.hidden_params.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.hidden_params[0], 4.0);
+  auto env = makeSimEnv(c);
+  EXPECT_EQ(initialTaskParams(c, env->family()), c.hidden_params);
+}
+
+TEST(SimConfig, SampledTaskDependsOnTaskSeedOnly) {
+  SimConfig a = fromYaml("{task: {seed: 5}, seed: 1}"), b = fromYaml("{task: {seed: 5}, seed: 2}"),
+            c = fromYaml("{task: {seed: 6}}");
+  auto env = makeSimEnv(a);
+  EXPECT_EQ(initialTaskParams(a, env->family()), initialTaskParams(b, env->family()));
+  EXPECT_NE(initialTaskParams(a, env->family()), initialTaskParams(c, env->family()));
+}
+
+TEST(SimConfig, UnknownRobotNamesKeyValueAndChoices) {
+  expectMentions(errorOf("{robot: {name: tank}}"), {"robot.name", "tank", "point", "ant"});
+}
+
+TEST(SimConfig, UnknownFamilyNamesKeyValueAndChoices) {
+  expectMentions(errorOf("{family: {name: maze}}"), {"family.name", "maze", "goal", "course"});
+}
+
+TEST(SimConfig, RobotSectionIsValidatedWithItsPath) {
+  expectMentions(errorOf("{robot: {name: point, config: {reset_noise: 5}}}"),
+                 {"robot.config.reset_noise", "5", "[0, 1]"});
+  expectMentions(errorOf("{robot: {name: point, config: {wheels: 4}}}"), {"robot.config.wheels"});
+}
+
+TEST(SimConfig, FamilySectionIsValidatedWithItsPath) {
+  expectMentions(errorOf("{family: {name: goal, config: {horizon: 0}}}"), {"family.config.horizon", "0"});
+}
+
+TEST(SimConfig, OutOfRangeAndBadChoices) {
+  expectMentions(errorOf("{realtime_factor: -1}"), {"realtime_factor", "-1", "[0.01, 1000]"});
+  expectMentions(errorOf("{marker_rate: 1000}"), {"marker_rate", "1000"});
+  expectMentions(errorOf("{mode: turbo}"), {"mode", "turbo", "lockstep, realtime"});
+  expectMentions(errorOf("{seed: -3}"), {"seed", "-3"});
+  expectMentions(errorOf("{auto_reset: maybe}"), {"auto_reset", "maybe", "true or false"});
+}
+
+TEST(SimConfig, UnknownKeysAreRejectedEverywhere) {
+  expectMentions(errorOf("{speed: 3}"), {"speed", "known keys"});
+  expectMentions(errorOf("{task: {door: 3}}"), {"task.door"});
+  expectMentions(errorOf("{robot: {name: point, cfg: {}}}"), {"robot.cfg"});
+}
+
+TEST(SimConfig, HiddenParamsAreCheckedAgainstTheFamily) {
+  expectMentions(errorOf("{task: {hidden_params: [11]}}"),
+                 {"task.hidden_params", "11", "door_x", "[-10, 10]"});
+  expectMentions(errorOf("{task: {hidden_params: [1, 2]}}"), {"task.hidden_params", "door_x"});
+  // The range is the configured one.
+  expectMentions(errorOf("{family: {config: {door_range: [0, 5]}}, task: {hidden_params: [-1]}}"),
+                 {"task.hidden_params", "[0, 5]"});
+}
+
+}  // namespace
+}  // namespace mlps_sim
