@@ -137,6 +137,7 @@ class DoorwayController {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines show up live under roslaunch
   ros::init(argc, argv, "doorway_controller");
   ros::NodeHandle pnh("~");
   double timeout = pnh.param("timeout", 60.0);

@@ -1,0 +1,21 @@
+<!-- sim_node on one robot x task family, configured from a YAML file (config/sim/*.yaml) loaded
+     into its private namespace; robot/family/mode args override the file's values. -->
+<launch>
+  <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"/>
+  <arg name="robot" default=""/>    <!-- e.g. point, ant (its robot.config must fit) -->
+  <arg name="family" default=""/>   <!-- e.g. goal, bridge, gather, box, course -->
+  <arg name="mode" default=""/>     <!-- lockstep or realtime -->
+  <arg name="name" default="sim"/>
+  <arg name="use_sim_time" default="true"/>
+  <arg name="output" default="screen"/>
+  <arg name="required" default="true"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node name="$(arg name)" pkg="mlps_sim" type="sim_node" output="$(arg output)"
+        required="$(arg required)">
+    <rosparam command="load" file="$(arg config)"/>
+    <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
+    <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
+    <param if="$(eval mode != '')" name="mode" value="$(arg mode)"/>
+  </node>
+</launch>
