@@ -1,0 +1,74 @@
+#include "binary_io.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace mlps_skills {
+namespace binio {
+
+uint64_t fnv1a64(const void* data, size_t n, uint64_t h) {
+  // Eight independent FNV lanes folded at the end: the byte-serial chain costs ~1 ns/byte on
+  // multi-megabyte weight files. Every step is a bijection of the lane state, so any change
+  // confined to one lane (e.g. any single corrupted byte) always changes the result.
+  const auto* p = static_cast<const unsigned char*>(data);
+  uint64_t lanes[8];
+  for (int k = 0; k < 8; ++k) lanes[k] = h ^ (0x9E3779B97F4A7C15ULL * (k + 1));
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int k = 0; k < 8; ++k) lanes[k] = (lanes[k] ^ p[i + k]) * 1099511628211ULL;
+  for (; i < n; ++i) lanes[0] = (lanes[0] ^ p[i]) * 1099511628211ULL;
+  uint64_t out = h;
+  for (int k = 0; k < 8; ++k) {
+    for (int b = 0; b < 8; ++b) out = (out ^ ((lanes[k] >> (8 * b)) & 0xFF)) * 1099511628211ULL;
+  }
+  return out ^ static_cast<uint64_t>(n);
+}
+
+void atomicWriteFile(const std::string& path, const std::string& bytes) {
+  std::random_device rd;
+  std::stringstream tmp_name;
+  tmp_name << path << ".tmp-" << ::getpid() << "-" << std::hex << rd();
+  const std::string tmp = tmp_name.str();
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
+  size_t off = 0;
+  while (off < bytes.size()) {
+    const ssize_t w = ::write(fd, bytes.data() + off, bytes.size() - off);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(err));
+    }
+    off += static_cast<size_t>(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot flush '" + tmp + "': " + std::strerror(err));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(err));
+  }
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("cannot read '" + path + "'");
+  return ss.str();
+}
+
+}  // namespace binio
+}  // namespace mlps_skills
