@@ -1,6 +1,12 @@
 // The built-in robots and task families. Registration is explicit (not static initialisers) so
 // that linking never drops an entry.
+#include "mlps_sim/families/box.h"
+#include "mlps_sim/families/bridge.h"
+#include "mlps_sim/families/course.h"
+#include "mlps_sim/families/gather.h"
 #include "mlps_sim/families/goal.h"
+#include "mlps_sim/families/goal_smooth.h"
+#include "mlps_sim/robots/ant.h"
 #include "mlps_sim/robots/point.h"
 
 namespace mlps_sim {
@@ -8,6 +14,7 @@ namespace mlps_sim {
 RobotRegistry& robotRegistry() {
   static RobotRegistry* r = [] {
     auto* reg = new RobotRegistry("robot");
+    reg->add("ant", &AntRobot::create);
     reg->add("point", &PointRobot::create);
     return reg;
   }();
@@ -18,6 +25,12 @@ TaskFamilyRegistry& taskFamilyRegistry() {
   static TaskFamilyRegistry* r = [] {
     auto* reg = new TaskFamilyRegistry("task family");
     reg->add("goal", &GoalFamily::create);
+    reg->add("bridge", &BridgeFamily::create);
+    reg->add("gather", &GatherFamily::createTwoCoins);
+    reg->add("gather_one_coin", &GatherFamily::createOneCoin);
+    reg->add("box", &BoxFamily::create);
+    reg->add("course", &CourseFamily::create);
+    reg->add("goal_smooth", &createGoalSmoothFamily);
     return reg;
   }();
   return *r;

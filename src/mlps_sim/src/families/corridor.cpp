@@ -1,5 +1,6 @@
 #include "mlps_sim/families/corridor.h"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace mlps_sim {
@@ -13,10 +14,26 @@ CorridorConfig readCorridorConfig(const ConfigReader& r) {
   r.get("fall_z", c.fall_z, -10.0, 0.0);
   r.get("pit_depth", c.pit_depth, 0.5, 50.0);
   r.get("start_pad", c.start_pad, 1.0, 50.0);
+  r.rejectUnknownKeys();
   return c;
 }
 
 namespace corridor {
+
+void readRange(const ConfigReader& r, const std::string& key, std::vector<double>& value,
+               double limit_lo, double limit_hi) {
+  std::vector<double> v = value;
+  r.get(key, v);
+  if (v.size() != 2 || !(v[0] <= v[1]) || v[0] < limit_lo || v[1] > limit_hi) {
+    std::ostringstream given, allowed;
+    given << "[";
+    for (size_t i = 0; i < v.size(); ++i) given << (i ? ", " : "") << v[i];
+    given << "]";
+    allowed << "allowed: [lo, hi] with " << limit_lo << " <= lo <= hi <= " << limit_hi;
+    r.fail(key, given.str(), allowed.str());
+  }
+  value = v;
+}
 
 Primitive floorBox(const std::string& name, double x0, double x1, double y0, double y1) {
   Primitive p;
@@ -78,6 +95,13 @@ CorridorTask::CorridorTask(std::vector<std::unique_ptr<Barrier>> barriers, Corri
     origins_.push_back(y);
     y += b->length();
   }
+}
+
+std::vector<std::unique_ptr<Barrier>> CorridorTask::releaseBarriers() {
+  auto out = std::move(barriers_);
+  barriers_.clear();
+  origins_.clear();
+  return out;
 }
 
 void CorridorTask::buildScene(Scene& scene) const {

@@ -75,6 +75,10 @@ class CorridorTask : public Task {
   void observe(const World& world, double* out) const override;
   int subtaskCount() const override { return static_cast<int>(barriers_.size()); }
 
+  // Hands the barriers over, so that a course can be composed from single-family tasks made by
+  // their own families (one validation path); this task is unusable afterwards.
+  std::vector<std::unique_ptr<Barrier>> releaseBarriers();
+
   int current() const { return current_; }
   const Barrier& barrier(int i) const { return *barriers_.at(i); }
   double origin(int i) const { return origins_.at(i); }
@@ -92,8 +96,12 @@ class CorridorTask : public Task {
   int completed_ = 0;
 };
 
-// Geometry helpers shared by the barriers.
+// Geometry and config helpers shared by the barriers.
 namespace corridor {
+// Reads `key` as [lo, hi] with limit_lo <= lo <= hi <= limit_hi (a hidden-parameter range);
+// `value` keeps its default when the key is absent.
+void readRange(const ConfigReader& r, const std::string& key, std::vector<double>& value,
+               double limit_lo, double limit_hi);
 Primitive floorBox(const std::string& name, double x0, double x1, double y0, double y1);
 Primitive wallBox(const std::string& name, const CorridorConfig& cfg, double x0, double x1,
                   double y0, double y1);
