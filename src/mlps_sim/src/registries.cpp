@@ -2,11 +2,17 @@
 // that linking never drops an entry.
 #include "mlps_sim/families/box.h"
 #include "mlps_sim/families/bridge.h"
+#include "mlps_sim/families/coffee_button.h"
+#include "mlps_sim/families/coffee_pull.h"
+#include "mlps_sim/families/coffee_push.h"
+#include "mlps_sim/families/coffee_reach.h"
+#include "mlps_sim/families/coffee_return.h"
 #include "mlps_sim/families/course.h"
 #include "mlps_sim/families/gather.h"
 #include "mlps_sim/families/goal.h"
 #include "mlps_sim/families/goal_smooth.h"
 #include "mlps_sim/robots/ant.h"
+#include "mlps_sim/robots/gripper.h"
 #include "mlps_sim/robots/point.h"
 
 namespace mlps_sim {
@@ -16,6 +22,7 @@ RobotRegistry& robotRegistry() {
     auto* reg = new RobotRegistry("robot");
     reg->add("ant", &AntRobot::create);
     reg->add("point", &PointRobot::create);
+    reg->add("gripper", &GripperRobot::create);
     return reg;
   }();
   return *r;
@@ -31,6 +38,11 @@ TaskFamilyRegistry& taskFamilyRegistry() {
     reg->add("box", &BoxFamily::create);
     reg->add("course", &CourseFamily::create);
     reg->add("goal_smooth", &createGoalSmoothFamily);
+    reg->add("coffee_push", &CoffeePushFamily::create);
+    reg->add("coffee_pull", &CoffeePullFamily::create);
+    reg->add("coffee_button", &CoffeeButtonFamily::create);
+    reg->add("reach", &ReachFamily::create);
+    reg->add("return", &ReturnFamily::create);
     return reg;
   }();
   return *r;
