@@ -183,7 +183,10 @@ void SimNode::onCommand(const mlps_msgs::Command::ConstPtr& msg) {
   std::string error;
   auto action = ros_conv::commandToAction(*msg, env_->actionDim(), error);
   if (!action) {
-    if (throttle(last_error_)) ROS_ERROR("sim_node: rejected %s: %s", pnh_.resolveName("command").c_str(), error.c_str());
+    const bool length = msg->data.size() != held_.size();
+    if (throttle(length ? last_length_error_ : last_value_error_)) {
+      ROS_ERROR("sim_node: rejected %s: %s", pnh_.resolveName("command").c_str(), error.c_str());
+    }
     return;
   }
   if (cfg_.mode == SimMode::Realtime) {

@@ -59,7 +59,8 @@ class SimNode {
   bool waiting_reset_ = false;  // the episode ended; commands are rejected until ~reset
   std::vector<double> held_;    // realtime: the last valid command
   std::string last_reason_;
-  ros::WallTime last_error_, last_warn_;
+  // One throttle per kind of complaint, so a NaN is reported even right after a wrong length.
+  ros::WallTime last_length_error_, last_value_error_, last_warn_;
 
   ros::Publisher obs_pub_, transition_pub_, clock_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
