@@ -61,6 +61,45 @@ void atomicWriteFile(const std::string& path, const std::string& bytes) {
   }
 }
 
+std::string seal(const char (&magic)[9], uint32_t version, const std::string& payload) {
+  Writer w;
+  w.putArray(magic, 8);
+  w.put<uint32_t>(version);
+  w.put<uint64_t>(8 + 4 + 8 + payload.size() + 8);
+  w.bytes() += payload;
+  const uint64_t sum = fnv1a64(w.bytes().data(), w.bytes().size());
+  w.put<uint64_t>(sum);
+  return std::move(w.bytes());
+}
+
+std::string unseal(const std::string& bytes, const char (&magic)[9], uint32_t version,
+                   const std::string& what) {
+  constexpr size_t kOverhead = 8 + 4 + 8 + 8;
+  if (bytes.size() < kOverhead)
+    throw std::runtime_error(what + ": truncated (" + std::to_string(bytes.size()) +
+                             " bytes, the header alone needs " + std::to_string(kOverhead) + ")");
+  if (std::memcmp(bytes.data(), magic, 8) != 0)
+    throw std::runtime_error(what + ": bad magic (expected \"" + std::string(magic) + "\")");
+  uint32_t v;
+  uint64_t total, stored;
+  std::memcpy(&v, bytes.data() + 8, 4);
+  std::memcpy(&total, bytes.data() + 12, 8);
+  if (v != version)
+    throw std::runtime_error(what + ": version " + std::to_string(v) +
+                             " is not supported (this build reads version " +
+                             std::to_string(version) + ")");
+  if (total > bytes.size())
+    throw std::runtime_error(what + ": truncated (" + std::to_string(bytes.size()) + " of " +
+                             std::to_string(total) + " bytes)");
+  if (total < bytes.size())
+    throw std::runtime_error(what + ": " + std::to_string(bytes.size() - total) +
+                             " trailing bytes after its recorded size " + std::to_string(total));
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  if (fnv1a64(bytes.data(), bytes.size() - 8) != stored)
+    throw std::runtime_error(what + ": checksum mismatch (the file is corrupt)");
+  return bytes.substr(20, bytes.size() - kOverhead);
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open '" + path + "'");

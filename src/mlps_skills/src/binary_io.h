@@ -23,6 +23,13 @@ void atomicWriteFile(const std::string& path, const std::string& bytes);
 // Whole file into memory; throws std::runtime_error naming the path if it cannot be read.
 std::string readFile(const std::string& path);
 
+// Self-checking container: magic (8 bytes), u32 version, u64 total size, payload, u64 checksum of
+// everything before it. unseal() throws std::runtime_error("<what>: ...") naming a bad magic,
+// unsupported version, truncation, trailing bytes or a checksum mismatch, and returns the payload.
+std::string seal(const char (&magic)[9], uint32_t version, const std::string& payload);
+std::string unseal(const std::string& bytes, const char (&magic)[9], uint32_t version,
+                   const std::string& what);
+
 class Writer {
  public:
   template <class T>
@@ -77,6 +84,12 @@ class Reader {
     need(len, field);
     std::string s(p_ + off_, len);
     off_ += len;
+    return s;
+  }
+  std::string getBytes(size_t n, const char* field) {
+    need(n, field);
+    std::string s(p_ + off_, n);
+    off_ += n;
     return s;
   }
   size_t remaining() const { return n_ - off_; }
