@@ -1,0 +1,89 @@
+// Configuration of an MLPS / SAC skill-training run: config/skills/<name>.yaml.
+//   robot, family            registry names (mlps_sim)
+//   robot_config, family_config  optional sections, inline maps or a path to a YAML file
+//   name                     skill name (default: the family)
+//   duration                 default skill duration T stored in the artifact (default: horizon)
+//   mlps: {...}              hyperparameters (MlpsConfig below; every key is documented in
+//                            config/skills/point_goal.yaml)
+//   profiles: {fast: {...}}  named partial overrides of `mlps`; `profile: fast` (or the CLI's
+//                            --profile) applies one
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/config_reader.h"
+#include "mlps_skills/sac.h"
+
+namespace mlps_skills {
+
+struct MetaTestConfig {
+  int tasks = 20;            // test tasks drawn from the training distribution (0: the train tasks)
+  int context_episodes = 2;  // episodes per task: the first from the prior, then the posterior
+  int every = 10;            // iterations between periodic meta-tests (0: never)
+  bool deterministic = true; // mean action in the evaluated episodes
+};
+
+struct BoundsConfig {
+  double percent = 95.0;  // t of the t% central range, in [90, 100)
+  int repeats = 3;        // meta-tests over all training tasks
+};
+
+struct MlpsConfig {
+  // Paper (Table 1, App. A.1).
+  int train_tasks = 100;
+  double alpha = 10.0;  // InfoNCE weight
+  double beta = 1.0;    // smoothness weight; 0 = OPML
+  double kappa = 0.5;   // DTW scale
+  int meta_batch = 16;
+  int embedding_batch = 100;  // context transitions per task
+  std::vector<int> encoder_hidden{400, 400, 400};
+  std::vector<int> hidden{300, 300};
+  double lr = 3e-4;
+  double kl_weight = 0.1;
+  int latent_dim = 2;  // 0 = discrete skill: plain SAC, no encoder
+  std::vector<std::string> encoder_dims{"x", "y"};  // observation-layout entries (state part)
+  // Ours / PEARL's.
+  std::string encoder = "product";  // product (Algorithm 1) | sequential (Algorithm 2)
+  bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
+  int seq_channels = 64, seq_layers = 4, seq_length = 64;  // sequential encoder
+  std::vector<std::string> dtw_dims;  // default: encoder_dims
+  int dtw_length = 50;                // resample trajectories to this many steps first (0: raw)
+  std::string dtw_normalization = "mean";  // mean (divide by n + m) | sum
+  double encoder_tau = 0.005;              // EMA rate of the target encoder
+  SacConfig sac;                           // hidden and lr mirror the keys above
+  int batch_size = 256;                    // RL transitions per task in the meta-batch
+  int iterations = 200;
+  int initial_steps = 2000;     // per training task, z from the prior
+  int tasks_per_iteration = 5;  // tasks collected per iteration
+  int steps_prior = 400;        // per sampled task: z from the prior (enc + RL buffers)
+  int steps_posterior = 0;      // z from the posterior (enc + RL buffers)
+  int steps_extra_posterior = 600;  // z from the posterior (RL buffer only)
+  int train_steps = 1000;           // gradient steps per iteration
+  int replay_capacity = 1000000;    // transitions per task and buffer
+  int checkpoint_every = 10;        // iterations (0: never)
+  std::uint64_t seed = 0;
+  MetaTestConfig meta_test;
+  BoundsConfig bounds;
+};
+
+struct SkillTrainConfig {
+  std::string name, robot, family;
+  YAML::Node robot_config, family_config;
+  int duration = 0;  // 0: the family's horizon
+  MlpsConfig mlps;
+  YAML::Node mlps_node;  // the effective `mlps` section (after the profile), for provenance
+  std::string profile;
+};
+
+// Reads and validates (unknown keys are errors naming the key and the known ones).
+MlpsConfig readMlpsConfig(const mlps_sim::ConfigReader& r);
+// `profile` overrides the file's `profile:` key when not empty; "none" disables profiles.
+SkillTrainConfig readSkillTrainConfig(const std::string& file, const std::string& profile = "");
+SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::string& profile = "",
+                                            const std::string& base_dir = ".");
+
+}  // namespace mlps_skills

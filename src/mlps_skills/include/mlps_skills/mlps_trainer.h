@@ -1,0 +1,131 @@
+// MLPS meta-training (App. A.1, Algorithms 1 and 2) on PEARL's loop: per-task RL and encoder
+// replay buffers, prior/posterior data collection, then gradient steps on a meta-batch of tasks
+// with L_skill = L_value + kl_weight KL + alpha L_NCE + beta L_smooth for the encoder.
+// beta = 0 gives OPML (PEARL + contrastive loss); latent_dim = 0 gives plain SAC (discrete skills).
+// Everything that influences the results is in the checkpoint, so a resumed run continues
+// bit-for-bit as the uninterrupted one would.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/encoder.h"
+#include "mlps_skills/losses.h"
+#include "mlps_skills/mlps_config.h"
+#include "mlps_skills/replay_buffer.h"
+#include "mlps_skills/rollout.h"
+#include "mlps_skills/sac.h"
+#include "mlps_skills/weights.h"
+
+namespace mlps_skills {
+
+struct IterationMetrics {
+  int iteration = 0;
+  long env_steps = 0, train_steps = 0;
+  double collect_return = 0, collect_success = 0;  // episodes collected this iteration
+  SacStats sac;                                     // averaged over this iteration's steps
+  double kl = 0, nce = 0, smooth = 0;               // encoder terms (unweighted), averaged
+  bool dtw_active = false;
+  double z_norm = 0, z_var = 0;  // mean ||mu|| and mean posterior variance of the meta-batch
+  double seconds = 0;            // wall time of this iteration
+};
+
+struct MetaTestTask {
+  mlps_sim::TaskParams params;
+  std::vector<double> z;  // posterior mean used in the evaluated episode
+  double ret = 0;
+  bool success = false;
+  int steps = 0;
+};
+
+struct MetaTestResult {
+  std::vector<MetaTestTask> tasks;
+  double mean_return = 0, success_rate = 0;
+};
+
+class MlpsTrainer {
+ public:
+  explicit MlpsTrainer(const SkillTrainConfig& cfg);
+
+  // Samples the training tasks and runs the initial (prior) collection. Not needed after
+  // loadCheckpoint.
+  void initialize();
+  // One outer iteration: collection, then mlps.train_steps gradient steps.
+  IterationMetrics iterate();
+  bool finished() const { return iteration_ >= cfg_.mlps.iterations; }
+  int iteration() const { return iteration_; }
+  long envSteps() const { return env_steps_; }
+  long trainSteps() const { return train_steps_; }
+
+  // PEARL-style adaptation on each task: context from `context_episodes` episodes (the first
+  // with z from the prior), then the evaluated episode with the posterior mean.
+  MetaTestResult metaTest(const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed);
+  std::vector<mlps_sim::TaskParams> sampleTasks(int n, std::uint64_t seed) const;
+  const std::vector<mlps_sim::TaskParams>& trainTasks() const { return train_tasks_; }
+
+  // Actor (actor.*), encoder (encoder.*), and the context/observation metadata tensors.
+  WeightFile exportWeights() const;
+
+  // Checkpoint directory (written atomically: <dir>.tmp-<pid> then renamed). csv_rows is the
+  // caller's metrics row count at this point, returned by loadCheckpoint.
+  void saveCheckpoint(const std::string& dir, long csv_rows = 0) const;
+  long loadCheckpoint(const std::string& dir);
+
+  const SkillTrainConfig& config() const { return cfg_; }
+  const mlps_sim::ObsLayout& layout() const { return layout_; }
+  int obsDim() const { return obs_dim_; }
+  int actDim() const { return act_dim_; }
+  int zDim() const { return cfg_.mlps.latent_dim; }
+  int contextDim() const { return ctx_dim_; }
+  int horizon() const;
+  Sac& sac() { return *sac_; }
+
+ private:
+  struct StepOut {
+    SacStats sac;
+    double kl = 0, nce = 0, smooth = 0, z_norm = 0, z_var = 0;
+    bool dtw_active = false;
+  };
+  void collect(int task, int steps, bool prior, bool to_encoder);
+  void refreshPolicy();
+  void fitNormalizers();
+  // Context features [obs[enc dims], a, r, (next_obs[enc dims])], one row per transition.
+  void contextRows(const TransitionBatch& b, float* out) const;
+  void contextRows(const Episode& e, float* out) const;
+  // [1, seq_length, ctx] from whole-trajectory context rows (Algorithm 2's input).
+  torch::Tensor sequenceContext(const std::vector<float>& rows, int n) const;
+  torch::Tensor trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const;
+  std::vector<float> priorSample(at::Generator& gen) const;
+  std::vector<float> posteriorSample(int task);
+  Posterior inferFromEpisodes(const std::vector<Episode>& eps);
+  StepOut trainStep();
+
+  SkillTrainConfig cfg_;
+  std::unique_ptr<mlps_sim::Env> env_;
+  mlps_sim::ObsLayout layout_;
+  int obs_dim_ = 0, act_dim_ = 0, ctx_dim_ = 0;
+  std::vector<int> enc_idx_, dtw_idx_;
+  std::vector<mlps_sim::TaskParams> train_tasks_;
+  std::unique_ptr<Sac> sac_;
+  std::shared_ptr<ContextEncoderImpl> encoder_, target_encoder_;
+  torch::Tensor nce_w_;
+  std::unique_ptr<torch::optim::Adam> encoder_opt_;
+  at::Generator gen_;  // encoder sampling
+  MultiTaskReplay replay_;
+  std::unique_ptr<EigenTanhGaussianPolicy> policy_;  // collection copy of the actor
+  std::mt19937_64 rng_;
+  int iteration_ = 0;
+  long env_steps_ = 0, train_steps_ = 0;
+  // Per-iteration accumulators.
+  double acc_return_ = 0, acc_success_ = 0;
+  int acc_episodes_ = 0;
+};
+
+}  // namespace mlps_skills

@@ -1,0 +1,31 @@
+// One episode of a z-conditioned policy in an mlps_sim Env, recorded as float arrays ready for
+// the replay buffers (row-major, one row per step).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/policy_eigen.h"
+
+namespace mlps_skills {
+
+struct Episode {
+  int obs_dim = 0, act_dim = 0, steps = 0;
+  std::vector<float> obs, action, reward, next_obs, terminal;  // terminal: done and not truncated
+  double ret = 0.0;
+  bool success = false;
+  std::string reason;
+  // Rows = steps + 1 (initial observation then each next observation), cols = `dims`.
+  Eigen::MatrixXd states(const std::vector<int>& dims) const;
+};
+
+// Runs from env.reset(params, seed) for at most max_steps (the episode is cut there, not
+// terminal). z may be empty (discrete skills).
+Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uint64_t seed,
+                EigenTanhGaussianPolicy& policy, const std::vector<float>& z, bool deterministic,
+                std::mt19937_64& rng, int max_steps);
+
+}  // namespace mlps_skills

@@ -1,0 +1,401 @@
+#include "mlps_skills/mlps_trainer.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "mlps_skills/dtw.h"
+#include "mlps_skills/torch_weights.h"
+
+namespace mlps_skills {
+
+namespace {
+
+double seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+torch::Tensor rows(std::vector<float>& v, int n, int d) {
+  return torch::from_blob(v.data(), {n, d}, torch::kFloat);
+}
+
+// C distinct tasks out of n (partial Fisher-Yates on the trainer's rng).
+std::vector<int> sampleDistinct(int n, int c, std::mt19937_64& rng) {
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  for (int i = 0; i < c; ++i) {
+    std::uniform_int_distribution<int> u(i, n - 1);
+    std::swap(all[i], all[u(rng)]);
+  }
+  all.resize(c);
+  return all;
+}
+
+}  // namespace
+
+MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
+    : cfg_(cfg), gen_(at::make_generator<at::CPUGeneratorImpl>(cfg.mlps.seed + 1)) {
+  const MlpsConfig& m = cfg_.mlps;
+  env_ = mlps_sim::makeEnv(cfg_.robot, mlps_sim::ConfigReader(cfg_.robot_config, "robot_config"),
+                           cfg_.family, mlps_sim::ConfigReader(cfg_.family_config, "family_config"));
+  mlps_sim::Rng probe(m.seed);
+  env_->reset(env_->family().sample(probe), m.seed);
+  layout_ = env_->layout();
+  obs_dim_ = layout_.size();
+  act_dim_ = env_->actionDim();
+  if (m.latent_dim > 0) {
+    enc_idx_ = layout_.indices(m.encoder_dims);
+    dtw_idx_ = layout_.indices(m.dtw_dims);
+    ctx_dim_ = static_cast<int>(enc_idx_.size()) * (m.context_next_obs ? 2 : 1) + act_dim_ + 1;
+  }
+  torch::manual_seed(m.seed);
+  sac_ = std::make_unique<Sac>(obs_dim_, act_dim_, m.latent_dim, m.sac);
+  sac_->generator().set_current_seed(m.seed + 2);
+  if (m.latent_dim > 0) {
+    EncoderSpec es;
+    es.type = m.encoder;
+    es.in_dim = ctx_dim_;
+    es.z_dim = m.latent_dim;
+    es.hidden = m.encoder_hidden;
+    es.channels = m.seq_channels;
+    es.layers = m.seq_layers;
+    encoder_ = makeEncoder(es);
+    target_encoder_ = makeEncoder(es);
+    hardUpdate(*target_encoder_, *encoder_);
+    nce_w_ = torch::rand({m.latent_dim, m.latent_dim}).requires_grad_(true);
+    std::vector<torch::Tensor> params = encoder_->parameters();
+    params.push_back(nce_w_);
+    encoder_opt_ = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(m.lr));
+  }
+  rng_.seed(m.seed);
+  replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
+                            m.latent_dim > 0 ? m.replay_capacity : 1, dtw_idx_);
+  refreshPolicy();
+}
+
+int MlpsTrainer::horizon() const { return env_->horizon(); }
+
+std::vector<mlps_sim::TaskParams> MlpsTrainer::sampleTasks(int n, std::uint64_t seed) const {
+  mlps_sim::Rng rng(seed);
+  std::vector<mlps_sim::TaskParams> out;
+  for (int i = 0; i < n; ++i) out.push_back(env_->family().sample(rng));
+  return out;
+}
+
+void MlpsTrainer::initialize() {
+  const MlpsConfig& m = cfg_.mlps;
+  train_tasks_ = sampleTasks(m.train_tasks, rng_());
+  for (int t = 0; t < m.train_tasks; ++t) collect(t, m.initial_steps, true, true);
+  fitNormalizers();
+  refreshPolicy();
+}
+
+void MlpsTrainer::refreshPolicy() {
+  WeightFile w;
+  exportModule(*sac_->actor, "actor.", w);
+  policy_ = std::make_unique<EigenTanhGaussianPolicy>(w);
+}
+
+void MlpsTrainer::fitNormalizers() {
+  // Mean/std of every stored observation (and context feature), fixed after the initial data.
+  std::vector<double> s(obs_dim_, 0.0), s2(obs_dim_, 0.0), c(ctx_dim_, 0.0), c2(ctx_dim_, 0.0);
+  long n = 0;
+  TransitionBatch b;
+  std::vector<float> feat;
+  for (int t = 0; t < replay_.numTasks(); ++t) {
+    const TaskReplay& r = replay_.rl(t);
+    if (r.size() == 0) continue;
+    b.resize(static_cast<int>(r.size()), obs_dim_, act_dim_);
+    for (int64_t i = 0; i < r.size(); ++i) {
+      Transition tr = r.get(i);
+      std::copy(tr.obs.begin(), tr.obs.end(), b.obs.begin() + i * obs_dim_);
+      std::copy(tr.action.begin(), tr.action.end(), b.action.begin() + i * act_dim_);
+      std::copy(tr.next_obs.begin(), tr.next_obs.end(), b.next_obs.begin() + i * obs_dim_);
+      b.reward[i] = tr.reward;
+      for (int k = 0; k < obs_dim_; ++k) {
+        s[k] += tr.obs[k];
+        s2[k] += double(tr.obs[k]) * tr.obs[k];
+      }
+    }
+    if (ctx_dim_ > 0) {
+      feat.resize(static_cast<size_t>(b.rows) * ctx_dim_);
+      contextRows(b, feat.data());
+      for (int i = 0; i < b.rows; ++i)
+        for (int k = 0; k < ctx_dim_; ++k) {
+          double v = feat[static_cast<size_t>(i) * ctx_dim_ + k];
+          c[k] += v;
+          c2[k] += v * v;
+        }
+    }
+    n += b.rows;
+  }
+  if (n == 0) return;
+  auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2, torch::Tensor& mu,
+                   torch::Tensor& sd) {
+    const int d = static_cast<int>(a.size());
+    mu = torch::zeros({d});
+    sd = torch::ones({d});
+    for (int k = 0; k < d; ++k) {
+      double mean = a[k] / n, var = std::max(0.0, a2[k] / n - mean * mean);
+      mu[k] = mean;
+      sd[k] = var < 1e-12 ? 1.0 : std::sqrt(var);  // constant dims pass through unscaled
+    }
+  };
+  torch::Tensor mu, sd;
+  stats(s, s2, mu, sd);
+  sac_->setNormalizer(mu, sd);
+  if (encoder_) {
+    stats(c, c2, mu, sd);
+    encoder_->setNormalizer(mu, sd);
+    target_encoder_->setNormalizer(mu, sd);
+  }
+}
+
+void MlpsTrainer::contextRows(const TransitionBatch& b, float* out) const {
+  const bool next = cfg_.mlps.context_next_obs;
+  for (int i = 0; i < b.rows; ++i) {
+    float* o = out + static_cast<size_t>(i) * ctx_dim_;
+    const float* ob = b.obs.data() + static_cast<size_t>(i) * obs_dim_;
+    for (int k : enc_idx_) *o++ = ob[k];
+    for (int k = 0; k < act_dim_; ++k) *o++ = b.action[static_cast<size_t>(i) * act_dim_ + k];
+    *o++ = b.reward[i];
+    if (next) {
+      const float* nb = b.next_obs.data() + static_cast<size_t>(i) * obs_dim_;
+      for (int k : enc_idx_) *o++ = nb[k];
+    }
+  }
+}
+
+void MlpsTrainer::contextRows(const Episode& e, float* out) const {
+  const bool next = cfg_.mlps.context_next_obs;
+  for (int i = 0; i < e.steps; ++i) {
+    float* o = out + static_cast<size_t>(i) * ctx_dim_;
+    const float* ob = e.obs.data() + static_cast<size_t>(i) * obs_dim_;
+    for (int k : enc_idx_) *o++ = ob[k];
+    for (int k = 0; k < act_dim_; ++k) *o++ = e.action[static_cast<size_t>(i) * act_dim_ + k];
+    *o++ = e.reward[i];
+    if (next) {
+      const float* nb = e.next_obs.data() + static_cast<size_t>(i) * obs_dim_;
+      for (int k : enc_idx_) *o++ = nb[k];
+    }
+  }
+}
+
+torch::Tensor MlpsTrainer::sequenceContext(const std::vector<float>& r, int n) const {
+  Eigen::MatrixXd m(n, ctx_dim_);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < ctx_dim_; ++k) m(i, k) = r[static_cast<size_t>(i) * ctx_dim_ + k];
+  const int len = cfg_.mlps.seq_length;
+  Eigen::MatrixXd rs = resampleTrajectory(m, len);
+  torch::Tensor t = torch::empty({1, len, ctx_dim_});
+  float* p = t.data_ptr<float>();
+  for (int i = 0; i < len; ++i)
+    for (int k = 0; k < ctx_dim_; ++k) p[i * ctx_dim_ + k] = static_cast<float>(rs(i, k));
+  return t;
+}
+
+torch::Tensor MlpsTrainer::trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const {
+  TransitionBatch b;
+  buf.trajectoryTransitions(t, b);
+  std::vector<float> r(static_cast<size_t>(b.rows) * ctx_dim_);
+  contextRows(b, r.data());
+  return sequenceContext(r, b.rows);
+}
+
+std::vector<float> MlpsTrainer::priorSample(at::Generator& gen) const {
+  torch::Tensor z = torch::randn({cfg_.mlps.latent_dim}, gen, torch::kFloat);
+  return std::vector<float>(z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+}
+
+std::vector<float> MlpsTrainer::posteriorSample(int task) {
+  const MlpsConfig& m = cfg_.mlps;
+  const TaskReplay& enc = replay_.encoder(task);
+  torch::NoGradGuard ng;
+  torch::Tensor ctx;
+  if (m.encoder == "sequential") {
+    if (enc.trajectories().empty()) return priorSample(gen_);
+    ctx = trajectoryContext(enc, enc.trajectories().back());
+  } else {
+    if (enc.size() == 0) return priorSample(gen_);
+    TransitionBatch b;
+    replay_.sample({task}, m.embedding_batch, MultiTaskReplay::Buffer::kEncoder, rng_, b);
+    std::vector<float> r(static_cast<size_t>(b.rows) * ctx_dim_);
+    contextRows(b, r.data());
+    ctx = torch::from_blob(r.data(), {1, b.rows, ctx_dim_}, torch::kFloat).clone();
+  }
+  torch::Tensor z = samplePosterior(encoder_->encode(ctx), gen_).reshape({-1}).contiguous();
+  return std::vector<float>(z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+}
+
+void MlpsTrainer::collect(int task, int steps, bool prior, bool to_encoder) {
+  const bool latent = cfg_.mlps.latent_dim > 0;
+  int done = 0;
+  while (done < steps) {
+    std::vector<float> z;
+    if (latent) z = prior ? priorSample(gen_) : posteriorSample(task);
+    Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_, steps - done);
+    for (int t = 0; t < e.steps; ++t) {
+      const size_t o = static_cast<size_t>(t) * obs_dim_;
+      replay_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,
+                  e.reward[t], e.next_obs.data() + o, e.terminal[t] > 0.5f, to_encoder && latent);
+    }
+    replay_.endTrajectory(task, e.success);
+    done += e.steps;
+    env_steps_ += e.steps;
+    acc_return_ += e.ret;
+    acc_success_ += e.success ? 1.0 : 0.0;
+    ++acc_episodes_;
+  }
+}
+
+MlpsTrainer::StepOut MlpsTrainer::trainStep() {
+  const MlpsConfig& m = cfg_.mlps;
+  StepOut out;
+  std::vector<int> tasks = sampleDistinct(m.train_tasks, m.meta_batch, rng_);
+  const int c = static_cast<int>(tasks.size()), n = m.batch_size;
+  TransitionBatch rb;
+  replay_.sample(tasks, n, MultiTaskReplay::Buffer::kRl, rng_, rb);
+  SacBatch b;
+  b.obs = rows(rb.obs, c * n, obs_dim_);
+  b.action = rows(rb.action, c * n, act_dim_);
+  b.reward = rows(rb.reward, c * n, 1);
+  b.next_obs = rows(rb.next_obs, c * n, obs_dim_);
+  b.terminal = rows(rb.done, c * n, 1);
+  if (m.latent_dim == 0) {
+    out.sac = sac_->update(b, {}, {}, nullptr);
+    return out;
+  }
+
+  torch::Tensor ctx1, ctx2;
+  Eigen::MatrixXd dist;
+  const auto norm = m.dtw_normalization == "sum" ? DtwNormalization::Sum : DtwNormalization::Mean;
+  auto dtwStates = [&](const TrajectoryRecord& t) {
+    Eigen::MatrixXd s = t.stateMatrix();
+    return m.dtw_length > 0 ? resampleTrajectory(s, m.dtw_length) : s;
+  };
+  if (m.encoder == "sequential") {
+    // Algorithm 2: two whole trajectories per task, any pair enters the smoothness loss.
+    std::vector<torch::Tensor> c1, c2;
+    std::vector<Eigen::MatrixXd> s1, s2;
+    for (int t : tasks) {
+      const TaskReplay& r = replay_.rl(t);
+      const TrajectoryRecord& a = r.sampleTrajectory(rng_);
+      const TrajectoryRecord& bb = r.sampleTrajectory(rng_);
+      c1.push_back(trajectoryContext(r, a));
+      c2.push_back(trajectoryContext(r, bb));
+      if (m.beta > 0) {
+        s1.push_back(dtwStates(a));
+        s2.push_back(dtwStates(bb));
+      }
+    }
+    ctx1 = torch::cat(c1, 0);
+    ctx2 = torch::cat(c2, 0);
+    if (m.beta > 0) {
+      dist = dtwCross(s1, s2, norm);
+      out.dtw_active = true;
+    }
+  } else {
+    // Algorithm 1: two context batches per task from its encoder buffer.
+    const int k = m.embedding_batch;
+    TransitionBatch e1, e2;
+    replay_.sample(tasks, k, MultiTaskReplay::Buffer::kEncoder, rng_, e1);
+    replay_.sample(tasks, k, MultiTaskReplay::Buffer::kEncoder, rng_, e2);
+    ctx1 = torch::empty({c, k, ctx_dim_});
+    ctx2 = torch::empty({c, k, ctx_dim_});
+    contextRows(e1, ctx1.data_ptr<float>());
+    contextRows(e2, ctx2.data_ptr<float>());
+    if (m.beta > 0 && replay_.allHaveSuccess(tasks)) {
+      std::vector<Eigen::MatrixXd> s;
+      for (int t : tasks) s.push_back(dtwStates(replay_.rl(t).sampleSuccess(rng_)));
+      dist = dtwMatrix(s, norm);
+      out.dtw_active = true;
+    }
+  }
+
+  Posterior post = encoder_->encode(ctx1);
+  torch::Tensor z1 = samplePosterior(post, gen_);
+  torch::Tensor zt;
+  {
+    torch::NoGradGuard ng;
+    zt = samplePosterior(target_encoder_->encode(ctx2), gen_);
+  }
+  torch::Tensor kl = klToStandardNormal(post);
+  torch::Tensor loss = m.kl_weight * kl;
+  out.kl = kl.item<double>();
+  if (m.alpha > 0) {
+    torch::Tensor nce = infoNceBilinear(z1, zt, nce_w_);
+    loss = loss + m.alpha * nce;
+    out.nce = nce.item<double>();
+  }
+  if (out.dtw_active) {
+    torch::Tensor sm = smoothnessLoss(z1, zt, dist, m.kappa);
+    loss = loss + m.beta * sm;
+    out.smooth = sm.item<double>();
+  }
+  torch::Tensor zrep = z1.unsqueeze(1).expand({c, n, m.latent_dim}).reshape({c * n, m.latent_dim});
+  out.sac = sac_->update(b, zrep, loss, encoder_opt_.get());
+  softUpdate(*target_encoder_, *encoder_, m.encoder_tau);
+  out.z_norm = post.mu.detach().norm(2, 1).mean().item<double>();
+  out.z_var = post.var.detach().mean().item<double>();
+  return out;
+}
+
+IterationMetrics MlpsTrainer::iterate() {
+  const MlpsConfig& m = cfg_.mlps;
+  const double t0 = seconds();
+  acc_return_ = acc_success_ = 0;
+  acc_episodes_ = 0;
+  const bool latent = m.latent_dim > 0;
+  for (int i = 0; i < m.tasks_per_iteration; ++i) {
+    std::uniform_int_distribution<int> u(0, m.train_tasks - 1);
+    const int t = u(rng_);
+    if (latent) {
+      replay_.encoder(t).clear();  // fresh context for this task, as PEARL does
+      collect(t, m.steps_prior, true, true);
+      collect(t, m.steps_posterior, false, true);
+      collect(t, m.steps_extra_posterior, false, false);
+    } else {
+      collect(t, m.steps_prior + m.steps_posterior + m.steps_extra_posterior, true, true);
+    }
+  }
+  IterationMetrics im;
+  im.collect_return = acc_episodes_ ? acc_return_ / acc_episodes_ : 0;
+  im.collect_success = acc_episodes_ ? acc_success_ / acc_episodes_ : 0;
+  int active = 0;
+  for (int s = 0; s < m.train_steps; ++s) {
+    StepOut o = trainStep();
+    im.sac.q_loss += o.sac.q_loss;
+    im.sac.v_loss += o.sac.v_loss;
+    im.sac.policy_loss += o.sac.policy_loss;
+    im.sac.log_pi += o.sac.log_pi;
+    im.sac.q_mean += o.sac.q_mean;
+    im.sac.encoder_loss += o.sac.encoder_loss;
+    im.kl += o.kl;
+    im.nce += o.nce;
+    im.smooth += o.smooth;
+    im.z_norm += o.z_norm;
+    im.z_var += o.z_var;
+    active += o.dtw_active ? 1 : 0;
+    ++train_steps_;
+  }
+  if (m.train_steps > 0) {
+    const double k = 1.0 / m.train_steps;
+    for (double* v : {&im.sac.q_loss, &im.sac.v_loss, &im.sac.policy_loss, &im.sac.log_pi,
+                      &im.sac.q_mean, &im.sac.encoder_loss, &im.kl, &im.nce, &im.z_norm, &im.z_var})
+      *v *= k;
+    im.smooth = active ? im.smooth / active : 0.0;
+  }
+  im.dtw_active = active > 0;
+  ++iteration_;
+  refreshPolicy();
+  im.iteration = iteration_;
+  im.env_steps = env_steps_;
+  im.train_steps = train_steps_;
+  im.seconds = seconds() - t0;
+  return im;
+}
+
+}  // namespace mlps_skills
