@@ -62,6 +62,13 @@ foreach(exe sim_node:sim_node_main doorway_controller:doorway_controller_node)
   endif()
 endforeach()
 
+# ros.lockstep_steps_per_s (bench/ros_lockstep.sh runs it against a live sim_node; named so that
+# bench/run_all.sh does not start it on its own).
+add_executable(bench_ros_lockstep ${MLPS_ROOT}/bench/bench_ros_lockstep.cpp)
+set_target_properties(bench_ros_lockstep PROPERTIES OUTPUT_NAME ros_lockstep_client)
+target_link_libraries(bench_ros_lockstep mlps_sim_ros)
+target_compile_options(bench_ros_lockstep PRIVATE ${MLPS_WARNINGS})
+
 if(CATKIN_ENABLE_TESTING)
   # Conversions and rosparam -> YAML, no roscore needed.
   file(GLOB ROS_UNIT_TESTS test/ros/test_*.cpp)
