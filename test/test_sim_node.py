@@ -280,6 +280,19 @@ class SimNodeTest(unittest.TestCase):
         self.assertIsNotNone(moved)
         self.assertLess(entry(moved, "x"), entry(start, "x") - 2.0, "the last command was not held")
 
+    # -- the demo controller -------------------------------------------------------------------
+    def test_doorway_controller_reaches_the_goal_through_the_door(self):
+        res = self.set_task_srv(task_id=0, seed=0, hidden_params=[-5.0])
+        self.assertTrue(res.success, res.message)
+        exe = find_node("mlps_sim", "doorway_controller")[0]
+        p = subprocess.run([exe, "__name:=doorway_controller", "_sim:=/sim", "_timeout:=30"],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
+                           universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        self.assertIn("door at x -5.00", p.stdout)
+        self.assertIn("RESULT SUCCESS", p.stdout)
+        self.assertIn("reason success", p.stdout)
+
     # -- bad configuration ---------------------------------------------------------------------
     def run_bad_node(self, name, params):
         for k, v in params.items():

@@ -15,4 +15,6 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

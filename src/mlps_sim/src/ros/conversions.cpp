@@ -106,9 +106,14 @@ visualization_msgs::Marker primitiveMarker(const Primitive& p, int id, const mjM
     // A dynamic primitive is a body of the same name (see primitiveToMjcf).
     const int b = mj_name2id(model, mjOBJ_BODY, p.name.c_str());
     if (b >= 0) {
-      pos = Eigen::Vector3d(data->xpos[3 * b], data->xpos[3 * b + 1], data->xpos[3 * b + 2]);
-      quat = Eigen::Vector4d(data->xquat[4 * b], data->xquat[4 * b + 1], data->xquat[4 * b + 2],
-                             data->xquat[4 * b + 3]);
+      const Eigen::Vector3d x(data->xpos[3 * b], data->xpos[3 * b + 1], data->xpos[3 * b + 2]);
+      const Eigen::Vector4d q(data->xquat[4 * b], data->xquat[4 * b + 1], data->xquat[4 * b + 2],
+                              data->xquat[4 * b + 3]);
+      // After an unstable step the state may be NaN: keep the model pose rather than garbage.
+      if (x.allFinite() && q.allFinite()) {
+        pos = x;
+        quat = q;
+      }
     }
   }
   m.pose.position.x = pos.x();
