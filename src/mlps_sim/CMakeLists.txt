@@ -41,6 +41,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(mlps_sim_core_test ${CORE_TESTS})
   target_link_libraries(mlps_sim_core_test mlps_sim_core gtest_main)
   target_compile_options(mlps_sim_core_test PRIVATE ${MLPS_WARNINGS})
+  # test_config_files.cpp loads every robot/family YAML under config/.
+  get_filename_component(MLPS_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../config ABSOLUTE)
+  target_compile_definitions(mlps_sim_core_test PRIVATE MLPS_CONFIG_DIR="${MLPS_CONFIG_DIR}")
+endif()
+
+# Simulator benchmark (bench/bench_sim.cpp, run by bench/run_all.sh; not a test): catkin puts it
+# in devel/lib/mlps_sim/bench_sim.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/bench_sim.cpp)
+  add_executable(bench_sim ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/bench_sim.cpp)
+  target_link_libraries(bench_sim mlps_sim_core)
+  target_compile_options(bench_sim PRIVATE ${MLPS_WARNINGS})
 endif()
 
 # ---- ROS layer (src/ros/): sim_node, the demo controller and the message conversions; the only

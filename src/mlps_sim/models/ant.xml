@@ -5,14 +5,18 @@
 <mujoco model="ant">
   <compiler angle="degree" inertiafromgeom="true"/>
   <option timestep="0.01" integrator="RK4" gravity="0 0 -9.81"/>
+  <!-- A named class (childclass of the torso), so that the scene geometry spliced into this
+       document keeps MuJoCo's defaults. -->
   <default>
-    <joint armature="1" damping="1" limited="true"/>
-    <geom condim="3" contype="1" conaffinity="0" density="5.0" friction="1 0.5 0.5"
-          margin="0.01" rgba="0.8 0.6 0.4 1"/>
-    <motor ctrllimited="true" ctrlrange="-1 1" gear="150"/>
+    <default class="ant">
+      <joint armature="1" damping="1" limited="true"/>
+      <geom condim="3" contype="1" conaffinity="0" density="5.0" friction="1 0.5 0.5"
+            margin="0.01" rgba="0.8 0.6 0.4 1"/>
+      <motor ctrllimited="true" ctrlrange="-1 1" gear="150"/>
+    </default>
   </default>
   <worldbody>
-    <body name="ant_torso" pos="0 0 0.75">
+    <body name="ant_torso" pos="0 0 0.75" childclass="ant">
       <!-- The root has no armature or damping: only the leg hinges do. -->
       <joint name="ant_root" type="free" armature="0" damping="0" limited="false"/>
       <geom name="ant_torso_geom" type="sphere" size="0.25" pos="0 0 0"/>
@@ -68,13 +72,13 @@
   </worldbody>
   <!-- Actuators in joint order: fl hip, fl ankle, fr hip, fr ankle, bl ..., br ... -->
   <actuator>
-    <motor name="ant_fl_hip_motor" joint="ant_fl_hip"/>
-    <motor name="ant_fl_ankle_motor" joint="ant_fl_ankle"/>
-    <motor name="ant_fr_hip_motor" joint="ant_fr_hip"/>
-    <motor name="ant_fr_ankle_motor" joint="ant_fr_ankle"/>
-    <motor name="ant_bl_hip_motor" joint="ant_bl_hip"/>
-    <motor name="ant_bl_ankle_motor" joint="ant_bl_ankle"/>
-    <motor name="ant_br_hip_motor" joint="ant_br_hip"/>
-    <motor name="ant_br_ankle_motor" joint="ant_br_ankle"/>
+    <motor class="ant" name="ant_fl_hip_motor" joint="ant_fl_hip"/>
+    <motor class="ant" name="ant_fl_ankle_motor" joint="ant_fl_ankle"/>
+    <motor class="ant" name="ant_fr_hip_motor" joint="ant_fr_hip"/>
+    <motor class="ant" name="ant_fr_ankle_motor" joint="ant_fr_ankle"/>
+    <motor class="ant" name="ant_bl_hip_motor" joint="ant_bl_hip"/>
+    <motor class="ant" name="ant_bl_ankle_motor" joint="ant_bl_ankle"/>
+    <motor class="ant" name="ant_br_hip_motor" joint="ant_br_hip"/>
+    <motor class="ant" name="ant_br_ankle_motor" joint="ant_br_ankle"/>
   </actuator>
 </mujoco>

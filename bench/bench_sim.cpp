@@ -1,0 +1,106 @@
+// Simulator throughput: for each {robot, family} entry, env steps per second through Env::step
+// and its overhead over a raw control step (ctrl copy + frameSkip mj_step) on the same compiled
+// model. The two are interleaved step by step from the identical state (the raw mjData is a copy
+// of the env's before each step), so they do the same physics under the same machine load; the
+// ratio is of the per-step medians, robust to other processes on a shared machine. Prints
+//   BENCH sim.<robot>.env_steps_per_s <v> steps/s
+//   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
+//   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
+// Not a test: it never fails on a slow figure.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_sim/mujoco_handles.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchCase {
+  const char* robot;
+  const char* family;
+};
+
+// Extend here (one line per robot): the robot names its BENCH lines.
+const BenchCase kCases[] = {
+    {"ant", "goal"},
+    {"point", "goal"},
+};
+
+constexpr double kSecondsPerCase = 2.0;
+
+// A smooth open-loop action: keeps the ant moving (contacts change) without flipping it.
+void actionAt(int t, int dim, std::vector<double>& a) {
+  for (int i = 0; i < dim; ++i) a[i] = 0.3 * std::sin(0.2 * t + 1.3 * i);
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+void run(const BenchCase& c) {
+  auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"),
+                               c.family, mlps_sim::ConfigReader::fromString("{}", "family"));
+  std::uint64_t seed = 1;
+  env->resetSampled(seed);
+  // Resets keep the task, so that the compiled model (and the raw mjData for it) stays the same.
+  const mlps_sim::TaskParams params = env->params();
+  const mjModel* m = env->model();
+  mlps_sim::DataPtr raw = mlps_sim::makeData(m);
+  const int skip = env->robot().frameSkip();
+  const int dim = env->actionDim();
+  std::vector<double> a(dim), env_t, raw_t;
+  double total = 0.0;
+  for (int t = 0; total < kSecondsPerCase; ++t) {
+    if (env->done()) {
+      env->reset(params, ++seed);
+      if (env->model() != m) throw std::logic_error("bench_sim: the compiled model changed");
+    }
+    actionAt(t, dim, a);
+    mj_copyData(raw.get(), m, env->data());
+    auto raw_step = [&] {
+      auto t0 = Clock::now();
+      for (int i = 0; i < m->nu && i < dim; ++i) raw->ctrl[i] = a[i];
+      for (int s = 0; s < skip; ++s) mj_step(m, raw.get());
+      raw_t.push_back(seconds(t0, Clock::now()));
+    };
+    auto env_step = [&] {
+      auto t0 = Clock::now();
+      env->step(a);
+      env_t.push_back(seconds(t0, Clock::now()));
+    };
+    // Alternate which goes first, so that neither gets the warmer caches.
+    if (t % 2) {
+      raw_step();
+      env_step();
+    } else {
+      env_step();
+      raw_step();
+    }
+    total += raw_t.back() + env_t.back();
+  }
+  const double env_sum = std::accumulate(env_t.begin(), env_t.end(), 0.0);
+  const double raw_sum = std::accumulate(raw_t.begin(), raw_t.end(), 0.0);
+  std::printf("BENCH sim.%s.env_steps_per_s %.0f steps/s\n", c.robot, env_t.size() / env_sum);
+  std::printf("BENCH sim.%s.raw_steps_per_s %.0f steps/s\n", c.robot, raw_t.size() / raw_sum);
+  std::printf("BENCH sim.%s.overhead_ratio %.3f ratio\n", c.robot, median(env_t) / median(raw_t));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main() {
+  for (const auto& c : kCases) run(c);
+  return 0;
+}
