@@ -6,12 +6,15 @@
      palm sits above them. -->
 <mujoco model="gripper">
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="0.0025" integrator="Euler" gravity="0 0 -9.81" cone="pyramidal"/>
+  <!-- impratio 5: stiffer friction, so a grasped mug does not creep out of the grip. -->
+  <option timestep="0.0025" integrator="Euler" gravity="0 0 -9.81" cone="pyramidal" impratio="5"/>
   <default>
     <default class="finger">
-      <joint type="slide" limited="true" range="0 0.048" damping="5" armature="0.001"/>
-      <geom type="box" size="0.01 0.005 0.04" pos="0 0 0.03" mass="0.02" friction="1 0.005 0.0001"
-            rgba="0.25 0.25 0.3 1"/>
+      <joint type="slide" limited="true" range="0 0.048" damping="10" armature="0.001"/>
+      <!-- condim 4: torsional friction at the pads, so a grasped mug does not pivot about the
+           pad-to-pad axis (and tip over) when carried sideways. -->
+      <geom type="box" size="0.01 0.005 0.04" pos="0 0 0.03" mass="0.02" condim="4"
+            friction="1 0.05 0.0001" rgba="0.25 0.25 0.3 1"/>
     </default>
   </default>
   <worldbody>
@@ -43,9 +46,9 @@
   </equality>
   <actuator>
     <!-- One grip effort drives both fingers (both ctrls are set from action[3]). -->
-    <motor name="gripper_left_close" joint="gripper_left" gear="5" ctrlrange="-1 1"
+    <motor name="gripper_left_close" joint="gripper_left" gear="3" ctrlrange="-1 1"
            ctrllimited="true"/>
-    <motor name="gripper_right_close" joint="gripper_right" gear="5" ctrlrange="-1 1"
+    <motor name="gripper_right_close" joint="gripper_right" gear="3" ctrlrange="-1 1"
            ctrllimited="true"/>
   </actuator>
 </mujoco>

@@ -7,10 +7,12 @@
 #include "mlps_sim/families/coffee_push.h"
 #include "mlps_sim/families/coffee_reach.h"
 #include "mlps_sim/families/coffee_return.h"
+#include "mlps_sim/families/coffee_smooth.h"
 #include "mlps_sim/families/course.h"
 #include "mlps_sim/families/gather.h"
 #include "mlps_sim/families/goal.h"
 #include "mlps_sim/families/goal_smooth.h"
+#include "mlps_sim/families/make_coffee.h"
 #include "mlps_sim/robots/ant.h"
 #include "mlps_sim/robots/gripper.h"
 #include "mlps_sim/robots/point.h"
@@ -43,6 +45,8 @@ TaskFamilyRegistry& taskFamilyRegistry() {
     reg->add("coffee_button", &CoffeeButtonFamily::create);
     reg->add("reach", &ReachFamily::create);
     reg->add("return", &ReturnFamily::create);
+    reg->add("make_coffee", &MakeCoffeeFamily::create);
+    reg->add("coffee_smooth", &CoffeeSmoothFamily::create);
     return reg;
   }();
   return *r;

@@ -29,6 +29,7 @@ std::unique_ptr<Task> CoffeePullFamily::makeTask(const TaskParams& p) const {
   CoffeeTaskSpec s;
   s.family = name_;
   s.scene = scene_;
+  s.end_on_success = end_on_success_;
   const Eigen::Vector3d goal(p[0], p[1], scene_.mug_half_height);
   s.geometry.machine = cfg_.machine;
   s.geometry.goals = {goal};

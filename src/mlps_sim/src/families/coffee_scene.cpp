@@ -163,9 +163,11 @@ CoffeeState CoffeeBinding::read(const World& w, const std::string& family) const
   s.mug = {p[0], p[1], p[2]};
   s.mug_quat = {q[0], q[1], q[2], q[3]};
   if (button_body_ >= 0) {
-    const double* b = w.data->xpos + 3 * button_body_;
-    s.button = {b[0], b[1], b[2]};
+    // From qpos, not xpos (which mj_step leaves one substep behind), so the observed tip and
+    // the success test agree exactly.
+    const double* b = w.model->body_pos + 3 * button_body_;
     s.button_depth = w.data->qpos[button_q_];
+    s.button = {b[0], b[1] + s.button_depth, b[2]};
   }
   return s;
 }

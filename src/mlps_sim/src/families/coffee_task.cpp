@@ -153,6 +153,11 @@ TaskStep CoffeeTask::afterStep(World& world) {
   const double dense = subtasks_[current_]->step(s, success);
   double sparse = 0.0;
   const int n = static_cast<int>(subtasks_.size());
+  if (n == 1 && !spec_.end_on_success) {
+    ts.success = success;
+    ts.reward = dense;
+    return ts;
+  }
   if (success) {
     ++completed_;
     ts.subtask_done = true;
@@ -202,9 +207,11 @@ void CoffeeTask::observe(const World& world, double* out) const {
 
 namespace mlps_sim {
 
-CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r)
-    : name_(std::move(name)), scene_(readCoffeeSceneConfig(r.child("scene"))) {
+CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r, int default_horizon, bool single)
+    : name_(std::move(name)), horizon_(default_horizon),
+      scene_(readCoffeeSceneConfig(r.child("scene"))) {
   r.get("horizon", horizon_, 1, 1000000);
+  if (single) r.get("end_on_success", end_on_success_);
 }
 
 }  // namespace mlps_sim

@@ -16,7 +16,7 @@ namespace mlps_sim {
 struct CoffeeSceneConfig {
   double mug_radius = 0.03;
   double mug_half_height = 0.035;  // the mug's centre rests at this height
-  double mug_mass = 0.1;
+  double mug_mass = 0.25;
   double friction = 0.5;           // mug and table
   double spout_offset_y = -0.22;   // mug place (and button) relative to the machine
   double button_height = 0.3;

@@ -102,6 +102,9 @@ struct CoffeeTaskSpec {
   CoffeeReward reward = CoffeeReward::Dense;
   double subtask_bonus = 5.0;
   double final_bonus = 100.0;
+  // Single-subtask tasks only: false runs to the horizon as MetaWorld does, reporting success
+  // on every step the threshold holds (the 10-point "at the goal" reward is then reachable).
+  bool end_on_success = true;
 };
 
 class CoffeeTask : public Task {
@@ -145,10 +148,12 @@ class CoffeeFamily : public TaskFamily {
   const CoffeeSceneConfig& scene() const { return scene_; }
 
  protected:
-  // Reads `horizon` (default 500) and the `scene` section.
-  CoffeeFamily(std::string name, const ConfigReader& r);
+  // Reads `horizon` and the `scene` section; single families also `end_on_success`.
+  CoffeeFamily(std::string name, const ConfigReader& r, int default_horizon = 500,
+               bool single = true);
   std::string name_;
   int horizon_ = 500;
+  bool end_on_success_ = true;
   CoffeeSceneConfig scene_;
   ParamSpec spec_;
 };

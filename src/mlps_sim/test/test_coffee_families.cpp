@@ -1,0 +1,181 @@
+// Coffee families: every family resets and steps with the gripper, names its observation
+// entries, is deterministic per seed, and rejects bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coffee_test_helpers.h"
+
+namespace mlps_sim {
+namespace {
+
+const std::vector<std::string> kFamilies{"coffee_push", "coffee_pull", "coffee_button", "reach",
+                                         "return", "make_coffee", "coffee_smooth"};
+
+TEST(CoffeeFamilies, EachResetsAndStepsWithNamedEntries) {
+  for (const auto& name : kFamilies) {
+    SCOPED_TRACE(name);
+    auto env = test::coffeeEnv(name);
+    const auto& obs = env->resetSampled(7);
+    const auto& l = env->layout();
+    EXPECT_EQ(l.entry("hand").size, 3);
+    EXPECT_EQ(l.entry("grip").size, 1);
+    EXPECT_EQ(l.entry("mug").size, 3);
+    EXPECT_EQ(l.entry("mug_quat").size, 4);
+    EXPECT_EQ(l.entry("hand").start, 0);  // the encoder's state dims for this domain
+    ASSERT_EQ(static_cast<int>(obs.size()), l.size());
+    EXPECT_EQ(env->horizon(), name == "make_coffee" ? 2500 : name == "coffee_smooth" ? 6000 : 500);
+    // The mug rests upright on the table, the gripper opens.
+    EXPECT_NEAR(test::obsVec3(*env, "mug").z(), 0.035, 0.005);
+    EXPECT_NEAR(obs[l.entry("mug_quat").start], 1.0, 1e-6);
+    EXPECT_DOUBLE_EQ(obs[l.entry("grip").start], 1.0);
+    const Eigen::Vector3d hand0 = test::obsVec3(*env, "hand");
+    StepResult r;
+    for (int t = 0; t < 20; ++t) r = env->step({0.0, -1.0, 0.0, 1.0});  // toward the robot, close
+    for (int t = 0; t < 10; ++t) r = env->step({0.0, 0.0, 0.0, 1.0});   // the weld catches up
+    EXPECT_FALSE(r.done) << r.reason;
+    EXPECT_NEAR(test::obsVec3(*env, "hand").y(), std::max(hand0.y() - 0.2, 0.35), 0.01);
+    EXPECT_LT(env->observation()[l.entry("grip").start], 0.1);
+    for (double v : env->observation()) EXPECT_TRUE(std::isfinite(v));
+  }
+}
+
+TEST(CoffeeFamilies, ComposedFamiliesCarryTheSubtaskLabel) {
+  auto env = test::coffeeEnv("make_coffee");
+  const auto& obs = env->resetSampled(0);
+  const auto& e = env->layout().entry("subtask");
+  ASSERT_EQ(e.size, 5);  // push, button, return, reach, pull
+  EXPECT_EQ(obs[e.start], 1.0);
+  for (int i = 1; i < 5; ++i) EXPECT_EQ(obs[e.start + i], 0.0);
+  auto smooth = test::coffeeEnv("coffee_smooth");
+  smooth->resetSampled(0);
+  EXPECT_EQ(smooth->layout().entry("subtask").size, 2);
+  EXPECT_EQ(smooth->family().paramSpec().dim(), 0);
+  EXPECT_EQ(smooth->task().subtaskCount(), 12);
+}
+
+TEST(CoffeeFamilies, DiscreteSkillsHaveNoHiddenParameter) {
+  for (const char* name : {"reach", "return", "make_coffee"}) {
+    EXPECT_EQ(test::coffeeEnv(name)->family().paramSpec().dim(), 0) << name;
+  }
+  EXPECT_EQ(test::coffeeEnv("coffee_push")->family().paramSpec().names,
+            (std::vector<std::string>{"goal_x", "goal_y"}));
+  EXPECT_EQ(test::coffeeEnv("coffee_button")->family().paramSpec().names,
+            (std::vector<std::string>{"button_x", "button_y"}));
+}
+
+TEST(CoffeeFamilies, SameSeedSameEpisode) {
+  for (const auto& name : kFamilies) {
+    SCOPED_TRACE(name);
+    auto a = test::coffeeEnv(name), b = test::coffeeEnv(name);
+    EXPECT_EQ(a->resetSampled(42), b->resetSampled(42));
+    EXPECT_EQ(a->params(), b->params());
+    Rng rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int t = 0; t < 60; ++t) {
+      std::vector<double> act{u(rng), u(rng), u(rng), u(rng)};
+      auto ra = a->step(act), rb = b->step(act);
+      ASSERT_EQ(a->observation(), b->observation()) << "t=" << t;
+      ASSERT_EQ(ra.reward, rb.reward);
+      if (ra.done) break;
+    }
+    // A different seed moves the mug (push, reach, return) or the task (sampled params).
+    if (name == "coffee_push" || name == "reach" || name == "return") {
+      auto c = test::coffeeEnv(name);
+      c->resetSampled(43);
+      EXPECT_NE(c->observation(), a->resetSampled(42));
+    }
+  }
+}
+
+TEST(CoffeeFamilies, PushMugStartsAwayFromTheGoalAndHandAboveIt) {
+  auto env = test::coffeeEnv("coffee_push");
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    env->reset({0.0, 0.70}, seed);
+    const Eigen::Vector3d mug = test::obsVec3(*env, "mug"), hand = test::obsVec3(*env, "hand");
+    EXPECT_GE((mug.head<2>() - Eigen::Vector2d(0.0, 0.70)).norm(), 0.15);
+    EXPECT_NEAR((hand.head<2>() - mug.head<2>()).norm(), 0.0, 0.002);
+    EXPECT_GT(hand.z(), mug.z() + 0.1);
+  }
+}
+
+TEST(CoffeeFamilies, RejectsOutOfRangeParameterNamingItsRange) {
+  auto env = test::coffeeEnv("coffee_push");
+  try {
+    env->reset({0.0, 0.9}, 1);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("goal_y"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0.7, 0.75]"), std::string::npos) << m;
+  }
+  auto button = test::coffeeEnv("coffee_button");
+  EXPECT_THROW(button->reset({0.2, 0.6}, 1), ConfigError);
+  EXPECT_THROW(button->reset({0.0}, 1), ConfigError);  // wrong count
+}
+
+TEST(CoffeeFamilies, RejectsBadActions) {
+  auto env = test::coffeeEnv("coffee_push");
+  env->resetSampled(1);
+  const auto before = env->observation();
+  try {
+    env->step({0.0, 0.0, 0.0});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expects 4"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(env->step({0.0, NAN, 0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(env->step({0.0, 0.0, INFINITY, 0.0}), std::invalid_argument);
+  EXPECT_EQ(env->observation(), before);
+  EXPECT_EQ(env->episodeStep(), 0);
+}
+
+TEST(CoffeeFamilies, ActionsAreClippedAndScaledAndTheWorkspaceHolds) {
+  auto env = test::coffeeEnv("reach");
+  env->resetSampled(1);
+  const Eigen::Vector3d h0 = test::obsVec3(*env, "hand");
+  for (int t = 0; t < 10; ++t) env->step({5.0, 0.0, 0.0, 0.0});  // clipped to 1: 1 cm a step
+  for (int t = 0; t < 10; ++t) env->step({0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(test::obsVec3(*env, "hand").x() - h0.x(), 0.10, 0.01);
+  for (int t = 0; t < 100; ++t) env->step({0.0, -1.0, -1.0, 0.0});
+  const Eigen::Vector3d h = test::obsVec3(*env, "hand");
+  EXPECT_NEAR(h.y(), 0.35, 0.005);  // workspace_low
+  EXPECT_NEAR(h.z(), 0.02, 0.005);
+}
+
+TEST(CoffeeFamilies, RejectsBadConfigNamingTheKey) {
+  auto expectKey = [](const std::string& family, const std::string& yaml, const std::string& key) {
+    try {
+      test::coffeeEnv(family, yaml);
+      ADD_FAILURE() << "expected a ConfigError for " << yaml;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  expectKey("coffee_push", "{goal_y_range: [0.8, 0.7]}", "goal_y_range");
+  expectKey("coffee_push", "{scene: {mug_radius: 0.2}}", "scene.mug_radius");
+  expectKey("coffee_button", "{typo: 1}", "typo");
+  expectKey("make_coffee", "{order: [pull, push, button, return, reach]}", "order");
+  expectKey("make_coffee", "{reward: lots}", "reward");
+  expectKey("coffee_smooth", "{start: [0.9, 0.57]}", "start");
+  try {
+    mlps_sim::makeEnv("gripper", ConfigReader::fromString("{workspace_low: [0, 0]}", "robot"),
+                      "reach", ConfigReader::fromString("{}", "family"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.workspace_low"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CoffeeFamilies, NeedTheGripperRobot) {
+  auto env = test::makeEnv("point", "coffee_push");
+  try {
+    env->resetSampled(1);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("needs the 'gripper' robot"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mlps_sim
