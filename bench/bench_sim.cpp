@@ -31,6 +31,7 @@ struct BenchCase {
 const BenchCase kCases[] = {
     {"ant", "goal"},
     {"point", "goal"},
+    {"gripper", "coffee_push"},
 };
 
 constexpr double kSecondsPerCase = 2.0;
