@@ -22,6 +22,7 @@ for _ in $(seq 100); do rosparam list > /dev/null 2>&1 && break; sleep 0.1; done
 # As deployed: sim time on, so every node also handles /clock.
 rosparam set /use_sim_time true
 rosparam load "$config" /sim_bench
+rosparam set /sim_bench/config_dir "$(dirname "$config")"
 rosparam set /sim_bench/family/config/horizon 1000000
 rosparam set /sim_bench/marker_rate 0.0
 log=$(mktemp /tmp/ros_lockstep.XXXXXX.log)

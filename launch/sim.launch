@@ -5,6 +5,8 @@
   <arg name="robot" default=""/>    <!-- e.g. point, ant (its robot.config must fit) -->
   <arg name="family" default=""/>   <!-- e.g. goal, bridge, gather, box, course -->
   <arg name="mode" default=""/>     <!-- lockstep or realtime -->
+  <!-- Where the config's relative config_file paths resolve (rosparam loses the file's place). -->
+  <arg name="config_dir" default="$(dirname)/../config/sim"/>
   <arg name="name" default="sim"/>
   <arg name="use_sim_time" default="true"/>
   <arg name="output" default="screen"/>
@@ -14,6 +16,7 @@
   <node name="$(arg name)" pkg="mlps_sim" type="sim_node" output="$(arg output)"
         required="$(arg required)">
     <rosparam command="load" file="$(arg config)"/>
+    <param if="$(eval config_dir != '')" name="config_dir" value="$(arg config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
     <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
     <param if="$(eval mode != '')" name="mode" value="$(arg mode)"/>

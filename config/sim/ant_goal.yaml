@@ -1,13 +1,10 @@
 # The paper's ant (gear 150, dt 0.01, frame skip 5) in the goal (doorway) family.
 robot:
   name: ant
-  config:
-    reset_noise_qpos: 0.1
-    reset_noise_qvel: 0.1
+  config_file: ../robots/ant.yaml
 family:
   name: goal
-  config:
-    horizon: 400
+  config_file: ../families/goal.yaml
 task:
   hidden_params: []      # sampled from task.seed
   seed: 3

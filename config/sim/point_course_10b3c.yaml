@@ -2,14 +2,12 @@
 # and hidden parameters fixed by family.config.seed. Sparse reward (+5 per barrier, +100 at the end).
 robot:
   name: point
+  config_file: ../robots/point.yaml
 family:
   name: course
+  config_file: ../families/course_10b3c.yaml   # order and parameters fixed by its seed
   config:
-    families: [goal, bridge, gather]
-    n_barriers: 10
     seed: 0
-    reward: sparse
-    steps_per_barrier: 400   # horizon 4000
 task:
   hidden_params: []      # a course has none: its barriers' parameters come from family.config.seed
 seed: 1

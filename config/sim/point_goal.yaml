@@ -1,15 +1,17 @@
 # sim_node / CLI config: the point robot in the goal (doorway) family. The same file is read by
 # command-line tools (yaml-cpp) and loaded into sim_node's private namespace (rosparam); every
 # key is validated by mlps_sim::readSimConfig (include/mlps_sim/sim_config.h).
+# Relative config_file paths resolve against config_dir, else this file's directory (sim.launch
+# sets config_dir to config/sim for rosparam, which does not know where the file was).
 robot:
   name: point            # registry name: point, ant, gripper
-  config:                # the robot's own section (see its Config struct)
-    reset_noise: 0.1
+  config_file: ../robots/point.yaml   # the robot's own section (see its Config struct) ...
+  config: {}                          # ... with these keys on top
 family:
   name: goal             # registry name: goal, bridge, gather, gather_one_coin, box, course, ...
+  config_file: ../families/goal.yaml
   config:
     horizon: 400
-    door_range: [-10.0, 10.0]
 task:
   hidden_params: [4.0]   # door_x; leave empty to sample the task from task.seed
   seed: 0

@@ -17,26 +17,59 @@ std::string listToString(const std::vector<double>& v) {
   return os.str();
 }
 
-// `section` is robot or family: {name: <registry name>, config: {...}}.
+std::string resolvePath(const std::string& base, const std::string& file) {
+  if (file.empty() || file[0] == '/' || base.empty()) return file;
+  return base + "/" + file;
+}
+
+// `section` is robot or family: {name: <registry name>, config_file: <yaml>, config: {...}}.
 template <class Registry>
-void readComponent(const ConfigReader& r, const std::string& section, const Registry& registry,
-                   std::string& name, YAML::Node& config) {
+void readComponent(const ConfigReader& r, const std::string& section, const std::string& base_dir,
+                   const Registry& registry, std::string& name, YAML::Node& config) {
   ConfigReader s = r.child(section);
   s.get("name", name);
   if (!registry.contains(name)) s.fail("name", name, "valid choices: " + joinStrings(registry.names()));
-  ConfigReader c = s.child("config");
+  std::string file;
+  s.get("config_file", file);
+  ConfigReader inline_cfg = s.child("config");
   s.rejectUnknownKeys();
+  YAML::Node merged(YAML::NodeType::Map);
+  if (!file.empty()) {
+    if (file[0] != '/' && base_dir.empty()) {
+      s.fail("config_file", file, "a relative path needs config_dir (or a config loaded from a file)");
+    }
+    const std::string path = resolvePath(base_dir, file);
+    YAML::Node from_file;
+    try {
+      from_file = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+      s.fail("config_file", file, std::string("cannot read '") + path + "': " + e.what());
+    }
+    if (from_file && !from_file.IsNull()) {
+      if (!from_file.IsMap()) s.fail("config_file", file, "the file must hold a map of keys");
+      for (const auto& kv : from_file) merged[kv.first.as<std::string>()] = YAML::Clone(kv.second);
+    }
+  }
+  for (const auto& kv : inline_cfg.node()) merged[kv.first.as<std::string>()] = YAML::Clone(kv.second);
   // Constructing validates the section (ranges and unknown keys, named as <section>.config.*).
-  registry.create(name, c);
-  config = YAML::Clone(c.node());
+  try {
+    registry.create(name, ConfigReader(merged, inline_cfg.path()));
+  } catch (const ConfigError& e) {
+    if (file.empty()) throw;
+    throw ConfigError(std::string(e.what()) + " (" + section + ".config over " + section +
+                      ".config_file '" + file + "')");
+  }
+  config = merged;
 }
 
 }  // namespace
 
-SimConfig readSimConfig(const ConfigReader& r) {
+SimConfig readSimConfig(const ConfigReader& r, const std::string& base_dir) {
   SimConfig c;
-  readComponent(r, "robot", robotRegistry(), c.robot, c.robot_config);
-  readComponent(r, "family", taskFamilyRegistry(), c.family, c.family_config);
+  r.get("config_dir", c.config_dir);
+  const std::string base = c.config_dir.empty() ? base_dir : resolvePath(base_dir, c.config_dir);
+  readComponent(r, "robot", base, robotRegistry(), c.robot, c.robot_config);
+  readComponent(r, "family", base, taskFamilyRegistry(), c.family, c.family_config);
 
   ConfigReader task = r.child("task");
   task.get("hidden_params", c.hidden_params);
@@ -80,7 +113,8 @@ SimConfig readSimConfig(const ConfigReader& r) {
 SimConfig loadSimConfigFile(const std::string& file) {
   ConfigReader r = ConfigReader::fromFile(file);  // its errors already name the file
   try {
-    return readSimConfig(r);
+    const auto slash = file.rfind('/');
+    return readSimConfig(r, slash == std::string::npos ? "." : file.substr(0, slash));
   } catch (const ConfigError& e) {
     throw ConfigError(file + ": " + e.what());
   }

@@ -121,5 +121,39 @@ TEST(SimConfig, HiddenParamsAreCheckedAgainstTheFamily) {
                  {"task.hidden_params", "[0, 5]"});
 }
 
+TEST(SimConfig, ConfigFileIsTheSectionWithInlineKeysOnTop) {
+  const std::string dir = simConfigDir();
+  SimConfig c = readSimConfig(
+      ConfigReader::fromString("{family: {name: goal, config_file: ../families/goal.yaml, "
+                               "config: {horizon: 77}}}"),
+      dir);
+  EXPECT_EQ(c.family_config["horizon"].as<int>(), 77);              // inline wins
+  EXPECT_DOUBLE_EQ(c.family_config["door_width"].as<double>(), 3.0);  // from the file
+  EXPECT_EQ(makeSimEnv(c)->horizon(), 77);
+  // config_dir replaces the base directory (the node's path: rosparam has no file location).
+  SimConfig d = readSimConfig(ConfigReader::fromString(
+      "{config_dir: '" + dir + "', robot: {name: point, config_file: ../robots/point.yaml}}"));
+  EXPECT_TRUE(d.robot_config["reset_noise"].IsDefined());
+}
+
+TEST(SimConfig, ConfigFileErrorsNameTheKeyAndFile) {
+  expectMentions(errorOf("{robot: {name: point, config_file: ../robots/point.yaml}}"),
+                 {"robot.config_file", "../robots/point.yaml", "config_dir"});
+  try {
+    readSimConfig(ConfigReader::fromString("{robot: {name: point, config_file: nope.yaml}}"), "/tmp");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    expectMentions(e.what(), {"robot.config_file", "nope.yaml", "/tmp/nope.yaml"});
+  }
+  // A robot file for the wrong robot: the robot's own key check, naming both sources.
+  try {
+    readSimConfig(ConfigReader::fromString("{robot: {name: point, config_file: ../robots/ant.yaml}}"),
+                  simConfigDir());
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    expectMentions(e.what(), {"robot.config.frame_skip", "robot.config_file"});
+  }
+}
+
 }  // namespace
 }  // namespace mlps_sim

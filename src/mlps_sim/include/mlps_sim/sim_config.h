@@ -21,7 +21,10 @@ enum class SimMode { Lockstep, Realtime };
 const char* toString(SimMode mode);
 
 struct SimConfig {
-  // Registry names and the sections handed to their factories (robot.config, family.config).
+  // Registry names and the sections handed to their factories. In the YAML each of robot and
+  // family is {name, config_file, config}: the section is the file's map (e.g.
+  // ../robots/point.yaml) with the inline `config` keys on top. Relative files resolve against
+  // `config_dir` (key), else the directory of the sim config file. Stored here merged.
   std::string robot = "point";
   YAML::Node robot_config{YAML::NodeType::Map};
   std::string family = "goal";
@@ -50,11 +53,14 @@ struct SimConfig {
   double marker_rate = 2.0;
   std::string world_frame = "world";
   std::string base_frame;  // default: <robot>_base
+  std::string config_dir;  // as read (the resolved base of relative config_file paths)
 };
 
 // Reads and validates everything, including the robot and family sections (by constructing
 // them) and explicit hidden parameters (against the family's ranges). Throws ConfigError.
-SimConfig readSimConfig(const ConfigReader& r);
+// base_dir: where relative config_file paths resolve when the config sets no config_dir ("":
+// relative paths are an error naming the key).
+SimConfig readSimConfig(const ConfigReader& r, const std::string& base_dir = "");
 SimConfig loadSimConfigFile(const std::string& file);
 
 // The environment the config describes (robot x family, each from its section).
