@@ -167,13 +167,37 @@ TEST(CoffeeFamilies, RejectsBadConfigNamingTheKey) {
   }
 }
 
-TEST(CoffeeFamilies, NeedTheGripperRobot) {
+TEST(CoffeeFamilies, OtherRobotsRunWithTheirBaseAsTheHand) {
   auto env = test::makeEnv("point", "coffee_push");
-  try {
-    env->resetSampled(1);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("needs the 'gripper' robot"), std::string::npos) << e.what();
+  env->resetSampled(1);
+  const auto& o = env->observation();
+  const Eigen::Vector3d base = env->robot().basePosition(env->data());
+  EXPECT_EQ(test::obsVec3(*env, "hand"), base);
+  EXPECT_EQ(o[env->layout().entry("grip").start], 1.0);  // no fingers: always open
+}
+
+}  // namespace
+}  // namespace mlps_sim
+
+namespace mlps_sim {
+namespace {
+
+// The coffee YAML files restate the struct defaults (one place for each number).
+TEST(CoffeeFamilies, ConfigFilesMatchTheStructDefaults) {
+  for (const auto& name : kFamilies) {
+    SCOPED_TRACE(name);
+    auto from_file = mlps_sim::makeEnv(
+        "gripper", ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/robots/gripper.yaml"),
+        name, ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/families/" + name + ".yaml"));
+    auto defaults = test::coffeeEnv(name);
+    EXPECT_EQ(from_file->resetSampled(3), defaults->resetSampled(3));
+    EXPECT_EQ(from_file->horizon(), defaults->horizon());
+    EXPECT_EQ(from_file->family().paramSpec().lower, defaults->family().paramSpec().lower);
+    EXPECT_EQ(from_file->family().paramSpec().upper, defaults->family().paramSpec().upper);
+    EXPECT_EQ(from_file->mjcf(), defaults->mjcf());
+    for (int t = 0; t < 20; ++t) {
+      ASSERT_EQ(from_file->step({0.3, -0.2, 0.1, 1.0}).reward, defaults->step({0.3, -0.2, 0.1, 1.0}).reward);
+    }
   }
 }
 

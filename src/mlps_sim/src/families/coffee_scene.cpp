@@ -141,23 +141,20 @@ void CoffeeBinding::bind(const mjModel* m, bool has_machine) {
   }
 }
 
-const GripperRobot& CoffeeBinding::gripper(const Robot& robot, const std::string& family) {
-  const auto* g = dynamic_cast<const GripperRobot*>(&robot);
-  if (!g) {
-    throw std::invalid_argument("task family '" + family + "' needs the 'gripper' robot, not '" +
-                                robot.name() + "'");
-  }
-  return *g;
+const GripperRobot* CoffeeBinding::gripper(const Robot& robot) {
+  return dynamic_cast<const GripperRobot*>(&robot);
 }
 
-CoffeeState CoffeeBinding::read(const World& w, const std::string& family) const {
-  const GripperRobot& g = gripper(w.robot, family);
+CoffeeState CoffeeBinding::read(const World& w) const {
   CoffeeState s;
-  s.hand = g.basePosition(w.data);
-  s.left_pad = g.leftPad(w.data);
-  s.right_pad = g.rightPad(w.data);
-  s.opening = g.opening(w.data);
-  s.grip_effort = g.gripEffort(w.data);
+  s.hand = w.robot.basePosition(w.data);
+  s.left_pad = s.right_pad = s.hand;
+  if (const GripperRobot* g = gripper(w.robot)) {
+    s.left_pad = g->leftPad(w.data);
+    s.right_pad = g->rightPad(w.data);
+    s.opening = g->opening(w.data);
+    s.grip_effort = g->gripEffort(w.data);
+  }
   const double* p = w.data->xpos + 3 * mug_body_;
   const double* q = w.data->xquat + 4 * mug_body_;
   s.mug = {p[0], p[1], p[2]};

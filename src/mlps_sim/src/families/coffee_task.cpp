@@ -105,7 +105,7 @@ CoffeeTask::CoffeeTask(CoffeeTaskSpec spec, std::vector<std::unique_ptr<CoffeeSu
 void CoffeeTask::buildScene(Scene& scene) const { buildCoffeeScene(spec_.scene, spec_.geometry, scene); }
 
 ObsLayout CoffeeTask::observationLayout(const Robot& robot) const {
-  CoffeeBinding::gripper(robot, spec_.family);
+  (void)robot;
   ObsLayout l;
   l.add("hand", 3);
   l.add("grip", 1);
@@ -121,7 +121,6 @@ ObsLayout CoffeeTask::observationLayout(const Robot& robot) const {
 void CoffeeTask::bind(const mjModel* model) { binding_.bind(model, spec_.geometry.machine.has_value()); }
 
 void CoffeeTask::reset(World& world, Rng& rng) {
-  const GripperRobot& g = CoffeeBinding::gripper(world.robot, spec_.family);
   std::uniform_real_distribution<double> ux(spec_.mug_x[0], spec_.mug_x[1]);
   std::uniform_real_distribution<double> uy(spec_.mug_y[0], spec_.mug_y[1]);
   // Rejection sampling; the families' ranges admit a valid start with high probability, and
@@ -139,16 +138,16 @@ void CoffeeTask::reset(World& world, Rng& rng) {
       hand[i] = std::uniform_real_distribution<double>(spec_.hand_low[i], spec_.hand_high[i])(rng);
     }
   }
-  g.place(world.model, world.data, hand);
+  if (const GripperRobot* g = CoffeeBinding::gripper(world.robot)) g->place(world.model, world.data, hand);
   mj_kinematics(world.model, world.data);
   current_ = 0;
   completed_ = 0;
-  subtasks_[0]->begin(binding_.read(world, spec_.family));
+  subtasks_[0]->begin(binding_.read(world));
 }
 
 TaskStep CoffeeTask::afterStep(World& world) {
   TaskStep ts;
-  const CoffeeState s = binding_.read(world, spec_.family);
+  const CoffeeState s = binding_.read(world);
   bool success = false;
   const double dense = subtasks_[current_]->step(s, success);
   double sparse = 0.0;
@@ -185,7 +184,7 @@ TaskStep CoffeeTask::afterStep(World& world) {
 }
 
 void CoffeeTask::observe(const World& world, double* out) const {
-  const CoffeeState s = binding_.read(world, spec_.family);
+  const CoffeeState s = binding_.read(world);
   int k = 0;
   for (int i = 0; i < 3; ++i) out[k++] = s.hand[i];
   out[k++] = s.opening;

@@ -58,10 +58,11 @@ struct CoffeeState {
 class CoffeeBinding {
  public:
   void bind(const mjModel* model, bool has_machine);
-  // The coffee tasks need the gripper's fingers and grip effort; throws std::invalid_argument
-  // naming the robot otherwise.
-  static const GripperRobot& gripper(const Robot& robot, const std::string& family);
-  CoffeeState read(const World& world, const std::string& family) const;
+  // The gripper, or nullptr for another robot: robots stay interchangeable under every family,
+  // so any robot runs a coffee task with its base as the "hand" (open, no fingers), though only
+  // the gripper can grasp or score the grasp terms.
+  static const GripperRobot* gripper(const Robot& robot);
+  CoffeeState read(const World& world) const;
   // Puts the mug upright at rest with its centre at (x, y, half height).
   void placeMug(const CoffeeSceneConfig& cfg, mjData* data, const Eigen::Vector2d& xy) const;
 

@@ -1,0 +1,25 @@
+# coffee_pull (MetaWorld coffee-pull-v2, hand starting above the mug): pull the mug from under
+# the machine to a goal in front of it. Hidden parameters goal_x, goal_y ~ U(ranges). The
+# machine stands at a fixed place (scenes compile per task, so it cannot follow a per-episode
+# mug start); the mug starts under its spout (machine + (0, -0.22)) +- mug_noise.
+# Read by mlps_sim::CoffeePullFamily::create. Observation and reward as coffee_push.
+horizon: 500
+end_on_success: true
+goal_x_range: [-0.1, 0.1]
+goal_y_range: [0.55, 0.65]
+machine: [0.0, 0.945]             # spout at (0, 0.725): the centre of push's goal range
+mug_noise: 0.01
+observe_goal: false
+scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
+  mug_radius: 0.03
+  mug_half_height: 0.035          # the mug centre (its observed position) rests at this height
+  mug_mass: 0.25
+  friction: 0.5                   # mug and table
+  button_travel: 0.03             # slide range of the button (MetaWorld max_dist)
+  button_stiffness: 50.0          # N/m: the spring returns the button
+  button_damping: 2.0
+  press_threshold: 0.02           # the button counts as pressed past this travel
+  hand_home: [0.0, 0.4, 0.2]      # MetaWorld hand_init_pos; `return` goes here
+  above_mug: 0.12                 # push / pull start the hand this high above the mug centre
+  mug_success: 0.07               # push / pull success: mug within this of the goal
+  hand_success: 0.05              # reach / return success: hand within this of the target

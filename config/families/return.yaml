@@ -1,0 +1,25 @@
+# return (discrete skill, no hidden parameter): move the hand back to hand_home
+# (<= hand_success). The hand starts anywhere in the box below (where the other coffee skills
+# end), the mug as for reach. Reward: 10 tolerance(d, (0, hand_success), initial d).
+# Read by mlps_sim::ReturnFamily::create.
+horizon: 500
+end_on_success: true
+machine: [0.0, 0.945]
+mug_x_range: [-0.1, 0.1]
+mug_y_range: [0.55, 0.75]
+hand_x_range: [-0.1, 0.1]
+hand_y_range: [0.45, 0.65]
+hand_z_range: [0.12, 0.3]         # above the mug
+scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
+  mug_radius: 0.03
+  mug_half_height: 0.035          # the mug centre (its observed position) rests at this height
+  mug_mass: 0.25
+  friction: 0.5                   # mug and table
+  button_travel: 0.03             # slide range of the button (MetaWorld max_dist)
+  button_stiffness: 50.0          # N/m: the spring returns the button
+  button_damping: 2.0
+  press_threshold: 0.02           # the button counts as pressed past this travel
+  hand_home: [0.0, 0.4, 0.2]      # MetaWorld hand_init_pos; `return` goes here
+  above_mug: 0.12                 # push / pull start the hand this high above the mug centre
+  mug_success: 0.07               # push / pull success: mug within this of the goal
+  hand_success: 0.05              # reach / return success: hand within this of the target

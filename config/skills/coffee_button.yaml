@@ -1,0 +1,27 @@
+# MLPS skill Button(z in R^4) for the gripper on the coffee_button family: the paper's full-scale
+# hyperparameters (Table 1, coffee rows, and App. A.1). Same format and keys as
+# config/skills/point_goal.yaml, where every key of the `mlps` section is documented; keys not
+# set here take the trainer's defaults. The context encoder and the DTW smoothness loss see only
+# the gripper xyz (layout entry `hand`), as in the paper (App. A.1).
+# Train:  mlps_train --config config/skills/coffee_button.yaml --out runs/coffee_button
+robot: gripper            # mlps_sim robot registry name
+family: coffee_button         # mlps_sim task family registry name
+name: button                  # skill name in the artifact
+robot_config: ../robots/gripper.yaml         # relative to this file
+family_config: ../families/coffee_button.yaml
+
+mlps:
+  # --- the paper's values (Table 1 and App. A.1, Coffee-button) ---
+  train_tasks: 60
+  alpha: 0                # InfoNCE weight
+  beta: 0.1               # DTW smoothness weight
+  kappa: 0.5
+  meta_batch: 16
+  embedding_batch: 100
+  encoder_hidden: [400, 400, 400]
+  hidden: [300, 300]      # actor, twin Q and V
+  lr: 3.0e-4
+  kl_weight: 0.1
+  latent_dim: 4
+  encoder_dims: [hand]    # gripper xyz
+  dtw_dims: [hand]
