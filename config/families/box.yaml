@@ -1,5 +1,6 @@
-# box: walls narrow the corridor to a passage with a gap across it; the box must be pushed into
-# the gap (it then fills it flush with the floor) before the robot can cross. No hidden parameter.
+# box: walls narrow the corridor to a chute that ends in a gap; the box in the chute must be pushed
+# into the gap (it then fills it flush with the floor) before the robot can cross. No hidden
+# parameter.
 # Read by mlps_sim::BoxFamily::create. Tuned so that the point robot pushing at <= 0.6 of full
 # force drops the box in and rolls across, and cannot jump the empty gap (test_box.cpp).
 horizon: 500
@@ -8,7 +9,8 @@ length: 18.0               # goal at (0, 18)
 gap_length: 2.1            # > the box's y-z diagonal (1.84): it cannot wedge
 gap_depth: 1.3             # = box_height
 passage_width: 2.4
-box_width: 2.0
+chute_start: 4.0           # the walls start here and guide the box (a pushed free box yaws away)
+box_width: 2.2
 box_length: 1.3
 box_height: 1.3
 box_x: 0.0

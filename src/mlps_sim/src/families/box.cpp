@@ -13,6 +13,7 @@ BoxConfig readBoxConfig(const ConfigReader& r, const CorridorConfig& corridor) {
   r.get("gap_length", c.gap_length, 0.2, 20.0);
   r.get("gap_depth", c.gap_depth, 0.1, 10.0);
   r.get("passage_width", c.passage_width, 0.5, 2 * corridor.half_width);
+  r.get("chute_start", c.chute_start, 0.0, 200.0);
   r.get("box_width", c.box_width, 0.1, 20.0);
   r.get("box_length", c.box_length, 0.1, 20.0);
   r.get("box_height", c.box_height, 0.1, 10.0);
@@ -33,6 +34,15 @@ BoxConfig readBoxConfig(const ConfigReader& r, const CorridorConfig& corridor) {
     r.fail("box_y", std::to_string(c.box_y),
            "the box must start between the barrier start (0) and the gap (midlane - gap_length/2)");
   }
+  if (c.chute_start >= gap0) {
+    r.fail("chute_start", std::to_string(c.chute_start), "must be below the gap (midlane - gap_length/2)");
+  }
+  if (c.box_y + c.box_length / 2 > c.chute_start &&
+      std::abs(c.box_x) + c.box_width / 2 > c.passage_width / 2) {
+    r.fail("box_x", std::to_string(c.box_x),
+           "a box reaching into the chute (box_y + box_length/2 > chute_start) must fit inside it "
+           "(|box_x| + box_width/2 <= passage_width/2)");
+  }
   if (c.midlane + c.gap_length / 2 >= c.length) {
     r.fail("length", std::to_string(c.length), "must exceed midlane + gap_length/2");
   }
@@ -47,8 +57,9 @@ void BoxBarrier::buildScene(double y0, const std::string& prefix, Scene& scene) 
   const double g1 = y0 + cfg_.midlane + cfg_.gap_length / 2;
   scene.add(corridor::floorBox(prefix + "floor_near", -w, w, y0, g0));
   scene.add(corridor::floorBox(prefix + "floor_far", -w, w, g1, y0 + cfg_.length));
-  scene.add(corridor::wallBox(prefix + "wall_left", corridor_, -w, -p, g0, g1));
-  scene.add(corridor::wallBox(prefix + "wall_right", corridor_, p, w, g0, g1));
+  const double c0 = y0 + cfg_.chute_start;
+  scene.add(corridor::wallBox(prefix + "wall_left", corridor_, -w, -p, c0, g1));
+  scene.add(corridor::wallBox(prefix + "wall_right", corridor_, p, w, c0, g1));
   Primitive bottom = corridor::floorBox(prefix + "gap_bottom", -p, p, g0, g1);
   bottom.pos.z() = -cfg_.gap_depth - 0.25;
   bottom.rgba = {0.15, 0.15, 0.18, 1.0};

@@ -1,6 +1,6 @@
-// box: walls narrow the corridor to a passage with a gap across it; a box at a fixed position
-// must be pushed into the gap (it then fills it flush with the floor) before the robot can cross
-// to the goal. No hidden parameter: a discrete skill.
+// box: walls narrow the corridor to a chute that ends in a gap across it; a box at a fixed
+// position in the chute must be pushed into the gap (it then fills it flush with the floor)
+// before the robot can cross to the goal. No hidden parameter: a discrete skill.
 #pragma once
 
 #include "mlps_sim/families/corridor.h"
@@ -16,7 +16,11 @@ struct BoxConfig {
   double gap_length = 2.1;     // along y
   double gap_depth = 1.3;      // = box_height: a box in the gap is flush with the floor
   double passage_width = 2.4;  // walls leave this much of the corridor open, all of it gap
-  double box_width = 2.0;      // x extent
+  // The walls start here (barrier-local y), so that they guide the box: pushed by a point
+  // contact, a free box yaws away and jams; in the chute it cannot turn (its x-y diagonal is
+  // wider than the passage).
+  double chute_start = 4.0;
+  double box_width = 2.2;      // x extent
   double box_length = 1.3;     // y extent
   double box_height = 1.3;
   double box_x = 0.0;          // barrier-local start of the box centre
