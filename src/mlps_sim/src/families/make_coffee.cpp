@@ -1,6 +1,7 @@
 #include "mlps_sim/families/make_coffee.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace mlps_sim {
 
@@ -66,6 +67,24 @@ std::unique_ptr<TaskFamily> MakeCoffeeFamily::create(const ConfigReader& r) {
     if ((s.mug_start - s.push_goal).norm() >= min_sep) break;
   }
   s.pull_goal = draw(pull_x, pull_y);
+  // Explicit values override the seeded draws (to reproduce one scene), inside the same ranges.
+  auto override = [&](const char* key, Eigen::Vector2d& v, const Eigen::Vector2d& x,
+                      const Eigen::Vector2d& y) {
+    if (!r.has(key)) {
+      r.get(key, v.x(), 0.0, 0.0);  // marks the key as known (absent: no effect)
+      return;
+    }
+    v = readVec2(r, key, v);
+    if (v.x() < x[0] || v.x() > x[1] || v.y() < y[0] || v.y() > y[1]) {
+      std::ostringstream val, allowed;
+      val << "[" << v.x() << ", " << v.y() << "]";
+      allowed << "allowed: x in [" << x[0] << ", " << x[1] << "], y in [" << y[0] << ", " << y[1] << "]";
+      r.fail(key, val.str(), allowed.str());
+    }
+  };
+  override("push_goal", s.push_goal, push_x, push_y);
+  override("mug_start", s.mug_start, mug_x, mug_y);
+  override("pull_goal", s.pull_goal, pull_x, pull_y);
   if (shuffle) {
     do {
       std::shuffle(s.order.begin(), s.order.end(), rng);
