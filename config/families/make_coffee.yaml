@@ -21,6 +21,9 @@ push_goal_y_range: [0.70, 0.75]
 pull_goal_x_range: [-0.1, 0.1]
 pull_goal_y_range: [0.55, 0.65]
 min_separation: 0.15
+# push_goal: [0.0, 0.72]         # explicit values override the seeded draws (inside the ranges)
+# mug_start: [0.05, 0.57]
+# pull_goal: [-0.05, 0.6]
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
   mug_radius: 0.03
   mug_half_height: 0.035          # the mug centre (its observed position) rests at this height

@@ -94,6 +94,23 @@ TEST(MakeCoffee, ScriptedRunAdvancesSubtasksInOrderAndPaysEachOnce) {
   EXPECT_DOUBLE_EQ(r.reward, 5.0 + 100.0);
 }
 
+TEST(MakeCoffee, ExplicitSceneOverridesTheSeedWithinTheRanges) {
+  auto env = test::coffeeEnv("make_coffee", "{push_goal: [0.01, 0.73], pull_goal: [-0.05, 0.6]}");
+  const auto& s = dynamic_cast<const MakeCoffeeFamily&>(env->family()).setup();
+  EXPECT_EQ(s.push_goal, Eigen::Vector2d(0.01, 0.73));
+  EXPECT_EQ(s.pull_goal, Eigen::Vector2d(-0.05, 0.6));
+  EXPECT_NEAR(s.machine.y(), 0.95, 1e-12);
+  env->resetSampled(0);
+  EXPECT_NEAR(test::obsVec3(*env, "button").y(), 0.73, 1e-9);
+  try {
+    test::coffeeEnv("make_coffee", "{pull_goal: [0.0, 0.9]}");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("pull_goal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("y in [0.55, 0.65]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MakeCoffee, DenseRewardAddsTheCurrentSubtasksShapedReward) {
   auto env = test::coffeeEnv("make_coffee", "{seed: 1, reward: dense}");
   env->resetSampled(0);

@@ -4,7 +4,8 @@
 // order, so the family has no hidden parameter of its own (ParamSpec dim 0). Sparse reward:
 // +per_subtask_reward per completed subtask, +final_reward at the end; `reward: dense` adds the
 // current subtask's MetaWorld reward (for flat baselines). The observation carries `subtask`,
-// a one-hot over (push, button, return, reach, pull), and `subtasks_done`.
+// a one-hot over (push, button, return, reach, pull), and `subtasks_done`. Explicit push_goal,
+// mug_start, pull_goal keys override the seeded draws (to reproduce one scene).
 #pragma once
 
 #include "mlps_sim/families/coffee_task.h"
