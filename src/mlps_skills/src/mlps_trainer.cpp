@@ -49,7 +49,13 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
   if (m.latent_dim > 0) {
     enc_idx_ = layout_.indices(m.encoder_dims);
     dtw_idx_ = layout_.indices(m.dtw_dims);
-    ctx_dim_ = static_cast<int>(enc_idx_.size()) * (m.context_next_obs ? 2 : 1) + act_dim_ + 1;
+    spec_.enc_idx = enc_idx_;
+    spec_.obs_dim = obs_dim_;
+    spec_.act_dim = act_dim_;
+    spec_.next_obs = m.context_next_obs;
+    spec_.encoder = m.encoder;
+    spec_.seq_length = m.seq_length;
+    ctx_dim_ = spec_.dim();
   }
   torch::manual_seed(m.seed);
   sac_ = std::make_unique<Sac>(obs_dim_, act_dim_, m.latent_dim, m.sac);
@@ -71,8 +77,13 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
     encoder_opt_ = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(m.lr));
   }
   rng_.seed(m.seed);
+  // The encoder buffer is cleared before each task's collection, so it never holds more than
+  // one collection's worth (the initial one or prior + posterior steps).
+  const int64_t enc_cap = std::max<int64_t>(
+      1, std::min<int64_t>(m.replay_capacity,
+                           std::max(m.initial_steps, m.steps_prior + m.steps_posterior)));
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
-                            m.latent_dim > 0 ? m.replay_capacity : 1, dtw_idx_);
+                            m.latent_dim > 0 ? enc_cap : 1, dtw_idx_);
   refreshPolicy();
 }
 
@@ -122,7 +133,7 @@ void MlpsTrainer::fitNormalizers() {
     }
     if (ctx_dim_ > 0) {
       feat.resize(static_cast<size_t>(b.rows) * ctx_dim_);
-      contextRows(b, feat.data());
+      contextRows(spec_, b, feat.data());
       for (int i = 0; i < b.rows; ++i)
         for (int k = 0; k < ctx_dim_; ++k) {
           double v = feat[static_cast<size_t>(i) * ctx_dim_ + k];
@@ -154,55 +165,12 @@ void MlpsTrainer::fitNormalizers() {
   }
 }
 
-void MlpsTrainer::contextRows(const TransitionBatch& b, float* out) const {
-  const bool next = cfg_.mlps.context_next_obs;
-  for (int i = 0; i < b.rows; ++i) {
-    float* o = out + static_cast<size_t>(i) * ctx_dim_;
-    const float* ob = b.obs.data() + static_cast<size_t>(i) * obs_dim_;
-    for (int k : enc_idx_) *o++ = ob[k];
-    for (int k = 0; k < act_dim_; ++k) *o++ = b.action[static_cast<size_t>(i) * act_dim_ + k];
-    *o++ = b.reward[i];
-    if (next) {
-      const float* nb = b.next_obs.data() + static_cast<size_t>(i) * obs_dim_;
-      for (int k : enc_idx_) *o++ = nb[k];
-    }
-  }
-}
-
-void MlpsTrainer::contextRows(const Episode& e, float* out) const {
-  const bool next = cfg_.mlps.context_next_obs;
-  for (int i = 0; i < e.steps; ++i) {
-    float* o = out + static_cast<size_t>(i) * ctx_dim_;
-    const float* ob = e.obs.data() + static_cast<size_t>(i) * obs_dim_;
-    for (int k : enc_idx_) *o++ = ob[k];
-    for (int k = 0; k < act_dim_; ++k) *o++ = e.action[static_cast<size_t>(i) * act_dim_ + k];
-    *o++ = e.reward[i];
-    if (next) {
-      const float* nb = e.next_obs.data() + static_cast<size_t>(i) * obs_dim_;
-      for (int k : enc_idx_) *o++ = nb[k];
-    }
-  }
-}
-
-torch::Tensor MlpsTrainer::sequenceContext(const std::vector<float>& r, int n) const {
-  Eigen::MatrixXd m(n, ctx_dim_);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < ctx_dim_; ++k) m(i, k) = r[static_cast<size_t>(i) * ctx_dim_ + k];
-  const int len = cfg_.mlps.seq_length;
-  Eigen::MatrixXd rs = resampleTrajectory(m, len);
-  torch::Tensor t = torch::empty({1, len, ctx_dim_});
-  float* p = t.data_ptr<float>();
-  for (int i = 0; i < len; ++i)
-    for (int k = 0; k < ctx_dim_; ++k) p[i * ctx_dim_ + k] = static_cast<float>(rs(i, k));
-  return t;
-}
-
 torch::Tensor MlpsTrainer::trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const {
   TransitionBatch b;
   buf.trajectoryTransitions(t, b);
   std::vector<float> r(static_cast<size_t>(b.rows) * ctx_dim_);
-  contextRows(b, r.data());
-  return sequenceContext(r, b.rows);
+  contextRows(spec_, b, r.data());
+  return sequenceContext(spec_, r, b.rows);
 }
 
 std::vector<float> MlpsTrainer::priorSample(at::Generator& gen) const {
@@ -223,7 +191,7 @@ std::vector<float> MlpsTrainer::posteriorSample(int task) {
     TransitionBatch b;
     replay_.sample({task}, m.embedding_batch, MultiTaskReplay::Buffer::kEncoder, rng_, b);
     std::vector<float> r(static_cast<size_t>(b.rows) * ctx_dim_);
-    contextRows(b, r.data());
+    contextRows(spec_, b, r.data());
     ctx = torch::from_blob(r.data(), {1, b.rows, ctx_dim_}, torch::kFloat).clone();
   }
   torch::Tensor z = samplePosterior(encoder_->encode(ctx), gen_).reshape({-1}).contiguous();
@@ -305,8 +273,8 @@ MlpsTrainer::StepOut MlpsTrainer::trainStep() {
     replay_.sample(tasks, k, MultiTaskReplay::Buffer::kEncoder, rng_, e2);
     ctx1 = torch::empty({c, k, ctx_dim_});
     ctx2 = torch::empty({c, k, ctx_dim_});
-    contextRows(e1, ctx1.data_ptr<float>());
-    contextRows(e2, ctx2.data_ptr<float>());
+    contextRows(spec_, e1, ctx1.data_ptr<float>());
+    contextRows(spec_, e2, ctx2.data_ptr<float>());
     if (m.beta > 0 && replay_.allHaveSuccess(tasks)) {
       std::vector<Eigen::MatrixXd> s;
       for (int t : tasks) s.push_back(dtwStates(replay_.rl(t).sampleSuccess(rng_)));

@@ -13,62 +13,10 @@ namespace mlps_skills {
 
 namespace fs = std::filesystem;
 
-Posterior MlpsTrainer::inferFromEpisodes(const std::vector<Episode>& eps) {
-  torch::NoGradGuard ng;
-  if (cfg_.mlps.encoder == "sequential") {
-    const Episode& e = eps.back();
-    std::vector<float> r(static_cast<size_t>(e.steps) * ctx_dim_);
-    contextRows(e, r.data());
-    return encoder_->encode(sequenceContext(r, e.steps));
-  }
-  int n = 0;
-  for (const auto& e : eps) n += e.steps;
-  torch::Tensor ctx = torch::empty({1, n, ctx_dim_});
-  float* p = ctx.data_ptr<float>();
-  for (const auto& e : eps) {
-    contextRows(e, p);
-    p += static_cast<size_t>(e.steps) * ctx_dim_;
-  }
-  return encoder_->encode(ctx);
-}
-
 MetaTestResult MlpsTrainer::metaTest(const std::vector<mlps_sim::TaskParams>& tasks,
                                      std::uint64_t seed) {
-  // Own rng and generator: a periodic meta-test must not change the training run.
-  std::mt19937_64 rng(seed);
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
-  const MlpsConfig& m = cfg_.mlps;
-  const bool det = m.meta_test.deterministic;
-  MetaTestResult res;
-  for (const auto& params : tasks) {
-    MetaTestTask mt;
-    mt.params = params;
-    std::vector<float> z;
-    if (m.latent_dim > 0) {
-      std::vector<Episode> context;
-      z = priorSample(gen);
-      for (int k = 0; k < m.meta_test.context_episodes; ++k) {
-        context.push_back(rollout(*env_, params, rng(), *policy_, z, det, rng, env_->horizon()));
-        Posterior p = inferFromEpisodes(context);
-        torch::Tensor zs = k + 1 < m.meta_test.context_episodes ? samplePosterior(p, gen) : p.mu;
-        zs = zs.reshape({-1}).contiguous();
-        z.assign(zs.data_ptr<float>(), zs.data_ptr<float>() + zs.numel());
-      }
-      mt.z.assign(z.begin(), z.end());
-    }
-    Episode e = rollout(*env_, params, rng(), *policy_, z, det, rng, env_->horizon());
-    mt.ret = e.ret;
-    mt.success = e.success;
-    mt.steps = e.steps;
-    res.mean_return += e.ret;
-    res.success_rate += e.success ? 1.0 : 0.0;
-    res.tasks.push_back(mt);
-  }
-  if (!tasks.empty()) {
-    res.mean_return /= static_cast<double>(tasks.size());
-    res.success_rate /= static_cast<double>(tasks.size());
-  }
-  return res;
+  return mlps_skills::metaTest(*env_, *policy_, encoder_.get(), spec_, cfg_.mlps.meta_test, tasks,
+                               seed);
 }
 
 WeightFile MlpsTrainer::exportWeights() const {

@@ -63,7 +63,7 @@ struct MlpsConfig {
   int steps_posterior = 0;      // z from the posterior (enc + RL buffers)
   int steps_extra_posterior = 600;  // z from the posterior (RL buffer only)
   int train_steps = 1000;           // gradient steps per iteration
-  int replay_capacity = 1000000;    // transitions per task and buffer
+  int replay_capacity = 50000;      // RL transitions per task (ring; memory ~ 90 B each)
   int checkpoint_every = 10;        // iterations (0: never)
   std::uint64_t seed = 0;
   MetaTestConfig meta_test;

@@ -18,6 +18,7 @@
 #include "mlps_sim/env.h"
 #include "mlps_skills/encoder.h"
 #include "mlps_skills/losses.h"
+#include "mlps_skills/meta_test.h"
 #include "mlps_skills/mlps_config.h"
 #include "mlps_skills/replay_buffer.h"
 #include "mlps_skills/rollout.h"
@@ -35,19 +36,6 @@ struct IterationMetrics {
   bool dtw_active = false;
   double z_norm = 0, z_var = 0;  // mean ||mu|| and mean posterior variance of the meta-batch
   double seconds = 0;            // wall time of this iteration
-};
-
-struct MetaTestTask {
-  mlps_sim::TaskParams params;
-  std::vector<double> z;  // posterior mean used in the evaluated episode
-  double ret = 0;
-  bool success = false;
-  int steps = 0;
-};
-
-struct MetaTestResult {
-  std::vector<MetaTestTask> tasks;
-  double mean_return = 0, success_rate = 0;
 };
 
 class MlpsTrainer {
@@ -84,6 +72,10 @@ class MlpsTrainer {
   int actDim() const { return act_dim_; }
   int zDim() const { return cfg_.mlps.latent_dim; }
   int contextDim() const { return ctx_dim_; }
+  const ContextSpec& contextSpec() const { return spec_; }
+  ContextEncoderImpl* encoder() { return encoder_.get(); }
+  EigenTanhGaussianPolicy& policy() { return *policy_; }
+  mlps_sim::Env& env() { return *env_; }
   int horizon() const;
   Sac& sac() { return *sac_; }
 
@@ -96,15 +88,9 @@ class MlpsTrainer {
   void collect(int task, int steps, bool prior, bool to_encoder);
   void refreshPolicy();
   void fitNormalizers();
-  // Context features [obs[enc dims], a, r, (next_obs[enc dims])], one row per transition.
-  void contextRows(const TransitionBatch& b, float* out) const;
-  void contextRows(const Episode& e, float* out) const;
-  // [1, seq_length, ctx] from whole-trajectory context rows (Algorithm 2's input).
-  torch::Tensor sequenceContext(const std::vector<float>& rows, int n) const;
   torch::Tensor trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const;
   std::vector<float> priorSample(at::Generator& gen) const;
   std::vector<float> posteriorSample(int task);
-  Posterior inferFromEpisodes(const std::vector<Episode>& eps);
   StepOut trainStep();
 
   SkillTrainConfig cfg_;
@@ -112,6 +98,7 @@ class MlpsTrainer {
   mlps_sim::ObsLayout layout_;
   int obs_dim_ = 0, act_dim_ = 0, ctx_dim_ = 0;
   std::vector<int> enc_idx_, dtw_idx_;
+  ContextSpec spec_;
   std::vector<mlps_sim::TaskParams> train_tasks_;
   std::unique_ptr<Sac> sac_;
   std::shared_ptr<ContextEncoderImpl> encoder_, target_encoder_;

@@ -1,0 +1,80 @@
+# MLPS skill Goal(z in R^2) for the point robot on the goal (doorway) family.
+# Train:  mlps_train --config config/skills/point_goal.yaml --out runs/point_goal [--profile fast]
+# Every key of the `mlps` section is documented here; the other skill configs use the same keys.
+robot: point              # mlps_sim robot registry name
+family: goal              # mlps_sim task family registry name
+name: goal                # skill name in the artifact (default: the family)
+# duration: 400           # default skill duration T in the artifact (default: the family horizon)
+robot_config: ../robots/point.yaml   # robot section: inline map, or a YAML file path (relative to here)
+family_config: ../families/goal.yaml # family section (inline map or file)
+# profile: fast           # apply a profile by default (the CLI's --profile overrides; "none" = off)
+
+mlps:
+  # --- the paper's values (Table 1 and App. A.1, Ant-goal) ---
+  train_tasks: 100        # number of meta-training tasks, sampled once from the family
+  alpha: 10               # weight of the bilinear InfoNCE loss
+  beta: 1                 # weight of the DTW smoothness loss; 0 = OPML (the paper's baseline)
+  kappa: 0.5              # scale of the DTW distance in the smoothness loss
+  meta_batch: 16          # tasks per gradient step
+  embedding_batch: 100    # context transitions per task fed to the encoder
+  encoder_hidden: [400, 400, 400]  # context encoder MLP
+  hidden: [300, 300]      # actor, twin Q and V MLPs
+  lr: 3.0e-4              # Adam learning rate of every network
+  kl_weight: 0.1          # weight of KL(posterior || N(0, I)) in the encoder loss
+  latent_dim: 2           # z dimension; 0 = discrete skill (plain SAC, no encoder)
+  encoder_dims: [x, y]    # observation-layout entries the encoder sees (state part of context)
+  # --- ours / PEARL's defaults ---
+  encoder: product        # product: product of Gaussians + Algorithm 1 (success trajectories);
+                          # sequential: temporal conv + soft attention, Algorithm 2 (any pair)
+  context_next_obs: false # add s'[encoder_dims] to each context transition (PEARL default: off)
+  seq_channels: 64        # sequential encoder: channels
+  seq_layers: 4           # sequential encoder: causal dilated conv layers (dilation 1, 2, 4, ..)
+  seq_length: 64          # sequential encoder: trajectories resampled to this many steps
+  dtw_dims: [x, y]        # layout entries compared by DTW (default: encoder_dims)
+  dtw_length: 50          # trajectories resampled to this many steps before DTW (0 = raw)
+  dtw_normalization: mean # mean: DTW / (n + m), an average per-step distance; sum: raw DTW
+  encoder_tau: 0.005      # EMA rate of the target encoder
+  discount: 0.99          # SAC discount
+  tau: 0.005              # EMA rate of the target V
+  reward_scale: 5         # PEARL's fixed reward scale (entropy weight = 1 / reward_scale)
+  policy_mean_reg: 1.0e-3 # actor pre-tanh mean L2 (rlkit/PEARL)
+  policy_std_reg: 1.0e-3  # actor log-std L2 (rlkit/PEARL)
+  batch_size: 256         # RL transitions per task in each gradient step
+  iterations: 500         # outer iterations (collection + training)
+  initial_steps: 2000     # per training task, before training, z from the prior
+  tasks_per_iteration: 5  # tasks collected in each iteration
+  steps_prior: 400        # per collected task: z from the prior (encoder + RL buffers)
+  steps_posterior: 0      # z from the posterior (encoder + RL buffers)
+  steps_extra_posterior: 600  # z from the posterior (RL buffer only)
+  train_steps: 2000       # gradient steps per iteration
+  replay_capacity: 50000  # RL transitions kept per task (ring, ~90 B each); the encoder
+                          # buffer holds one collection (it is cleared before each)
+  checkpoint_every: 10    # iterations between checkpoints (0 = only at the end)
+  seed: 0                 # everything (tasks, init, sampling) follows from it
+  meta_test:
+    tasks: 20             # test tasks from the training distribution (0 = the training tasks)
+    context_episodes: 2   # episodes of context: the first from the prior, then posterior samples
+    every: 10             # iterations between periodic meta-tests (0 = only at the end)
+    deterministic: true   # mean actions in meta-test episodes
+  bounds:
+    percent: 95           # t of the t% central range of the collected z, in [90, 100)
+    repeats: 3            # meta-tests over all training tasks to collect z
+
+profiles:
+  # Sized for two shared cores: trains in minutes, same algorithm.
+  fast:
+    train_tasks: 24
+    meta_batch: 8
+    embedding_batch: 64
+    encoder_hidden: [64, 64, 64]
+    hidden: [64, 64]
+    batch_size: 128
+    iterations: 60
+    initial_steps: 400
+    tasks_per_iteration: 4
+    steps_prior: 200
+    steps_extra_posterior: 200
+    train_steps: 150
+    meta_test: {tasks: 10, every: 10}
+    replay_capacity: 20000
+    bounds: {repeats: 2}

@@ -1,0 +1,75 @@
+// Meta-test (PEARL's adaptation protocol) and skill-parameter bounds (Sec. 3.2): usable both
+// from a live trainer and from a saved artifact (mlps_eval), so both report the same numbers.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/bounds.h"
+#include "mlps_skills/encoder.h"
+#include "mlps_skills/mlps_config.h"
+#include "mlps_skills/replay_buffer.h"
+#include "mlps_skills/rollout.h"
+
+namespace mlps_skills {
+
+// What one context row is: [obs[enc_idx], action, reward, (next_obs[enc_idx])].
+struct ContextSpec {
+  std::vector<int> enc_idx;
+  int obs_dim = 0, act_dim = 0;
+  bool next_obs = false;
+  std::string encoder = "product";  // product | sequential
+  int seq_length = 64;
+  int dim() const { return static_cast<int>(enc_idx.size()) * (next_obs ? 2 : 1) + act_dim + 1; }
+};
+
+void contextRows(const ContextSpec& s, const TransitionBatch& b, float* out);
+void contextRows(const ContextSpec& s, const Episode& e, float* out);
+// Whole-trajectory rows [n, dim] resampled to [1, seq_length, dim] (Algorithm 2's input).
+torch::Tensor sequenceContext(const ContextSpec& s, const std::vector<float>& rows, int n);
+// Posterior from the episodes so far: all their transitions (product encoder) or the last one
+// (sequential encoder).
+Posterior inferPosterior(ContextEncoderImpl& encoder, const ContextSpec& s,
+                         const std::vector<Episode>& eps);
+
+struct MetaTestTask {
+  mlps_sim::TaskParams params;
+  std::vector<double> z;  // posterior mean used in the evaluated episode
+  double ret = 0;
+  bool success = false;
+  int steps = 0;
+};
+
+struct MetaTestResult {
+  std::vector<MetaTestTask> tasks;
+  double mean_return = 0, success_rate = 0;
+};
+
+// Per task: `context_episodes` episodes (the first with z from the prior, the later ones with
+// a posterior sample), then the evaluated episode with the posterior mean. encoder may be null
+// for a discrete skill (z dim 0): one evaluated episode per task. Own rng from `seed`.
+MetaTestResult metaTest(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
+                        ContextEncoderImpl* encoder, const ContextSpec& spec,
+                        const MetaTestConfig& cfg, const std::vector<mlps_sim::TaskParams>& tasks,
+                        std::uint64_t seed);
+
+// Bounds: cfg.repeats meta-tests over all `tasks`, z collected, t% central range per dim.
+struct BoundsResult {
+  ParamBounds bounds;
+  std::vector<int> repeat, task;   // per collected z
+  std::vector<MetaTestTask> samples;
+  double success_rate = 0, mean_return = 0;  // over every repeat
+};
+BoundsResult collectBounds(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
+                           ContextEncoderImpl* encoder, const ContextSpec& spec,
+                           const MetaTestConfig& mt, const BoundsConfig& bc, int z_dim,
+                           const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed);
+
+// CSV: repeat,task,<param names>,z0..,return,success (the embedding figure's input).
+void writeZCsv(const std::string& path, const BoundsResult& b,
+               const std::vector<std::string>& param_names);
+
+}  // namespace mlps_skills

@@ -1,0 +1,31 @@
+// The mlps_train run loop as a library function (the CLI and tests share it): progress bar with
+// ETA on stderr, metrics.csv, periodic meta-test, checkpoints, and at the end the parameter
+// bounds, z_collected.csv and the skill artifact.
+#pragma once
+
+#include <string>
+
+#include "mlps_skills/mlps_config.h"
+
+namespace mlps_skills {
+
+struct TrainRunOptions {
+  std::string out_dir;
+  bool resume = false;
+  bool progress = true;       // progress bar on stderr
+  int stop_after = -1;        // stop (as if killed) after this many iterations of this process
+  bool write_artifact = true;
+};
+
+struct TrainRunResult {
+  int iterations = 0;
+  double meta_test_success = 0, meta_test_return = 0;  // final meta-test
+  bool completed = false;
+};
+
+TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt);
+
+// `git rev-parse HEAD` of the source tree, or "unknown".
+std::string gitCommit();
+
+}  // namespace mlps_skills

@@ -1,0 +1,72 @@
+// mlps_train --config config/skills/<name>.yaml --out <dir> [--profile fast] [--resume]
+//            [--iterations N] [--seed S] [--quiet]
+// Trains an MLPS (or plain SAC, for z dim 0) skill; writes <dir>/metrics.csv,
+// <dir>/checkpoint, <dir>/z_collected.csv and the artifact <dir>/skill.
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "mlps_skills/train_run.h"
+
+namespace {
+void usage() {
+  std::fprintf(stderr,
+               "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
+               "                  [--iterations N] [--seed S] [--quiet]\n");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  torch::set_num_threads(1);
+  std::string config, profile;
+  mlps_skills::TrainRunOptions opt;
+  int iterations = -1;
+  long seed = -1;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--config") config = next();
+    else if (a == "--out") opt.out_dir = next();
+    else if (a == "--profile") profile = next();
+    else if (a == "--resume") opt.resume = true;
+    else if (a == "--iterations") iterations = std::stoi(next());
+    else if (a == "--seed") seed = std::stol(next());
+    else if (a == "--quiet") opt.progress = false;
+    else {
+      std::fprintf(stderr, "unknown argument '%s'\n", a.c_str());
+      usage();
+      return 2;
+    }
+  }
+  if (config.empty() || opt.out_dir.empty()) {
+    usage();
+    return 2;
+  }
+  try {
+    mlps_skills::SkillTrainConfig cfg = mlps_skills::readSkillTrainConfig(config, profile);
+    if (iterations >= 0) {
+      cfg.mlps.iterations = iterations;
+      cfg.mlps_node["iterations"] = iterations;
+    }
+    if (seed >= 0) {
+      cfg.mlps.seed = static_cast<std::uint64_t>(seed);
+      cfg.mlps_node["seed"] = seed;
+    }
+    mlps_skills::TrainRunResult r = mlps_skills::runTraining(cfg, opt);
+    std::printf("iterations %d, meta-test success %.3f, return %.2f\n", r.iterations,
+                r.meta_test_success, r.meta_test_return);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mlps_train: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,168 @@
+#include "mlps_skills/train_run.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "mlps_skills/artifact.h"
+#include "mlps_skills/meta_test.h"
+#include "mlps_skills/mlps_trainer.h"
+
+namespace mlps_skills {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kCsvHeader =
+    "iteration,env_steps,train_steps,collect_return,collect_success,q_loss,v_loss,policy_loss,"
+    "log_pi,q_mean,encoder_loss,kl,nce,smooth,dtw_active,z_norm,z_var,meta_return,meta_success,"
+    "seconds";
+
+// Keeps the header and the first `rows` data rows (a resumed run rewrites the rest).
+void truncateCsv(const std::string& path, long rows) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string l;
+  while (std::getline(in, l) && static_cast<long>(lines.size()) < rows + 1) lines.push_back(l);
+  std::ofstream out(path, std::ios::trunc);
+  if (lines.empty()) lines.push_back(kCsvHeader);
+  for (const auto& s : lines) out << s << "\n";
+}
+
+std::string fmtTime(double s) {
+  char b[32];
+  int t = static_cast<int>(s);
+  std::snprintf(b, sizeof b, "%d:%02d:%02d", t / 3600, (t / 60) % 60, t % 60);
+  return b;
+}
+
+void progress(int it, int total, double elapsed, int done_here, double success) {
+  const int width = 30;
+  const double f = total ? static_cast<double>(it) / total : 1.0;
+  const double eta = done_here > 0 ? elapsed / done_here * (total - it) : 0.0;
+  std::string bar(static_cast<size_t>(f * width), '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, "\r[%s] %d/%d  elapsed %s  eta %s  meta-test success %.2f ", bar.c_str(),
+               it, total, fmtTime(elapsed).c_str(), fmtTime(eta).c_str(), success);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+std::string gitCommit() {
+  std::string out;
+  if (FILE* p = popen("git rev-parse HEAD 2>/dev/null", "r")) {
+    char buf[128];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
+  torch::set_num_threads(1);
+  fs::create_directories(opt.out_dir);
+  const std::string csv = opt.out_dir + "/metrics.csv";
+  const std::string ckpt = opt.out_dir + "/checkpoint";
+  const MlpsConfig& m = cfg.mlps;
+  MlpsTrainer trainer(cfg);
+  long rows = 0;
+  if (opt.resume && (fs::exists(ckpt + "/state.yaml") || fs::exists(ckpt + ".old/state.yaml"))) {
+    rows = trainer.loadCheckpoint(ckpt);
+    truncateCsv(csv, rows);
+    if (opt.progress) std::fprintf(stderr, "resumed at iteration %d\n", trainer.iteration());
+  } else {
+    trainer.initialize();
+    std::ofstream(csv, std::ios::trunc) << kCsvHeader << "\n";
+  }
+  {
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << cfg.robot << YAML::Key
+      << "family" << YAML::Value << cfg.family << YAML::Key << "robot_config" << YAML::Value
+      << cfg.robot_config << YAML::Key << "family_config" << YAML::Value << cfg.family_config
+      << YAML::Key << "mlps" << YAML::Value << cfg.mlps_node << YAML::EndMap;
+    std::ofstream(opt.out_dir + "/config_effective.yaml") << e.c_str() << "\n";
+  }
+  const auto test_tasks = m.meta_test.tasks > 0 ? trainer.sampleTasks(m.meta_test.tasks, m.seed + 1000003)
+                                                : trainer.trainTasks();
+  TrainRunResult res;
+  const auto t0 = std::chrono::steady_clock::now();
+  int done_here = 0;
+  double last_success = 0;
+  while (!trainer.finished()) {
+    if (opt.stop_after >= 0 && done_here >= opt.stop_after) break;
+    IterationMetrics im = trainer.iterate();
+    ++done_here;
+    double meta_ret = NAN, meta_succ = NAN;
+    const bool last = trainer.finished();
+    if (m.meta_test.every > 0 && (im.iteration % m.meta_test.every == 0 || last)) {
+      MetaTestResult r = trainer.metaTest(test_tasks, m.seed + 77 * im.iteration);
+      meta_ret = r.mean_return;
+      meta_succ = last_success = r.success_rate;
+    }
+    std::ofstream f(csv, std::ios::app);
+    f.precision(7);
+    f << im.iteration << "," << im.env_steps << "," << im.train_steps << "," << im.collect_return
+      << "," << im.collect_success << "," << im.sac.q_loss << "," << im.sac.v_loss << ","
+      << im.sac.policy_loss << "," << im.sac.log_pi << "," << im.sac.q_mean << ","
+      << im.sac.encoder_loss << "," << im.kl << "," << im.nce << "," << im.smooth << ","
+      << (im.dtw_active ? 1 : 0) << "," << im.z_norm << "," << im.z_var << "," << meta_ret << ","
+      << meta_succ << "," << im.seconds << "\n";
+    f.close();
+    ++rows;
+    if ((m.checkpoint_every > 0 && im.iteration % m.checkpoint_every == 0) || last)
+      trainer.saveCheckpoint(ckpt, rows);
+    if (opt.progress) {
+      double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress(im.iteration, m.iterations, el, done_here, last_success);
+    }
+  }
+  if (opt.progress) std::fprintf(stderr, "\n");
+  res.iterations = trainer.iteration();
+  res.completed = trainer.finished();
+  if (!res.completed) return res;
+
+  MetaTestResult final_mt = trainer.metaTest(test_tasks, m.seed + 4242);
+  res.meta_test_success = final_mt.success_rate;
+  res.meta_test_return = final_mt.mean_return;
+  // Bounds: repeated meta-tests over every training task.
+  BoundsResult b = collectBounds(trainer.env(), trainer.policy(), trainer.encoder(),
+                                 trainer.contextSpec(), m.meta_test, m.bounds, trainer.zDim(),
+                                 trainer.trainTasks(), m.seed + 31337);
+  writeZCsv(opt.out_dir + "/z_collected.csv", b, trainer.env().family().paramSpec().names);
+  if (opt.progress)
+    std::fprintf(stderr, "final meta-test: success %.3f, return %.2f; bounds over %zu z\n",
+                 res.meta_test_success, res.meta_test_return, b.samples.size());
+  if (!opt.write_artifact) return res;
+  SkillMeta meta;
+  meta.name = cfg.name;
+  meta.robot = cfg.robot;
+  meta.family = cfg.family;
+  meta.kind = m.latent_dim > 0 ? "parameterized" : "discrete";
+  meta.z_dim = m.latent_dim;
+  meta.action_dim = trainer.actDim();
+  meta.duration = cfg.duration > 0 ? cfg.duration : trainer.horizon();
+  meta.bounds = b.bounds;
+  meta.observation = SkillMeta::entriesOf(trainer.layout());
+  for (const auto& e : trainer.layout().entries()) meta.policy_inputs.push_back(e.name);
+  if (m.latent_dim > 0) meta.encoder_inputs = m.encoder_dims;
+  meta.hyperparameters = YAML::Clone(cfg.mlps_node);
+  meta.provenance.git_commit = gitCommit();
+  meta.provenance.seed = m.seed;
+  meta.provenance.steps = static_cast<uint64_t>(trainer.envSteps());
+  meta.provenance.metrics = {{"meta_test_success", res.meta_test_success},
+                             {"meta_test_return", res.meta_test_return},
+                             {"bounds_success", b.success_rate},
+                             {"train_steps", static_cast<double>(trainer.trainSteps())}};
+  saveArtifact(opt.out_dir + "/skill", meta, trainer.exportWeights());
+  return res;
+}
+
+}  // namespace mlps_skills
