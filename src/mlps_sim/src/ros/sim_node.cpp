@@ -205,11 +205,8 @@ void SimNode::onCommand(const mlps_msgs::Command::ConstPtr& msg) {
 }
 
 void SimNode::onStepTimer(const ros::WallTimerEvent&) {
-  if (paused_) return;
-  if (waiting_reset_) {
-    if (throttle(last_warn_)) ROS_WARN("sim_node: the episode ended (%s); call ~reset", last_reason_.c_str());
-    return;
-  }
+  // After an episode end the timer idles until ~reset (the end itself was logged once).
+  if (paused_ || waiting_reset_) return;
   step(held_);
 }
 
