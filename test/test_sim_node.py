@@ -269,6 +269,9 @@ class SimNodeTest(unittest.TestCase):
         self.assertIsNotNone(first)
         later = rt.wait(lambda m: m.episode != first.episode or m.step >= first.step + 5)
         self.assertIsNotNone(later, "realtime mode does not step without commands")
+        deadline = time.monotonic() + 30
+        while cmd.get_num_connections() == 0 and time.monotonic() < deadline:
+            time.sleep(0.01)  # connection set-up
         cmd.publish(Command(data=[-1.0, 0.0]))  # held: the robot keeps moving in -x
         pause(pause=True)
         start = reset().observation
