@@ -15,7 +15,7 @@ from roslib.packages import find_node
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
-from mlps_msgs.msg import Command, Observation
+from mlps_msgs.msg import Command, Observation, Transition
 from mlps_msgs.srv import Pause, ResetEnv, SetTask
 
 TIMEOUT = 10.0  # wall seconds for any single event
@@ -73,6 +73,7 @@ class SimNodeTest(unittest.TestCase):
         cls.rosout = Inbox("/rosout", Log)  # rostest runs no rosout aggregator
         cls.tf = Inbox("/tf", TFMessage)
         cls.markers = Inbox("/sim/markers", MarkerArray)
+        cls.transitions = Inbox("/sim/transition", Transition, tcp_nodelay=True)
         cls.cmd = rospy.Publisher("/sim/command", Command, queue_size=10, tcp_nodelay=True)
         for s in ("/sim/reset", "/sim/set_task", "/sim/pause", "/sim_rt/pause", "/sim_rt/reset"):
             rospy.wait_for_service(s, timeout=30)
@@ -82,7 +83,7 @@ class SimNodeTest(unittest.TestCase):
         cls.last_stamp = rospy.Time(0)
         # Connection set-up (not a test wait): every topic must be connected before the tests.
         deadline = time.monotonic() + 30
-        inboxes = (cls.obs, cls.clock, cls.rosout, cls.tf, cls.markers)
+        inboxes = (cls.obs, cls.clock, cls.rosout, cls.tf, cls.markers, cls.transitions)
         while time.monotonic() < deadline and (cls.cmd.get_num_connections() == 0 or any(
                 i.sub.get_num_connections() == 0 for i in inboxes)):
             time.sleep(0.01)
@@ -169,6 +170,27 @@ class SimNodeTest(unittest.TestCase):
         self.assertIsNone(self.obs.wait(lambda m: m.step > prev.step or m.episode != prev.episode,
                                         timeout=0.3, start=n0))
         self.assertGreater(entry(prev, "x"), entry(start, "x") + 1.0, "the robot did not move in +x")
+
+    def test_each_step_is_published_as_a_transition(self):
+        res = self.set_task_srv(task_id=7, seed=0, hidden_params=[2.0])
+        self.assertTrue(res.success, res.message)
+        self.seen(res.observation)
+        prev = res.observation
+        for i in range(3):
+            n = self.transitions.count()
+            action = [0.25 * (i + 1), -0.5]
+            obs = self.step(action)
+            self.assertIsNotNone(obs)
+            t = self.transitions.wait(lambda m: m.header.stamp == obs.header.stamp, start=n)
+            self.assertIsNotNone(t, "no transition for step %d" % obs.step)
+            self.assertEqual((t.robot, t.family, t.task_id), ("point", "goal", 7))
+            self.assertEqual((t.episode, t.step), (obs.episode, obs.step))
+            self.assertEqual(list(t.obs), list(prev.data))
+            self.assertEqual(list(t.next_obs), list(obs.data))
+            self.assertEqual(list(t.action), action)
+            self.assertAlmostEqual(t.reward, obs.reward)
+            self.assertEqual((t.done, t.success, t.reason), (False, False, ""))
+            prev = obs
 
     def test_clock_never_runs_backward_across_resets(self):
         n_clock = self.clock.count()
