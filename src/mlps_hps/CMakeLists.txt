@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(mlps_hps)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(catkin REQUIRED COMPONENTS roscpp mlps_sim mlps_skills mlps_msgs)
+find_package(Torch REQUIRED)  # Debian libtorch-dev 1.13, CPU only
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mlps_hps_core
+  CATKIN_DEPENDS roscpp mlps_sim mlps_skills mlps_msgs
+)
+
+set(MLPS_WARNINGS -Wall -Wextra -Werror)
+set(MLPS_BENCH_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)
+
+# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file).
+file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
+list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/ros/.*")
+list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
+add_library(mlps_hps_core ${CORE_SOURCES})
+target_include_directories(mlps_hps_core PUBLIC include)
+# libtorch and Eigen headers warn under -Wextra: include them as system headers.
+target_include_directories(mlps_hps_core SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS}
+  ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(mlps_hps_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp)
+target_compile_options(mlps_hps_core PRIVATE ${MLPS_WARNINGS})
+foreach(dep mlps_sim_core mlps_skills_core)  # same-workspace build: build those first
+  if(TARGET ${dep})
+    add_dependencies(mlps_hps_core ${dep})
+  endif()
+endforeach()
+
+# One CLI per src/tools/<name>.cpp, named <name> (hps_train, hps_eval).
+file(GLOB TOOL_SOURCES src/tools/*.cpp)
+foreach(src ${TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} mlps_hps_core)
+  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+endforeach()
+
+# Benchmarks (top-level bench/bench_hps*.cpp -> target of the same name); not tests.
+file(GLOB BENCH_SOURCES ${MLPS_BENCH_DIR}/bench_hps*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} mlps_hps_core)
+  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+endforeach()
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB CORE_TESTS test/test_*.cpp)
+  if(CORE_TESTS)
+    catkin_add_gtest(mlps_hps_core_test ${CORE_TESTS})
+    target_link_libraries(mlps_hps_core_test mlps_hps_core gtest_main)
+    target_compile_options(mlps_hps_core_test PRIVATE ${MLPS_WARNINGS})
+  endif()
+endif()

@@ -1,0 +1,55 @@
+// An HPS experiment file (config/hps/<name>.yaml): env (robot x family, fixed task), ordered
+// skills, TPAMDP, agent (algorithm + its keys) and training schedule. Every key is documented in
+// config/hps/README.md; unknown keys are errors.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mlps_hps/agent.h"
+#include "mlps_hps/tpamdp.h"
+
+namespace mlps_hps {
+
+struct TrainConfig {
+  int steps = 10000;             // high-level steps (decisions) to train for
+  int start_steps = 256;         // transitions collected before the first update
+  int batch_size = 128;
+  int updates_per_step = 1;
+  int replay_size = 100000;
+  int eval_every = 1000;         // high-level steps between evaluations (0 = only at the end)
+  int eval_episodes = 5;
+  int checkpoint_every = 2000;   // high-level steps between checkpoints (taken at episode ends)
+  bool progress = true;          // progress bar on stderr
+};
+
+struct Experiment {
+  std::uint64_t seed = 0;
+  std::string robot = "point";
+  YAML::Node robot_config;
+  std::string family = "course";
+  YAML::Node family_config;
+  std::vector<double> task_params;  // fixed hidden parameters; empty = sampled from task_seed
+  std::uint64_t task_seed = 0;
+  YAML::Node skills;                // the skill list (mlps_skills::SkillLibrary::fromYaml)
+  TpamdpConfig tpamdp;
+  YAML::Node agent;                 // {algorithm, ...} for agentRegistry()
+  std::string algorithm = "hps";
+  TrainConfig train;
+  YAML::Node raw;                   // the whole file (copied into checkpoints and artifacts)
+};
+
+Experiment loadExperiment(const std::string& file);
+Experiment parseExperiment(const YAML::Node& root, const std::string& where);
+
+std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e);
+// The experiment's fixed task: task_params if given, else sampled once from task_seed.
+mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFamily& family);
+AgentContext agentContext(const Experiment& e, const Tpamdp& tp);
+std::unique_ptr<PamdpAgent> makeAgent(const Experiment& e, const AgentContext& ctx);
+
+}  // namespace mlps_hps

@@ -1,0 +1,78 @@
+// The temporally-extended PAMDP (paper App. A.2): a high-level action (k, z) runs skill k with
+// parameter z for up to its duration T low-level steps, or until its subtask ends or the
+// episode ends; the high-level reward is the sum of the env's rewards over the call, and the
+// last observation (projected onto the configured layout entries) is the next high-level state.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/skill_library.h"
+
+namespace mlps_hps {
+
+struct TpamdpConfig {
+  // Observation layout entries forming the high-level state, in order (course: x, y_course,
+  // barriers; make-coffee adds subtask).
+  std::vector<std::string> state{"x", "y_course", "barriers"};
+  int max_decisions = 10;  // high-level horizon (paper: 10 / 15 for the courses); 0 = none
+};
+TpamdpConfig readTpamdpConfig(const mlps_sim::ConfigReader& r);
+
+struct HighLevelStep {
+  std::vector<double> state;
+  double reward = 0.0;
+  bool done = false;
+  bool truncated = false;   // ended by a horizon (env or decisions), not by a terminal state
+  bool success = false;
+  std::string reason;       // env reason, or "decisions" for the high-level horizon
+  int low_steps = 0;        // primitive steps this call took
+  int subtasks_completed = 0;
+  std::vector<double> z;    // the skill-space z that was executed (after mapping)
+};
+
+// Affine map of u in [-1, 1]^dz into [lower, upper] (u clipped first).
+std::vector<double> mapZ(const mlps_skills::SkillInfo& info, const std::vector<double>& unit);
+// The inverse, into [-1, 1] (degenerate dims map to 0).
+std::vector<double> unmapZ(const mlps_skills::SkillInfo& info, const std::vector<double>& z);
+
+class Tpamdp {
+ public:
+  Tpamdp(std::unique_ptr<mlps_sim::Env> env, mlps_skills::SkillLibrary skills, TpamdpConfig cfg);
+
+  // Episode of the task with these hidden parameters (the experiment's fixed task).
+  const std::vector<double>& reset(const mlps_sim::TaskParams& params, std::uint64_t seed);
+  // z_unit has skill k's z_dim entries in [-1, 1] (extra entries are ignored, so agents with a
+  // shared head of width maxZDim() can pass it whole). Throws std::invalid_argument for a bad k,
+  // a too short or non-finite z, and std::logic_error after the episode ended.
+  HighLevelStep step(int k, const std::vector<double>& z_unit);
+
+  int stateDim() const { return state_dim_; }
+  int numSkills() const { return skills_.size(); }
+  const mlps_skills::SkillLibrary& skills() const { return skills_; }
+  mlps_skills::SkillLibrary& skills() { return skills_; }
+  const mlps_sim::Env& env() const { return *env_; }
+  mlps_sim::Env& env() { return *env_; }
+  const TpamdpConfig& config() const { return cfg_; }
+  const std::vector<double>& state() const { return state_; }
+  int decisions() const { return decisions_; }
+  bool done() const { return done_; }
+
+ private:
+  void project();
+
+  std::unique_ptr<mlps_sim::Env> env_;
+  mlps_skills::SkillLibrary skills_;
+  TpamdpConfig cfg_;
+  std::vector<int> state_idx_;
+  int state_dim_ = 0;
+  std::vector<double> state_;
+  std::vector<double> action_;
+  int decisions_ = 0;
+  bool done_ = true;
+};
+
+}  // namespace mlps_hps

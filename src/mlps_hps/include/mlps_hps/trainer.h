@@ -1,0 +1,62 @@
+// The HPS training loop shared by hps_train and the tests: collect high-level transitions with
+// the exploring policy, update after start_steps, evaluate the deterministic policy every
+// eval_every steps, checkpoint (exactly resumable) at episode ends, write the artifact at the end.
+// Output dir: progress.csv (one row per episode), eval.csv, checkpoint/, artifact/.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "mlps_hps/experiment.h"
+#include "mlps_hps/replay.h"
+
+namespace mlps_hps {
+
+struct EvalResult {
+  double success_rate = 0.0;
+  double mean_return = 0.0;
+  double mean_barriers = 0.0;
+  double mean_decisions = 0.0;
+};
+
+// Runs the deterministic (explore = false) policy for n episodes with seeds base_seed + i.
+EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& task, int n,
+                    std::uint64_t base_seed, bool explore = false);
+
+class Trainer {
+ public:
+  // resume: continue from out_dir/checkpoint if it exists (the config must be the same file).
+  Trainer(Experiment e, std::string out_dir, bool resume);
+  // Trains until train.steps (or stop_after more steps, for tests of resume); returns the last
+  // evaluation.
+  EvalResult run(int stop_after = -1);
+
+  Tpamdp& tpamdp() { return *tp_; }
+  PamdpAgent& agent() { return *agent_; }
+  int64_t steps() const { return steps_; }
+  const mlps_sim::TaskParams& task() const { return task_; }
+
+ private:
+  void saveCheckpoint();
+  void loadCheckpoint();
+  void writeArtifact();
+  void progress(double ret, double succ);
+
+  Experiment e_;
+  std::string out_;
+  std::unique_ptr<Tpamdp> tp_;
+  std::unique_ptr<PamdpAgent> agent_;
+  std::unique_ptr<Replay> replay_;
+  mlps_sim::TaskParams task_;
+  int64_t steps_ = 0, episodes_ = 0, updates_ = 0;
+  int64_t next_eval_ = 0, next_checkpoint_ = 0;
+  bool pretrained_ = false;
+  EvalResult last_eval_;
+  double start_time_ = 0;
+  int64_t start_steps_done_ = 0;
+};
+
+}  // namespace mlps_hps

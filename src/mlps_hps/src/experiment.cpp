@@ -1,0 +1,108 @@
+#include "mlps_hps/experiment.h"
+
+#include "mlps_hps/doors_course.h"
+
+namespace mlps_hps {
+
+Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) {
+  if (!root_in || !root_in.IsMap()) throw mlps_sim::ConfigError("experiment '" + where + "' must be a map");
+  Experiment e;
+  e.raw = YAML::Clone(root_in);
+  // The skill list and nested free-form maps are taken out before validation: a ConfigReader
+  // only reads maps, and their own readers validate them.
+  YAML::Node root = YAML::Clone(root_in);
+  e.skills = root["skills"];
+  if (!e.skills) throw mlps_sim::ConfigError("experiment '" + where + "': missing key 'skills'");
+  root.remove("skills");
+  YAML::Node env = root["env"];
+  if (env && env.IsMap()) {
+    e.robot_config = env["robot_config"] ? YAML::Clone(env["robot_config"]) : YAML::Node(YAML::NodeType::Map);
+    e.family_config = env["family_config"] ? YAML::Clone(env["family_config"]) : YAML::Node(YAML::NodeType::Map);
+    env.remove("robot_config");
+    env.remove("family_config");
+  } else {
+    e.robot_config = YAML::Node(YAML::NodeType::Map);
+    e.family_config = YAML::Node(YAML::NodeType::Map);
+  }
+  e.agent = root["agent"] ? YAML::Clone(root["agent"]) : YAML::Node(YAML::NodeType::Map);
+  root.remove("agent");
+
+  mlps_sim::ConfigReader r(root, "");
+  unsigned long seed = 0;
+  r.get("seed", seed);
+  e.seed = seed;
+  {
+    mlps_sim::ConfigReader er = r.child("env");
+    er.get("robot", e.robot);
+    er.get("family", e.family);
+    er.get("task_params", e.task_params);
+    unsigned long ts = 0;
+    er.get("task_seed", ts);
+    e.task_seed = ts;
+    er.rejectUnknownKeys();
+  }
+  e.tpamdp = readTpamdpConfig(r.child("tpamdp"));
+  {
+    mlps_sim::ConfigReader tr = r.child("train");
+    TrainConfig& t = e.train;
+    tr.get("steps", t.steps, 1, 1000000000);
+    tr.get("start_steps", t.start_steps, 1, 1000000000);
+    tr.get("batch_size", t.batch_size, 1, 100000);
+    tr.get("updates_per_step", t.updates_per_step, 0, 1000);
+    tr.get("replay_size", t.replay_size, 1, 100000000);
+    tr.get("eval_every", t.eval_every, 0, 1000000000);
+    tr.get("eval_episodes", t.eval_episodes, 0, 100000);
+    tr.get("checkpoint_every", t.checkpoint_every, 0, 1000000000);
+    tr.get("progress", t.progress);
+    tr.rejectUnknownKeys();
+  }
+  r.rejectUnknownKeys();
+  if (e.agent["algorithm"]) e.algorithm = e.agent["algorithm"].as<std::string>();
+  if (!agentRegistry().contains(e.algorithm)) {
+    throw mlps_sim::ConfigError("config key 'agent.algorithm': value '" + e.algorithm +
+                                "' is invalid; allowed: " +
+                                mlps_sim::joinStrings(agentRegistry().names()));
+  }
+  return e;
+}
+
+Experiment loadExperiment(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& ex) {
+    throw mlps_sim::ConfigError("experiment file '" + file + "': " + ex.what());
+  }
+  return parseExperiment(root, file);
+}
+
+std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e) {
+  registerHpsFamilies();
+  auto env = mlps_sim::makeEnv(e.robot, mlps_sim::ConfigReader(e.robot_config, "env.robot_config"),
+                               e.family, mlps_sim::ConfigReader(e.family_config, "env.family_config"));
+  auto skills = mlps_skills::SkillLibrary::fromYaml(e.skills, "skills");
+  return std::make_unique<Tpamdp>(std::move(env), std::move(skills), e.tpamdp);
+}
+
+mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFamily& family) {
+  if (!e.task_params.empty()) {
+    family.validate(e.task_params);
+    return e.task_params;
+  }
+  mlps_sim::Rng rng(e.task_seed);
+  return family.sample(rng);
+}
+
+AgentContext agentContext(const Experiment& e, const Tpamdp& tp) {
+  AgentContext c;
+  c.state_dim = tp.stateDim();
+  c.skills = tp.skills().infos();
+  c.seed = e.seed;
+  return c;
+}
+
+std::unique_ptr<PamdpAgent> makeAgent(const Experiment& e, const AgentContext& ctx) {
+  return agentRegistry().create(e.algorithm, ctx, mlps_sim::ConfigReader(e.agent, "agent"));
+}
+
+}  // namespace mlps_hps

@@ -1,0 +1,303 @@
+#include "mlps_hps/hps_agent.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "mlps_hps/gumbel.h"
+
+namespace mlps_hps {
+
+namespace {
+
+std::vector<int> readHidden(const mlps_sim::ConfigReader& r, const std::vector<int>& def) {
+  std::vector<double> h(def.begin(), def.end());
+  r.get("hidden", h);
+  std::vector<int> out;
+  for (double x : h) {
+    if (x < 1 || x > 100000 || x != std::floor(x)) {
+      r.fail("hidden", std::to_string(x), "a list of positive integer layer widths");
+    }
+    out.push_back(static_cast<int>(x));
+  }
+  if (out.empty()) r.fail("hidden", "[]", "at least one hidden layer");
+  return out;
+}
+
+// Per-dimension tanh-Gaussian log density of the actor's sample (the network's own log_prob
+// sums over all dims; skills use only their first z_dim of the shared head).
+torch::Tensor perDimLogProb(const mlps_skills::ActorOutput& o) {
+  const double half_log_2pi = 0.5 * std::log(2.0 * M_PI);
+  torch::Tensor u = o.pre_tanh;
+  torch::Tensor normal = -0.5 * ((u - o.mean) / o.log_std.exp()).pow(2) - o.log_std - half_log_2pi;
+  torch::Tensor correction = 2.0 * (std::log(2.0) - u - torch::softplus(-2.0 * u));
+  return normal - correction;
+}
+
+}  // namespace
+
+HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
+  HpsConfig c;
+  c.hidden = readHidden(r, c.hidden);
+  r.get("lr", c.lr, 1e-7, 1.0);
+  r.get("gamma", c.gamma, 0.0, 1.0);
+  r.get("reward_scale", c.reward_scale, 1e-6, 1e6);
+  r.get("alpha", c.alpha, 0.0, 1e3);
+  r.get("discrete_entropy", c.discrete_entropy, 0.0, 1e3);
+  r.get("tau_act", c.tau_act, 1e-3, 100.0);
+  r.get("tau_update", c.tau_update, 1e-3, 100.0);
+  r.get("target_tau", c.target_tau, 1e-6, 1.0);
+  r.getChoice("exploration", c.exploration, {"gumbel_softmax", "epsilon_greedy"});
+  r.get("epsilon_start", c.epsilon_start, 0.0, 1.0);
+  r.get("epsilon_end", c.epsilon_end, 0.0, 1.0);
+  r.get("epsilon_decay_steps", c.epsilon_decay_steps, 1, 100000000);
+  r.getChoice("critic", c.critic, {"joint", "two"});
+  r.get("state_mean", c.state_mean);
+  r.get("state_std", c.state_std);
+  if (!c.state_mean.empty() && static_cast<int>(c.state_mean.size()) != state_dim) {
+    r.fail("state_mean", std::to_string(c.state_mean.size()) + " entries",
+           std::to_string(state_dim) + " entries (the high-level state dim)");
+  }
+  if (!c.state_std.empty() && static_cast<int>(c.state_std.size()) != state_dim) {
+    r.fail("state_std", std::to_string(c.state_std.size()) + " entries",
+           std::to_string(state_dim) + " entries (the high-level state dim)");
+  }
+  for (double s : c.state_std)
+    if (!(s > 0)) r.fail("state_std", std::to_string(s), "every entry > 0");
+  return c;
+}
+
+std::unique_ptr<PamdpAgent> HpsAgent::create(const AgentContext& ctx, const mlps_sim::ConfigReader& r) {
+  std::string algorithm = "hps";
+  r.getChoice("algorithm", algorithm, {"hps"});
+  HpsConfig c = readHpsConfig(r, ctx.state_dim);
+  r.rejectUnknownKeys();
+  return std::make_unique<HpsAgent>(ctx, c);
+}
+
+HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
+    : cfg_(std::move(cfg)),
+      ds_(ctx.state_dim),
+      K_(static_cast<int>(ctx.skills.size())),
+      dz_(0),
+      skills_(ctx.skills),
+      gen_(at::detail::createCPUGenerator(ctx.seed)) {
+  if (K_ < 1) throw std::invalid_argument("HPS needs at least one skill");
+  for (const auto& s : skills_) dz_ = std::max(dz_, s.z_dim);
+  masks_ = torch::zeros({K_, dz_});
+  for (int k = 0; k < K_; ++k)
+    if (skills_[k].z_dim > 0) masks_.index_put_({k, torch::indexing::Slice(0, skills_[k].z_dim)}, 1.0);
+  mean_ = cfg_.state_mean.empty() ? torch::zeros({ds_}) : toTensor(cfg_.state_mean).reshape({-1});
+  std_ = cfg_.state_std.empty() ? torch::ones({ds_}) : toTensor(cfg_.state_std).reshape({-1});
+
+  torch::manual_seed(ctx.seed);  // network initialisation
+  pi_d_ = mlps_skills::Mlp(ds_, cfg_.hidden, K_);
+  {
+    // Near-uniform initial pi_d, like the small last-layer init of the SAC actor.
+    torch::NoGradGuard ng;
+    auto params = pi_d_->parameters();
+    params[params.size() - 2].mul_(1e-2);
+    params.back().zero_();
+  }
+  q_ = mlps_skills::Critic(ds_, dz_, K_, cfg_.hidden);
+  v_ = mlps_skills::Critic(ds_, 0, 0, cfg_.hidden);
+  v_target_ = mlps_skills::Critic(ds_, 0, 0, cfg_.hidden);
+  mlps_skills::hardUpdate(*v_target_, *v_);
+  auto adam = [&](const std::vector<torch::Tensor>& p) {
+    return std::make_unique<torch::optim::Adam>(p, torch::optim::AdamOptions(cfg_.lr));
+  };
+  opt_d_ = adam(pi_d_->parameters());
+  opt_q_ = adam(q_->parameters());
+  opt_v_ = adam(v_->parameters());
+  if (dz_ > 0) {
+    pi_c_ = mlps_skills::TanhGaussianActor(ds_, K_, dz_, cfg_.hidden);
+    opt_c_ = adam(pi_c_->parameters());
+  }
+  if (cfg_.critic == "two") {
+    qd_ = mlps_skills::Critic(ds_, 0, K_, cfg_.hidden);
+    opt_qd_ = adam(qd_->parameters());
+  }
+}
+
+double HpsAgent::epsilon() const {
+  const double f = std::min(1.0, static_cast<double>(env_steps_) / cfg_.epsilon_decay_steps);
+  return cfg_.epsilon_start + f * (cfg_.epsilon_end - cfg_.epsilon_start);
+}
+
+torch::Tensor HpsAgent::onehot(const torch::Tensor& k) const {
+  return torch::one_hot(k, K_).to(torch::kFloat);
+}
+
+torch::Tensor HpsAgent::logits(const torch::Tensor& s) { return pi_d_->forward(norm(s)); }
+
+torch::Tensor HpsAgent::q(const torch::Tensor& s, const torch::Tensor& k, const torch::Tensor& z) {
+  torch::Tensor y = onehot(k);
+  return q_->forward(norm(s), z * torch::matmul(y, masks_), y);
+}
+
+torch::Tensor HpsAgent::v(const torch::Tensor& s, bool target) {
+  return (target ? v_target_ : v_)->forward(norm(s), torch::Tensor(), torch::Tensor());
+}
+
+Decision HpsAgent::act(const std::vector<double>& state, bool explore) {
+  torch::NoGradGuard ng;
+  torch::Tensor s = toTensor(state);
+  torch::Tensor sn = norm(s);
+  torch::Tensor lg = pi_d_->forward(sn);
+  Decision d;
+  if (!explore) {
+    d.k = static_cast<int>(lg.argmax(-1).item<int64_t>());
+  } else if (cfg_.exploration == "gumbel_softmax") {
+    d.k = static_cast<int>(gumbelSoftmax(lg, cfg_.tau_act, true, gen_).argmax(-1).item<int64_t>());
+  } else {
+    const double u = torch::rand({1}, gen_).item<double>();
+    d.k = u < epsilon() ? static_cast<int>(torch::randint(K_, {1}, gen_, torch::kLong).item<int64_t>())
+                        : static_cast<int>(lg.argmax(-1).item<int64_t>());
+  }
+  torch::Tensor y = onehot(torch::tensor({static_cast<int64_t>(d.k)}));
+  torch::Tensor z = torch::zeros({1, dz_});
+  if (dz_ > 0) z = pi_c_->forward(sn, y, !explore, gen_).action * masks_[d.k];
+  d.stored = toVector(z);
+  d.z.assign(d.stored.begin(), d.stored.begin() + skills_[d.k].z_dim);
+  d.q = q_->forward(sn, z, y).item<double>();
+  return d;
+}
+
+HpsAgent::PolicySample HpsAgent::samplePolicy(const torch::Tensor& sn) {
+  PolicySample p;
+  torch::Tensor lg = pi_d_->forward(sn);
+  p.y = cfg_.exploration == "gumbel_softmax" ? gumbelSoftmax(lg, cfg_.tau_update, true, gen_)
+                                             : straightThrough(torch::softmax(lg, -1));
+  p.logp_d = (torch::log_softmax(lg, -1) * p.y).sum(-1, true);
+  const int64_t n = sn.size(0);
+  if (dz_ == 0) {
+    p.z = torch::zeros({n, 0});
+    p.logp_c = torch::zeros({n, 1});
+    return p;
+  }
+  mlps_skills::ActorOutput o = pi_c_->forward(sn, p.y, false, gen_);
+  torch::Tensor mask = torch::matmul(p.y, masks_);
+  p.z = o.action * mask;
+  p.logp_c = (perDimLogProb(o) * mask).sum(-1, true);
+  return p;
+}
+
+torch::Tensor HpsAgent::criticTarget(const Batch& b) {
+  torch::NoGradGuard ng;
+  return cfg_.reward_scale * b.r + cfg_.gamma * (1.0 - b.terminal) * v(b.s2, true);
+}
+
+torch::Tensor HpsAgent::actorLoss(const torch::Tensor& s) {
+  torch::Tensor sn = norm(s);
+  PolicySample p = samplePolicy(sn);
+  if (cfg_.critic == "two") {
+    // HHQN: pi_d follows Q(s, k), pi_c follows Q(s, k, z) with k fixed.
+    torch::Tensor qd = qd_->forward(sn, torch::Tensor(), p.y);
+    torch::Tensor qc = q_->forward(sn, p.z, p.y.detach());
+    return (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qd - qc).mean();
+  }
+  torch::Tensor qn = q_->forward(sn, p.z, p.y);
+  return (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qn).mean();
+}
+
+Losses HpsAgent::update(const Batch& b) {
+  Losses out;
+  torch::Tensor sn = norm(b.s);
+  torch::Tensor y = onehot(b.k);
+  torch::Tensor target = criticTarget(b);
+
+  // Critic(s).
+  torch::Tensor q_pred = q_->forward(sn, b.z * torch::matmul(y, masks_), y);
+  torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);
+  opt_q_->zero_grad();
+  lq.backward();
+  opt_q_->step();
+  out["loss_q"] = lq.item<double>();
+  out["q_mean"] = q_pred.mean().item<double>();
+  if (qd_) {
+    torch::Tensor qd_pred = qd_->forward(sn, torch::Tensor(), y);
+    torch::Tensor lqd = 0.5 * torch::mse_loss(qd_pred, target);
+    opt_qd_->zero_grad();
+    lqd.backward();
+    opt_qd_->step();
+    out["loss_qd"] = lqd.item<double>();
+  }
+
+  // Actors, then V towards the soft value of the fresh sample.
+  PolicySample p = samplePolicy(sn);
+  torch::Tensor qn = q_->forward(sn, p.z, qd_ ? p.y.detach() : p.y);
+  torch::Tensor la;
+  if (qd_) {
+    torch::Tensor qd = qd_->forward(sn, torch::Tensor(), p.y);
+    la = (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qd - qn).mean();
+  } else {
+    la = (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qn).mean();
+  }
+  opt_d_->zero_grad();
+  if (opt_c_) opt_c_->zero_grad();
+  la.backward();
+  opt_d_->step();
+  if (opt_c_) opt_c_->step();
+  out["loss_actor"] = la.item<double>();
+  out["entropy_c"] = -p.logp_c.mean().item<double>();
+
+  torch::Tensor v_target = (qn - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.logp_d).detach();
+  torch::Tensor lv = 0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), v_target);
+  opt_v_->zero_grad();
+  lv.backward();
+  opt_v_->step();
+  out["loss_v"] = lv.item<double>();
+  mlps_skills::softUpdate(*v_target_, *v_, cfg_.target_tau);
+  ++updates_;
+  return out;
+}
+
+void HpsAgent::saveWeights(torch::serialize::OutputArchive& a) {
+  a.write("norm.mean", mean_, true);
+  a.write("norm.std", std_, true);
+  saveModule(a, "pi_d", *pi_d_);
+  if (pi_c_) saveModule(a, "pi_c", *pi_c_);
+  saveModule(a, "q", *q_);
+  if (qd_) saveModule(a, "qd", *qd_);
+  saveModule(a, "v", *v_);
+  saveModule(a, "v_target", *v_target_);
+}
+
+void HpsAgent::loadWeights(torch::serialize::InputArchive& a) {
+  a.read("norm.mean", mean_, true);
+  a.read("norm.std", std_, true);
+  loadModule(a, "pi_d", *pi_d_);
+  if (pi_c_) loadModule(a, "pi_c", *pi_c_);
+  loadModule(a, "q", *q_);
+  if (qd_) loadModule(a, "qd", *qd_);
+  loadModule(a, "v", *v_);
+  loadModule(a, "v_target", *v_target_);
+}
+
+void HpsAgent::saveState(torch::serialize::OutputArchive& a) {
+  saveWeights(a);
+  saveOptimizer(a, "opt.d", *opt_d_);
+  if (opt_c_) saveOptimizer(a, "opt.c", *opt_c_);
+  saveOptimizer(a, "opt.q", *opt_q_);
+  if (opt_qd_) saveOptimizer(a, "opt.qd", *opt_qd_);
+  saveOptimizer(a, "opt.v", *opt_v_);
+  saveGenerator(a, "gen", gen_);
+  a.write("counters", torch::tensor({env_steps_, updates_}));
+}
+
+void HpsAgent::loadState(torch::serialize::InputArchive& a) {
+  loadWeights(a);
+  loadOptimizer(a, "opt.d", *opt_d_);
+  if (opt_c_) loadOptimizer(a, "opt.c", *opt_c_);
+  loadOptimizer(a, "opt.q", *opt_q_);
+  if (opt_qd_) loadOptimizer(a, "opt.qd", *opt_qd_);
+  loadOptimizer(a, "opt.v", *opt_v_);
+  loadGenerator(a, "gen", gen_);
+  torch::Tensor c;
+  a.read("counters", c);
+  env_steps_ = c[0].item<int64_t>();
+  updates_ = c[1].item<int64_t>();
+}
+
+}  // namespace mlps_hps

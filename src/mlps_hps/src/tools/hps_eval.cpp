@@ -1,0 +1,51 @@
+// hps_eval --config config/hps/<experiment>.yaml --artifact <dir> [--episodes N] [--seed S]
+//          [--explore]
+// Runs a trained policy (deterministic unless --explore) N episodes on the experiment's task and
+// prints the success rate and mean return. Refuses an artifact that does not match the skills.
+#include <torch/torch.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "mlps_hps/artifact.h"
+#include "mlps_hps/trainer.h"
+
+int main(int argc, char** argv) {
+  std::string config, artifact;
+  int episodes = 20;
+  unsigned long long seed = 12345;
+  bool explore = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--config" && i + 1 < argc) config = argv[++i];
+    else if (a == "--artifact" && i + 1 < argc) artifact = argv[++i];
+    else if (a == "--episodes" && i + 1 < argc) episodes = std::atoi(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--explore") explore = true;
+    else {
+      config.clear();
+      break;
+    }
+  }
+  if (config.empty() || artifact.empty() || episodes < 1) {
+    std::cerr << "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N] "
+                 "[--seed S] [--explore]\n";
+    return 2;
+  }
+  torch::set_num_threads(1);
+  try {
+    mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
+    auto tp = mlps_hps::makeTpamdp(e);
+    auto task = mlps_hps::experimentTask(e, tp->env().family());
+    auto agent = mlps_hps::loadArtifact(artifact, e.tpamdp.state, mlps_hps::agentContext(e, *tp));
+    mlps_hps::EvalResult r = mlps_hps::evaluate(*tp, *agent, task, episodes, seed, explore);
+    std::cout << "episodes " << episodes << "\nsuccess_rate " << r.success_rate << "\nmean_return "
+              << r.mean_return << "\nmean_barriers " << r.mean_barriers << "\nmean_decisions "
+              << r.mean_decisions << "\n";
+  } catch (const std::exception& ex) {
+    std::cerr << "hps_eval: " << ex.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,232 @@
+#include "mlps_hps/trainer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "mlps_hps/artifact.h"
+
+namespace mlps_hps {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* kProgressHeader =
+    "high_level_steps,episode,episode_return,success,barriers,decisions,low_level_steps,reason,"
+    "loss_q,loss_v,loss_actor,q_mean\n";
+const char* kEvalHeader = "high_level_steps,success_rate,mean_return,mean_barriers,mean_decisions\n";
+
+void appendLine(const fs::path& file, const char* header, const std::string& line) {
+  const bool fresh = !fs::exists(file) || fs::file_size(file) == 0;
+  std::ofstream out(file, std::ios::app);
+  if (fresh) out << header;
+  out << line;
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& task, int n,
+                    std::uint64_t base_seed, bool explore) {
+  EvalResult r;
+  if (n <= 0) return r;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> s = tp.reset(task, base_seed + i);
+    HighLevelStep h;
+    double ret = 0;
+    while (!tp.done()) {
+      Decision d = agent.act(s, explore);
+      h = tp.step(d.k, d.z);
+      ret += h.reward;
+      s = h.state;
+    }
+    r.success_rate += h.success ? 1.0 : 0.0;
+    r.mean_return += ret;
+    r.mean_barriers += h.subtasks_completed;
+    r.mean_decisions += tp.decisions();
+  }
+  r.success_rate /= n;
+  r.mean_return /= n;
+  r.mean_barriers /= n;
+  r.mean_decisions /= n;
+  return r;
+}
+
+Trainer::Trainer(Experiment e, std::string out_dir, bool resume)
+    : e_(std::move(e)), out_(std::move(out_dir)) {
+  tp_ = makeTpamdp(e_);
+  task_ = experimentTask(e_, tp_->env().family());
+  AgentContext ctx = agentContext(e_, *tp_);
+  agent_ = makeAgent(e_, ctx);
+  replay_ = std::make_unique<Replay>(e_.train.replay_size, tp_->stateDim(), agent_->storedZDim());
+  fs::create_directories(out_);
+  next_eval_ = e_.train.eval_every;
+  next_checkpoint_ = e_.train.checkpoint_every;
+  if (resume && fs::exists(fs::path(out_) / "checkpoint" / "state.pt")) {
+    loadCheckpoint();
+  } else {
+    fs::remove(fs::path(out_) / "progress.csv");
+    fs::remove(fs::path(out_) / "eval.csv");
+    std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
+  }
+}
+
+void Trainer::progress(double ret, double succ) {
+  if (!e_.train.progress) return;
+  const double frac = static_cast<double>(steps_) / e_.train.steps;
+  const int width = 30, filled = static_cast<int>(frac * width);
+  const double elapsed = now() - start_time_;
+  const double rate = (steps_ - start_steps_done_) / std::max(elapsed, 1e-9);
+  const double eta = rate > 0 ? (e_.train.steps - steps_) / rate : 0.0;
+  const int em = static_cast<int>(eta) / 60, es = static_cast<int>(eta) % 60;
+  std::fprintf(stderr, "\r[%s%s] %lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  "
+               "%.0f steps/s  ETA %02d:%02d ",
+               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+               static_cast<long long>(steps_), e_.train.steps, static_cast<long long>(episodes_), ret,
+               succ, last_eval_.success_rate, rate, em, es);
+  std::fflush(stderr);
+}
+
+EvalResult Trainer::run(int stop_after) {
+  const TrainConfig& t = e_.train;
+  const int64_t stop = stop_after >= 0 ? std::min<int64_t>(t.steps, steps_ + stop_after) : t.steps;
+  start_time_ = now();
+  start_steps_done_ = steps_;
+  const std::uint64_t eval_seed = 1000000000ull + e_.seed * 1000003ull;
+  while (steps_ < stop) {
+    std::vector<double> s = tp_->reset(task_, e_.seed * 1000003ull + static_cast<std::uint64_t>(episodes_));
+    double ret = 0;
+    HighLevelStep h;
+    Losses sum;
+    int n_updates = 0;
+    while (!tp_->done()) {
+      Decision d = agent_->act(s, true);
+      agent_->onEnvStep();
+      h = tp_->step(d.k, d.z);
+      replay_->add(s, d.k, d.stored, h.reward, h.state, h.done && !h.truncated);
+      ret += h.reward;
+      s = h.state;
+      ++steps_;
+      if (replay_->size() >= t.start_steps && replay_->size() >= 1) {
+        if (!pretrained_) {
+          for (int i = 0; i < agent_->pretrainSteps(); ++i)
+            agent_->pretrain(replay_->sample(t.batch_size, agent_->generator()));
+          pretrained_ = true;
+        }
+        for (int u = 0; u < t.updates_per_step; ++u) {
+          Losses l = agent_->update(replay_->sample(t.batch_size, agent_->generator()));
+          for (const auto& kv : l) sum[kv.first] += kv.second;
+          ++n_updates;
+          ++updates_;
+        }
+      }
+    }
+    ++episodes_;
+    auto mean = [&](const char* key) {
+      return n_updates > 0 && sum.count(key) ? fmt(sum[key] / n_updates) : std::string("");
+    };
+    std::ostringstream row;
+    row << steps_ << "," << episodes_ << "," << fmt(ret) << "," << (h.success ? 1 : 0) << ","
+        << h.subtasks_completed << "," << tp_->decisions() << "," << tp_->env().episodeStep() << ","
+        << h.reason << "," << mean("loss_q") << "," << mean("loss_v") << "," << mean("loss_actor")
+        << "," << mean("q_mean") << "\n";
+    appendLine(fs::path(out_) / "progress.csv", kProgressHeader, row.str());
+    if (t.eval_every > 0 && steps_ >= next_eval_) {
+      last_eval_ = evaluate(*tp_, *agent_, task_, t.eval_episodes, eval_seed);
+      appendLine(fs::path(out_) / "eval.csv", kEvalHeader,
+                 std::to_string(steps_) + "," + fmt(last_eval_.success_rate) + "," +
+                     fmt(last_eval_.mean_return) + "," + fmt(last_eval_.mean_barriers) + "," +
+                     fmt(last_eval_.mean_decisions) + "\n");
+      while (next_eval_ <= steps_) next_eval_ += t.eval_every;
+    }
+    if (t.checkpoint_every > 0 && steps_ >= next_checkpoint_) {
+      while (next_checkpoint_ <= steps_) next_checkpoint_ += t.checkpoint_every;
+      saveCheckpoint();
+    }
+    progress(ret, h.success ? 1.0 : 0.0);
+  }
+  if (e_.train.progress) std::fprintf(stderr, "\n");
+  if (steps_ >= t.steps) {
+    last_eval_ = evaluate(*tp_, *agent_, task_, std::max(t.eval_episodes, 1), eval_seed);
+    appendLine(fs::path(out_) / "eval.csv", kEvalHeader,
+               std::to_string(steps_) + "," + fmt(last_eval_.success_rate) + "," +
+                   fmt(last_eval_.mean_return) + "," + fmt(last_eval_.mean_barriers) + "," +
+                   fmt(last_eval_.mean_decisions) + "\n");
+    saveCheckpoint();
+    writeArtifact();
+  }
+  return last_eval_;
+}
+
+void Trainer::writeArtifact() {
+  ArtifactMeta m;
+  m.algorithm = e_.algorithm;
+  m.state = e_.tpamdp.state;
+  m.state_dim = tp_->stateDim();
+  m.skills = tp_->skills().infos();
+  m.agent = e_.agent;
+  saveArtifact((fs::path(out_) / "artifact").string(), m, *agent_);
+}
+
+void Trainer::saveCheckpoint() {
+  const fs::path dir = fs::path(out_) / "checkpoint";
+  fs::create_directories(dir);
+  torch::serialize::OutputArchive a;
+  agent_->saveState(a);
+  replay_->save(a);
+  auto size_of = [&](const char* f) {
+    const fs::path p = fs::path(out_) / f;
+    return fs::exists(p) ? static_cast<int64_t>(fs::file_size(p)) : int64_t{0};
+  };
+  a.write("trainer.counters",
+          torch::tensor({steps_, episodes_, updates_, next_eval_, next_checkpoint_,
+                         static_cast<int64_t>(pretrained_), size_of("progress.csv"),
+                         size_of("eval.csv")}));
+  a.write("trainer.last_eval",
+          torch::tensor({last_eval_.success_rate, last_eval_.mean_return, last_eval_.mean_barriers,
+                         last_eval_.mean_decisions}, torch::kDouble));
+  const fs::path tmp = dir / "state.pt.tmp";
+  a.save_to(tmp.string());
+  fs::rename(tmp, dir / "state.pt");
+  std::ofstream(dir / "config.yaml") << YAML::Dump(e_.raw) << "\n";
+}
+
+void Trainer::loadCheckpoint() {
+  const fs::path dir = fs::path(out_) / "checkpoint";
+  torch::serialize::InputArchive a;
+  a.load_from((dir / "state.pt").string());
+  agent_->loadState(a);
+  replay_->load(a);
+  torch::Tensor c, ev;
+  a.read("trainer.counters", c);
+  a.read("trainer.last_eval", ev);
+  steps_ = c[0].item<int64_t>();
+  episodes_ = c[1].item<int64_t>();
+  updates_ = c[2].item<int64_t>();
+  next_eval_ = c[3].item<int64_t>();
+  next_checkpoint_ = c[4].item<int64_t>();
+  pretrained_ = c[5].item<int64_t>() != 0;
+  last_eval_ = {ev[0].item<double>(), ev[1].item<double>(), ev[2].item<double>(), ev[3].item<double>()};
+  // Rows logged after the checkpoint are dropped: they are re-generated identically.
+  const int64_t sizes[2] = {c[6].item<int64_t>(), c[7].item<int64_t>()};
+  const char* files[2] = {"progress.csv", "eval.csv"};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path p = fs::path(out_) / files[i];
+    if (fs::exists(p)) fs::resize_file(p, static_cast<std::uintmax_t>(sizes[i]));
+  }
+}
+
+}  // namespace mlps_hps

@@ -1,0 +1,137 @@
+#include <ATen/CPUGeneratorImpl.h>
+#include <gtest/gtest.h>
+
+#include "mlps_hps/hps_agent.h"
+#include "mlps_hps/pdqn_agent.h"
+
+namespace mlps_hps {
+namespace {
+
+AgentContext context() {
+  torch::set_num_threads(1);
+  AgentContext c;
+  c.state_dim = 2;
+  mlps_skills::SkillInfo a;
+  a.name = "a";
+  a.z_dim = 1;
+  a.z_lower = {-1};
+  a.z_upper = {1};
+  mlps_skills::SkillInfo b = a;
+  b.name = "b";
+  b.z_dim = 2;
+  b.z_lower = {-1, -1};
+  b.z_upper = {1, 1};
+  c.skills = {a, b};
+  c.seed = 3;
+  return c;
+}
+
+HpsConfig small() {
+  HpsConfig c;
+  c.hidden = {64, 64};
+  c.lr = 1e-3;
+  return c;
+}
+
+TEST(HpsAgent, CriticTargetIsScaledRewardPlusDiscountedTargetValue) {
+  HpsConfig cfg = small();
+  cfg.reward_scale = 5.0;
+  cfg.gamma = 0.9;
+  HpsAgent agent(context(), cfg);
+  {  // V_target(s) = 2 everywhere.
+    torch::NoGradGuard ng;
+    for (auto& p : agent.vTarget()->parameters()) p.zero_();
+    agent.vTarget()->parameters().back().fill_(2.0);
+  }
+  Batch b;
+  b.s = torch::randn({3, 2});
+  b.s2 = torch::randn({3, 2});
+  b.k = torch::tensor({0, 1, 1}, torch::kLong);
+  b.z = torch::zeros({3, 2});
+  b.r = torch::tensor({{1.0f}, {3.0f}, {0.0f}});
+  b.terminal = torch::tensor({{0.0f}, {1.0f}, {0.0f}});
+  torch::Tensor t = agent.criticTarget(b);
+  EXPECT_NEAR(t[0].item<double>(), 5.0 * 1 + 0.9 * 2, 1e-5);
+  EXPECT_NEAR(t[1].item<double>(), 5.0 * 3, 1e-5);  // terminal: no bootstrap
+  EXPECT_NEAR(t[2].item<double>(), 0.9 * 2, 1e-5);
+}
+
+TEST(HpsAgent, ActorLossGradientReachesTheDiscretePolicyThroughTheOneHot) {
+  HpsAgent agent(context(), small());
+  for (auto& p : agent.piD()->parameters()) p.mutable_grad() = torch::Tensor();
+  agent.actorLoss(torch::randn({16, 2})).backward();
+  double g = 0;
+  for (auto& p : agent.piD()->parameters())
+    if (p.grad().defined()) g += p.grad().abs().sum().item<double>();
+  EXPECT_GT(g, 0.0) << "straight-through gumbel-softmax must pass Q's gradient to pi_d";
+}
+
+// A one-state bandit over (k, z): skill b pays 1 - (z0 - 0.5)^2 - z1^2, skill a pays 0. The
+// joint critic learns it and both actors follow: argmax k = b, z near (0.5, 0).
+Batch banditBatch(at::Generator& gen, int n) {
+  Batch b;
+  b.s = torch::ones({n, 2});
+  b.s2 = torch::ones({n, 2});
+  b.k = torch::randint(2, {n}, gen, torch::kLong);
+  b.z = torch::rand({n, 2}, gen) * 2 - 1;
+  torch::Tensor pay = 1.0 - (b.z.select(1, 0) - 0.5).pow(2) - b.z.select(1, 1).pow(2);
+  b.r = (pay * (b.k == 1).to(torch::kFloat)).unsqueeze(1);
+  b.terminal = torch::ones({n, 1});
+  return b;
+}
+
+TEST(HpsAgent, LearnsTheBestSkillAndParameterOfABandit) {
+  for (const std::string critic : {"joint", "two"}) {
+    HpsConfig cfg = small();
+    cfg.critic = critic;
+    cfg.alpha = 0.05;
+    HpsAgent agent(context(), cfg);
+    at::Generator gen = at::detail::createCPUGenerator(11);
+    for (int i = 0; i < 1500; ++i) agent.update(banditBatch(gen, 128));
+    Decision d = agent.act({1.0, 1.0}, false);
+    EXPECT_EQ(d.k, 1) << critic;
+    ASSERT_EQ(d.z.size(), 2u);
+    EXPECT_NEAR(d.z[0], 0.5, 0.2) << critic;
+    EXPECT_NEAR(d.z[1], 0.0, 0.2) << critic;
+    EXPECT_NEAR(d.q, 5.0, 1.0) << critic;  // reward scale 5 x pay 1
+  }
+}
+
+TEST(HpsAgent, EpsilonGreedyDecaysLinearly) {
+  HpsConfig cfg = small();
+  cfg.exploration = "epsilon_greedy";
+  cfg.epsilon_start = 1.0;
+  cfg.epsilon_end = 0.1;
+  cfg.epsilon_decay_steps = 100;
+  HpsAgent agent(context(), cfg);
+  EXPECT_DOUBLE_EQ(agent.epsilon(), 1.0);
+  for (int i = 0; i < 50; ++i) agent.onEnvStep();
+  EXPECT_NEAR(agent.epsilon(), 0.55, 1e-12);
+  for (int i = 0; i < 500; ++i) agent.onEnvStep();
+  EXPECT_NEAR(agent.epsilon(), 0.1, 1e-12);
+}
+
+TEST(PdqnAgent, LearnsTheBestSkillAndParameterOfABandit) {
+  PdqnConfig cfg;
+  cfg.hidden = {64, 64};
+  cfg.lr_actor = 1e-3;
+  cfg.lr_critic = 1e-3;
+  PdqnAgent agent(context(), cfg);
+  EXPECT_EQ(agent.storedZDim(), 3);  // all parameters of all skills
+  at::Generator gen = at::detail::createCPUGenerator(5);
+  for (int i = 0; i < 1500; ++i) {
+    Batch b = banditBatch(gen, 128);
+    // P-DQN stores x = [z_a, z_b]; skill b's parameters are the last two.
+    torch::Tensor x = torch::cat({torch::rand({128, 1}, gen) * 2 - 1, b.z}, 1);
+    b.z = x;
+    agent.update(b);
+  }
+  Decision d = agent.act({1.0, 1.0}, false);
+  EXPECT_EQ(d.k, 1);
+  ASSERT_EQ(d.z.size(), 2u);
+  EXPECT_NEAR(d.z[0], 0.5, 0.2);
+  EXPECT_NEAR(d.z[1], 0.0, 0.2);
+}
+
+}  // namespace
+}  // namespace mlps_hps

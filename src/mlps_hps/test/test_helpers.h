@@ -1,0 +1,39 @@
+// Shared by the mlps_hps tests: the 2-door point course with scripted skills.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+
+#include "mlps_hps/doors_course.h"
+#include "mlps_hps/experiment.h"
+#include "mlps_hps/tpamdp.h"
+
+namespace mlps_hps {
+namespace test {
+
+// Doors at x = 6 and x = -4; skills: doorway (k 0, z in [-1, 1] -> door x = 10 z), waypoint
+// (k 1). Sparse reward: +5 per barrier, +100 at the end.
+inline const char* kTwoDoors = R"(
+seed: 0
+env:
+  robot: point
+  family: doors
+  family_config: {barriers: 2, horizon: 1000, reward: sparse}
+  task_params: [6.0, -4.0]
+skills:
+  - {name: doorway, kind: scripted, controller: doorway, duration: 120}
+  - {name: waypoint, kind: scripted, controller: waypoint, duration: 60}
+tpamdp: {state: [x, y_course, barriers], max_decisions: 4}
+agent: {algorithm: hps, state_mean: [0.0, 25.0, 1.0], state_std: [5.0, 25.0, 1.0]}
+train: {steps: 1500, start_steps: 128, eval_every: 250, eval_episodes: 2, checkpoint_every: 500,
+        progress: false}
+)";
+
+inline Experiment experiment(const std::string& yaml = kTwoDoors) {
+  torch::set_num_threads(1);
+  return parseExperiment(YAML::Load(yaml), "test");
+}
+
+}  // namespace test
+}  // namespace mlps_hps
