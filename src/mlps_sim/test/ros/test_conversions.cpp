@@ -133,5 +133,32 @@ TEST(Conversions, MarkersAndTransformFollowTheEnv) {
   EXPECT_DOUBLE_EQ(tf.transform.rotation.w, 1.0);
 }
 
+// Dynamic bodies (the box) are drawn where MuJoCo has them, and never at a NaN pose (after an
+// unstable step the state is garbage; the marker keeps the model pose).
+TEST(Conversions, DynamicBodiesFollowTheStateButNeverGoNaN) {
+  auto env = makeSimEnv(readSimConfig(ConfigReader::fromString("{family: {name: box}}")));
+  env->resetSampled(1);
+  const Primitive* box = nullptr;
+  for (const auto& p : env->scene().primitives)
+    if (p.dynamic) box = &p;
+  ASSERT_NE(box, nullptr) << "the box family has no dynamic primitive";
+  const int b = mj_name2id(env->model(), mjOBJ_BODY, box->name.c_str());
+  ASSERT_GE(b, 0);
+  auto* data = const_cast<mjData*>(env->data());
+  data->xpos[3 * b] = box->pos.x() + 1.25;  // as if pushed
+  auto find = [&](const visualization_msgs::MarkerArray& arr) {
+    for (const auto& m : arr.markers)
+      if (m.text == box->name) return m;
+    ADD_FAILURE() << "no marker for " << box->name;
+    return visualization_msgs::Marker();
+  };
+  auto m = find(ros_conv::sceneMarkers(env->scene(), env->model(), data, ros::Time(1), "world"));
+  EXPECT_DOUBLE_EQ(m.pose.position.x, box->pos.x() + 1.25);
+  data->xpos[3 * b] = std::nan("");
+  m = find(ros_conv::sceneMarkers(env->scene(), env->model(), data, ros::Time(1), "world"));
+  EXPECT_TRUE(std::isfinite(m.pose.position.x));
+  EXPECT_DOUBLE_EQ(m.pose.position.x, box->pos.x());
+}
+
 }  // namespace
 }  // namespace mlps_sim
