@@ -111,15 +111,14 @@ void CorridorTask::buildScene(Scene& scene) const {
   scene.add(corridor::floorBox("start_pad", -w, w, -cfg_.start_pad, 0.0));
   scene.add(corridor::wallBox("back_wall", cfg_, -w - 2 * t, w + 2 * t, -cfg_.start_pad - 2 * t,
                               -cfg_.start_pad));
-  corridor::addSideWalls("start_", cfg_, -cfg_.start_pad, 0.0, scene);
   scene.add(corridor::floorBox("end_pad", -w, w, end, end + cfg_.start_pad));
   scene.add(corridor::wallBox("end_wall", cfg_, -w - 2 * t, w + 2 * t, end + cfg_.start_pad,
                               end + cfg_.start_pad + 2 * t));
-  corridor::addSideWalls("end_", cfg_, end, end + cfg_.start_pad, scene);
+  // One pair of side walls along the whole corridor: every static geom is a collision candidate
+  // for every robot geom (MuJoCo's bounding-sphere filter passes long walls), so fewer is faster.
+  corridor::addSideWalls("", cfg_, -cfg_.start_pad, end + cfg_.start_pad, scene);
   for (size_t i = 0; i < barriers_.size(); ++i) {
     barriers_[i]->buildScene(origins_[i], prefix(static_cast<int>(i)), scene);
-    corridor::addSideWalls(prefix(static_cast<int>(i)), cfg_, origins_[i],
-                           origins_[i] + barriers_[i]->length(), scene);
   }
   scene.add(corridor::marker("final_goal", PrimitiveKind::Goal, {0.0, end, 0.05},
                              cfg_.goal_radius, {0.1, 0.9, 0.2, 0.5}));
