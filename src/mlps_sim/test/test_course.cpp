@@ -10,7 +10,11 @@ namespace {
 
 using test::CorridorObs;
 
-const char* kTwoBarriers = "{families: [goal, bridge], order: [goal, bridge], seed: 0}";
+// config/families/course_2b.yaml: goal then bridge, the CI course.
+std::unique_ptr<Env> twoBarrierCourse() {
+  return makeEnv("point", ConfigReader::fromString("{}"), "course",
+                 ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/families/course_2b.yaml"));
+}
 
 const CourseFamily& course(const Env& env) { return dynamic_cast<const CourseFamily&>(env.family()); }
 
@@ -30,7 +34,7 @@ std::function<std::vector<double>(const CorridorObs&)> courseController(const En
 }
 
 TEST(CourseFamily, PaysFivePerBarrierAndAHundredAtTheEndInOrder) {
-  auto env = test::makeEnv("point", "course", kTwoBarriers);
+  auto env = twoBarrierCourse();
   EXPECT_EQ(env->family().paramSpec().dim(), 0);
   EXPECT_EQ(env->horizon(), 800);
   env->resetSampled(1);
