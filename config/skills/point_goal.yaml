@@ -63,18 +63,18 @@ mlps:
 profiles:
   # Sized for two shared cores: trains in minutes, same algorithm.
   fast:
-    train_tasks: 24
+    train_tasks: 16
     meta_batch: 8
     embedding_batch: 64
     encoder_hidden: [64, 64, 64]
     hidden: [64, 64]
     batch_size: 128
-    iterations: 60
-    initial_steps: 400
-    tasks_per_iteration: 4
-    steps_prior: 200
-    steps_extra_posterior: 200
-    train_steps: 150
-    meta_test: {tasks: 10, every: 10}
+    iterations: 80
+    initial_steps: 300
+    tasks_per_iteration: 2
+    steps_prior: 150
+    steps_extra_posterior: 150
+    train_steps: 300
     replay_capacity: 20000
+    meta_test: {tasks: 10, every: 10}
     bounds: {repeats: 2}

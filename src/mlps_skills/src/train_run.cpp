@@ -154,6 +154,9 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   for (const auto& e : trainer.layout().entries()) meta.policy_inputs.push_back(e.name);
   if (m.latent_dim > 0) meta.encoder_inputs = m.encoder_dims;
   meta.hyperparameters = YAML::Clone(cfg.mlps_node);
+  // The env sections too, so mlps_eval rebuilds the same environment from the artifact alone.
+  meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg.robot_config);
+  meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg.family_config);
   meta.provenance.git_commit = gitCommit();
   meta.provenance.seed = m.seed;
   meta.provenance.steps = static_cast<uint64_t>(trainer.envSteps());

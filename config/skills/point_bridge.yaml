@@ -1,0 +1,39 @@
+# MLPS skill for the point robot on the bridge family (keys documented in point_goal.yaml).
+# Train:  mlps_train --config config/skills/point_bridge.yaml --out runs/point_bridge [--profile fast]
+robot: point
+family: bridge
+name: bridge
+robot_config: ../robots/point.yaml
+family_config: ../families/bridge.yaml
+
+mlps:
+  # Table 1, Ant-bridge: full state for the encoder and DTW.
+  train_tasks: 100
+  alpha: 100
+  beta: 1
+  kappa: 0.1
+  meta_batch: 16
+  embedding_batch: 50
+  encoder_hidden: [400, 400, 400]
+  hidden: [300, 300]
+  lr: 3.0e-4
+  kl_weight: 0.1
+  latent_dim: 2
+  encoder_dims: [x, y, proprio]
+profiles:
+  fast:
+    train_tasks: 16
+    meta_batch: 8
+    embedding_batch: 64
+    encoder_hidden: [64, 64, 64]
+    hidden: [64, 64]
+    batch_size: 128
+    iterations: 80
+    initial_steps: 300
+    tasks_per_iteration: 2
+    steps_prior: 150
+    steps_extra_posterior: 150
+    train_steps: 300
+    replay_capacity: 20000
+    meta_test: {tasks: 10, every: 10}
+    bounds: {repeats: 2}

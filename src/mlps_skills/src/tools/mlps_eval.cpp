@@ -1,0 +1,141 @@
+// mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] [--bounds] [--repeats R]
+//           [--percent T] [--z-csv FILE] [--write-bounds]
+// Meta-test of a skill artifact on tasks from its training distribution (per task and overall
+// return and success), and optionally the parameter bounds: R meta-tests over the run's training
+// tasks (re-drawn from the artifact's seed exactly as mlps_train drew them), the T% central range
+// of the collected z, written into the artifact with --write-bounds.
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <random>
+#include <string>
+
+#include "mlps_skills/artifact.h"
+#include "mlps_skills/meta_test.h"
+#include "mlps_skills/torch_weights.h"
+
+using namespace mlps_skills;  // NOLINT: a tool's main file
+
+int main(int argc, char** argv) {
+  torch::set_num_threads(1);
+  std::string dir, zcsv;
+  int tasks = -1, episodes = -1, repeats = -1;
+  double percent = -1;
+  long seed = 12345;
+  bool bounds = false, write_bounds = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "missing value after %s\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--artifact") dir = next();
+    else if (a == "--tasks") tasks = std::stoi(next());
+    else if (a == "--seed") seed = std::stol(next());
+    else if (a == "--episodes") episodes = std::stoi(next());
+    else if (a == "--bounds") bounds = true;
+    else if (a == "--repeats") repeats = std::stoi(next());
+    else if (a == "--percent") percent = std::stod(next());
+    else if (a == "--z-csv") zcsv = next();
+    else if (a == "--write-bounds") bounds = write_bounds = true;
+    else {
+      std::fprintf(stderr,
+                   "usage: mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] "
+                   "[--bounds] [--repeats R] [--percent T] [--z-csv FILE] [--write-bounds]\n");
+      return 2;
+    }
+  }
+  if (dir.empty()) {
+    std::fprintf(stderr, "mlps_eval: --artifact DIR is required\n");
+    return 2;
+  }
+  try {
+    Artifact art = loadArtifact(dir);
+    const SkillMeta& meta = art.meta;
+    YAML::Node hp = YAML::Clone(meta.hyperparameters);
+    YAML::Node env_node = hp["env"] ? YAML::Clone(hp["env"]) : YAML::Node(YAML::NodeType::Map);
+    hp.remove("env");
+    MlpsConfig m = readMlpsConfig(mlps_sim::ConfigReader(hp, "hyperparameters"));
+    if (tasks >= 0) m.meta_test.tasks = tasks;
+    if (episodes >= 1) m.meta_test.context_episodes = episodes;
+    if (repeats >= 1) m.bounds.repeats = repeats;
+    if (percent > 0) m.bounds.percent = percent;
+    YAML::Node rc = env_node["robot_config"] ? env_node["robot_config"] : YAML::Node(YAML::NodeType::Map);
+    YAML::Node fc = env_node["family_config"] ? env_node["family_config"] : YAML::Node(YAML::NodeType::Map);
+    auto env = mlps_sim::makeEnv(meta.robot, mlps_sim::ConfigReader(rc, "robot_config"), meta.family,
+                                 mlps_sim::ConfigReader(fc, "family_config"));
+    mlps_sim::Rng probe(0);
+    env->reset(env->family().sample(probe), 0);
+    if (!(env->layout() == meta.layout()))
+      throw std::runtime_error("the environment's observation layout differs from the artifact's");
+    EigenTanhGaussianPolicy policy(art.weights);
+    ContextSpec spec;
+    std::shared_ptr<ContextEncoderImpl> encoder;
+    if (meta.z_dim > 0) {
+      spec.enc_idx = env->layout().indices(meta.encoder_inputs);
+      spec.obs_dim = env->layout().size();
+      spec.act_dim = env->actionDim();
+      spec.next_obs = m.context_next_obs;
+      spec.encoder = m.encoder;
+      spec.seq_length = m.seq_length;
+      EncoderSpec es;
+      es.type = m.encoder;
+      es.in_dim = spec.dim();
+      es.z_dim = meta.z_dim;
+      es.hidden = m.encoder_hidden;
+      es.channels = m.seq_channels;
+      es.layers = m.seq_layers;
+      encoder = makeEncoder(es);
+      importModule(*encoder, "encoder.", art.weights);
+      encoder->eval();
+    }
+    auto sample = [&](int n, std::uint64_t s) {
+      mlps_sim::Rng r(s);
+      std::vector<mlps_sim::TaskParams> out;
+      for (int i = 0; i < n; ++i) out.push_back(env->family().sample(r));
+      return out;
+    };
+    const int n = m.meta_test.tasks > 0 ? m.meta_test.tasks : m.train_tasks;
+    MetaTestResult r = metaTest(*env, policy, encoder.get(), spec, m.meta_test,
+                                sample(n, static_cast<std::uint64_t>(seed)), static_cast<std::uint64_t>(seed));
+    const auto& names = env->family().paramSpec().names;
+    for (size_t i = 0; i < r.tasks.size(); ++i) {
+      const auto& t = r.tasks[i];
+      std::printf("task %zu", i);
+      for (size_t k = 0; k < t.params.size(); ++k) std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
+      std::printf(" z=[");
+      for (size_t k = 0; k < t.z.size(); ++k) std::printf("%s%.3f", k ? ", " : "", t.z[k]);
+      std::printf("] return %.2f success %d steps %d\n", t.ret, t.success ? 1 : 0, t.steps);
+    }
+    std::printf("meta-test: %zu tasks, success rate %.3f, mean return %.2f\n", r.tasks.size(),
+                r.success_rate, r.mean_return);
+    if (bounds) {
+      // The training tasks exactly as the trainer drew them: first draw of mt19937_64(seed).
+      std::mt19937_64 rng(meta.provenance.seed);
+      auto train = sample(m.train_tasks, rng());
+      BoundsResult b = collectBounds(*env, policy, encoder.get(), spec, m.meta_test, m.bounds,
+                                     meta.z_dim, train, static_cast<std::uint64_t>(seed) + 31337);
+      std::printf("bounds (%.1f%% central range over %zu z, success %.3f):", m.bounds.percent,
+                  b.samples.size(), b.success_rate);
+      for (int k = 0; k < b.bounds.dim(); ++k)
+        std::printf(" z%d in [%.4f, %.4f]", k, b.bounds.lower[k], b.bounds.upper[k]);
+      std::printf("\n");
+      if (!zcsv.empty()) writeZCsv(zcsv, b, names);
+      if (write_bounds) {
+        SkillMeta updated = meta;
+        updated.bounds = b.bounds;
+        saveArtifact(dir, updated, art.weights);
+        std::printf("bounds written to %s\n", dir.c_str());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mlps_eval: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

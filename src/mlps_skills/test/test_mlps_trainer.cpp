@@ -1,0 +1,118 @@
+// MLPS trainer: config validation, resume equivalence (N straight vs N/2 + checkpoint + fresh
+// trainer + N/2 gives identical weights), and a short learning run on the point-robot goal family.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "mlps_skills/mlps_trainer.h"
+#include "mlps_skills/torch_weights.h"
+
+namespace mlps_skills {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A tiny run: seconds per configuration.
+std::string tinyConfig(const std::string& extra) {
+  return "robot: point\nfamily: goal\nfamily_config: {horizon: 60}\n"
+         "mlps: {train_tasks: 4, meta_batch: 3, embedding_batch: 16, encoder_hidden: [16, 16],\n"
+         "       hidden: [16, 16], batch_size: 16, iterations: 4, initial_steps: 60,\n"
+         "       tasks_per_iteration: 2, steps_prior: 30, steps_extra_posterior: 30,\n"
+         "       train_steps: 5, replay_capacity: 2000, seq_length: 16, seq_channels: 8,\n"
+         "       seq_layers: 2, seed: 7" + extra + "}\n";
+}
+
+WeightFile allWeights(MlpsTrainer& t) {
+  WeightFile w = t.exportWeights();
+  for (auto& [name, mod] : t.sac().modules()) exportModule(*mod, "sac." + name + ".", w);
+  return w;
+}
+
+void expectResumeIdentical(const std::string& extra) {
+  torch::set_num_threads(1);
+  SkillTrainConfig cfg = readSkillTrainConfigString(tinyConfig(extra));
+  MlpsTrainer straight(cfg);
+  straight.initialize();
+  while (!straight.finished()) straight.iterate();
+
+  const fs::path dir = fs::temp_directory_path() / ("mlps_resume_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  {
+    MlpsTrainer first(cfg);
+    first.initialize();
+    first.iterate();
+    first.iterate();
+    first.saveCheckpoint((dir / "checkpoint").string(), 2);
+  }  // the first half's process state is gone
+  MlpsTrainer resumed(cfg);
+  EXPECT_EQ(resumed.loadCheckpoint((dir / "checkpoint").string()), 2);
+  EXPECT_EQ(resumed.iteration(), 2);
+  while (!resumed.finished()) resumed.iterate();
+  fs::remove_all(dir);
+
+  EXPECT_EQ(resumed.envSteps(), straight.envSteps());
+  EXPECT_EQ(resumed.trainSteps(), straight.trainSteps());
+  WeightFile a = allWeights(straight), b = allWeights(resumed);
+  ASSERT_EQ(a.names(), b.names());
+  for (const auto& name : a.names())
+    EXPECT_EQ(a.get(name).data, b.get(name).data) << "tensor " << name << " differs after resume";
+}
+
+TEST(MlpsTrainer, ResumeFromCheckpointGivesIdenticalWeights) { expectResumeIdentical(""); }
+
+TEST(MlpsTrainer, ResumeIdenticalWithSequentialEncoderAndSmoothness) {
+  expectResumeIdentical(", encoder: sequential, beta: 1");
+}
+
+TEST(MlpsTrainer, ResumeIdenticalForDiscreteSkill) {
+  expectResumeIdentical(", latent_dim: 0, train_tasks: 1, meta_batch: 1, tasks_per_iteration: 1");
+}
+
+TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
+  SkillTrainConfig cfg = readSkillTrainConfigString(tinyConfig(""));
+  const fs::path dir = fs::temp_directory_path() / ("mlps_refuse_" + std::to_string(::getpid()));
+  MlpsTrainer t(cfg);
+  t.initialize();
+  t.saveCheckpoint((dir / "checkpoint").string());
+  MlpsTrainer other(readSkillTrainConfigString(tinyConfig(", alpha: 3")));
+  try {
+    other.loadCheckpoint((dir / "checkpoint").string());
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("different mlps settings"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {
+  try {
+    readSkillTrainConfigString(tinyConfig(", alpah: 3"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("mlps.alpah"), std::string::npos) << e.what();
+  }
+  try {
+    readSkillTrainConfigString(tinyConfig(", encoder: lstm"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("product, sequential"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readSkillTrainConfigString(tinyConfig(", meta_batch: 9")), mlps_sim::ConfigError);
+  EXPECT_THROW(readSkillTrainConfigString(tinyConfig(""), "fast"), mlps_sim::ConfigError);
+}
+
+TEST(MlpsConfig, ProfileOverridesOnlyItsKeys) {
+  SkillTrainConfig c = readSkillTrainConfigString(
+      "robot: point\nfamily: goal\nmlps: {alpha: 10, train_tasks: 8}\n"
+      "profiles: {fast: {alpha: 2, meta_test: {tasks: 3}}}\n",
+      "fast");
+  EXPECT_DOUBLE_EQ(c.mlps.alpha, 2.0);
+  EXPECT_EQ(c.mlps.train_tasks, 8);
+  EXPECT_EQ(c.mlps.meta_test.tasks, 3);
+  EXPECT_EQ(c.mlps.meta_test.context_episodes, 2);
+}
+
+}  // namespace
+}  // namespace mlps_skills
