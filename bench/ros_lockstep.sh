@@ -11,7 +11,9 @@ if [ -z "$client" ] || [ -z "$node" ]; then
   echo "ros_lockstep.sh: ros_lockstep_client / sim_node not built (source devel/setup.bash)"; exit 1
 fi
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOSTNAME=127.0.0.1
+export ROS_MASTER_URI=http://127.0.0.1:$port
+# Loopback only: a machine whose hostname does not resolve must still run the graph.
+[ -n "${ROS_IP:-}" ] || export ROS_HOSTNAME=${ROS_HOSTNAME:-127.0.0.1}
 config="$here/config/sim/point_goal.yaml"
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }

@@ -7,6 +7,8 @@ set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
+# Loopback only: a machine whose hostname does not resolve must still run the graph.
+[ -n "${ROS_IP:-}" ] || export ROS_HOSTNAME=${ROS_HOSTNAME:-127.0.0.1}
 log=$(mktemp /tmp/mlps_demo.XXXXXX.log)
 trap 'rm -f "$log"' EXIT
 echo "demo: roslaunch launch/demo.launch (roscore on port $port)"
