@@ -16,7 +16,7 @@ deps:
 	@bash scripts/ensure_deps.sh
 
 build: deps
-	@$(CATKIN) > build.log 2>&1 || { tail -n 80 build.log; echo "build failed (full log: build.log)"; exit 1; }
+	@$(CATKIN) --force-cmake > build.log 2>&1 || { tail -n 80 build.log; echo "build failed (full log: build.log)"; exit 1; }
 	@ln -sf build/compile_commands.json compile_commands.json
 	@echo "build ok"
 
