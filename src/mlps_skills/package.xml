@@ -11,4 +11,9 @@
   <depend>roscpp</depend>
   <depend>mlps_sim</depend>
   <depend>mlps_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>std_srvs</depend>
+  <depend>rosbag</depend>
+  <exec_depend>rospy</exec_depend>
+  <test_depend>rostest</test_depend>
 </package>

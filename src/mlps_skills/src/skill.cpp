@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mlps_skills/learned_skill.h"
 #include "mlps_skills/scripted_skills.h"
 
 namespace mlps_skills {
@@ -68,6 +69,7 @@ SkillRegistry& skillRegistry() {
   static SkillRegistry* r = [] {
     auto* reg = new SkillRegistry("skill kind");
     reg->add("scripted", &makeScriptedSkill);
+    reg->add("learned", &makeLearnedSkill);  // an artifact (learned_skill.h)
     return reg;
   }();
   return *r;

@@ -1,0 +1,92 @@
+// skills.ros_call_overhead_ratio and skills.calls_per_s against a running graph (bench/skills_ros.sh
+// starts roscore, a lockstep sim_node and skill_server serving a 2 x 300 synthetic artifact):
+//   skills_ros_client <action server> <sim ns> <sim config> <artifact dir>
+// Ratio = wall time of a 300-step call through ROS / the same 300 steps in-process (same
+// artifact, same env, SkillRun); target <= 2.0. calls_per_s: back-to-back 5-step calls.
+#include <actionlib/client/simple_action_client.h>
+#include <mlps_msgs/ExecuteSkillAction.h>
+#include <mlps_msgs/ResetEnv.h>
+#include <ros/ros.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "mlps_sim/sim_config.h"
+#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/skill_runner.h"
+
+using Clock = std::chrono::steady_clock;
+using Client = actionlib::SimpleActionClient<mlps_msgs::ExecuteSkillAction>;
+
+namespace {
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+bool call(Client& c, int steps) {
+  mlps_msgs::ExecuteSkillGoal g;
+  g.z = {0.0, 0.0};
+  g.max_steps = static_cast<std::uint32_t>(steps);
+  c.sendGoal(g);
+  if (!c.waitForResult(ros::Duration(60))) return false;
+  const auto r = c.getResult();
+  return r && r->outcome == mlps_msgs::ExecuteSkillResult::TIMED_OUT && r->steps == static_cast<unsigned>(steps);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "skills_ros_client", ros::init_options::AnonymousName);
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: skills_ros_client <action server> <sim ns> <sim config> <artifact>\n");
+    return 2;
+  }
+  const std::string server = argv[1], sim = argv[2], config = argv[3], artifact = argv[4];
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  Client c(server, false);
+  if (!c.waitForServer(ros::Duration(30))) {
+    std::fprintf(stderr, "skills_ros_client: no action server %s\n", server.c_str());
+    return 1;
+  }
+  ros::NodeHandle nh;
+  auto reset = nh.serviceClient<mlps_msgs::ResetEnv>(sim + "/reset");
+  mlps_msgs::ResetEnv srv;
+  if (!reset.waitForExistence(ros::Duration(30)) || !reset.call(srv)) return 1;
+  const int steps = 300, reps = 10;
+  for (int i = 0; i < 3; ++i)
+    if (!call(c, steps)) {
+      std::fprintf(stderr, "skills_ros_client: warm-up call failed\n");
+      return 1;
+    }
+  auto t0 = Clock::now();
+  for (int i = 0; i < reps; ++i)
+    if (!call(c, steps)) return 1;
+  const double ros_s = seconds(t0) / reps;
+
+  auto cfg = mlps_sim::loadSimConfigFile(config);
+  cfg.family_config["horizon"] = 1000000;
+  auto env = mlps_sim::makeSimEnv(cfg);
+  env->reset(mlps_sim::initialTaskParams(cfg, env->family()), cfg.seed);
+  mlps_skills::LearnedSkill skill({"", artifact, 0, true, 0});
+  skill.bind(env->layout());
+  mlps_skills::CheckedGoal g;
+  g.ok = true;
+  g.k = 0;
+  g.z = {0.0, 0.0};
+  g.max_steps = steps;
+  mlps_skills::runInProcess(*env, skill, g);  // warm-up
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) mlps_skills::runInProcess(*env, skill, g);
+  const double local_s = seconds(t0) / reps;
+
+  const int short_calls = 200;
+  t0 = Clock::now();
+  for (int i = 0; i < short_calls; ++i)
+    if (!call(c, 5)) return 1;
+  const double cps = short_calls / seconds(t0);
+  std::printf("BENCH skills.ros_call_300_steps_ms %.2f ms\n", ros_s * 1e3);
+  std::printf("BENCH skills.inprocess_300_steps_ms %.2f ms\n", local_s * 1e3);
+  std::printf("BENCH skills.ros_call_overhead_ratio %.2f x\n", ros_s / local_s);
+  std::printf("BENCH skills.calls_per_s %.1f calls/s\n", cps);
+  return 0;
+}

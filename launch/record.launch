@@ -1,0 +1,11 @@
+<!-- Records sim_node's Transition stream(s) with rosbag, for trainer_node's `bags` parameter:
+       roslaunch launch/record.launch bag:=/tmp/point_goal.bag
+     Any Transition topic can be listed (e.g. "/actor0/sim/transition /actor1/sim/transition").
+     Start it next to launch/sim.launch (or train_distributed.launch) and a collector. -->
+<launch>
+  <arg name="bag" default="/tmp/mlps_transitions.bag"/>
+  <arg name="topics" default="/sim/transition"/>
+  <arg name="output" default="log"/>
+  <node name="$(anon record_transitions)" pkg="rosbag" type="record" output="$(arg output)"
+        args="--tcpnodelay -O $(arg bag) $(arg topics)"/>
+</launch>

@@ -1,0 +1,32 @@
+<!-- skill_server (one ExecuteSkill action server per skill under /skills/<name>) and, unless
+     with_sim:=false, the sim_node it drives. Scripted skills from a YAML list by default;
+     skill_dir:=DIR serves every artifact in DIR instead (k = sorted names, or skill_order). -->
+<launch>
+  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
+  <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
+  <arg name="skill_order" default=""/>    <!-- e.g. "[door, bridge]"; default: sorted names -->
+  <arg name="robot" default=""/>          <!-- passed to sim.launch -->
+  <arg name="family" default=""/>
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
+  <arg name="mode" default="lockstep"/>   <!-- lockstep | realtime, for both nodes -->
+  <arg name="sim" default="sim"/>         <!-- sim_node's name (namespace /<sim>) -->
+  <arg name="with_sim" default="true"/>
+  <arg name="output" default="screen"/>
+
+  <include if="$(arg with_sim)" file="$(dirname)/sim.launch">
+    <arg name="config" value="$(arg sim_config)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="family" value="$(arg family)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="name" value="$(arg sim)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="sim" value="/$(arg sim)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="config_dir" value="$(dirname)/../config/skills_server"/>
+    <param if="$(eval skill_dir != '')" name="skill_dir" value="$(arg skill_dir)"/>
+    <rosparam if="$(eval skill_order != '')" param="skill_order" subst_value="true">$(arg skill_order)</rosparam>
+  </node>
+</launch>

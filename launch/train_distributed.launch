@@ -1,0 +1,66 @@
+<!-- Actor-learner MLPS training on one machine: two actors (sim_node + collector, in the
+     namespaces /actor0 and /actor1, splitting the task ids) feeding one trainer_node, which
+     writes <out_dir>/<skill name> (the artifact) and checkpoint/ every artifact_every rounds;
+     the collectors act with that artifact as soon as it exists (hot reload).
+     Multi-machine: src/mlps_skills/README.md ("Scale-out"); machine="..." attributes or one
+     launch per machine with the same ROS_MASTER_URI. -->
+<launch>
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
+  <arg name="skill_config" default="$(dirname)/../config/skills_server/trainer_point_goal.yaml"/>
+  <arg name="robot" default=""/>
+  <arg name="family" default=""/>
+  <arg name="out_dir" default="/tmp/mlps_distributed"/>
+  <arg name="tasks_per_actor" default="2"/>   <!-- the skill config's train_tasks = 2 x this -->
+  <arg name="episodes_per_task" default="2"/>
+  <arg name="rounds" default="0"/>            <!-- collector passes over its tasks (0: forever) -->
+  <arg name="max_rounds" default="0"/>        <!-- trainer rounds (0: forever) -->
+  <arg name="output" default="screen"/>
+  <param name="/use_sim_time" value="false"/>  <!-- two sims: each keeps its own clock topic off -->
+
+  <group ns="actor0">
+    <include file="$(dirname)/sim.launch">
+      <arg name="config" value="$(arg sim_config)"/>
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="family" value="$(arg family)"/>
+      <arg name="use_sim_time" value="false"/>
+      <arg name="output" value="$(arg output)"/>
+    </include>
+    <param name="sim/publish_clock" value="false"/>
+    <param name="sim/marker_rate" value="0.0"/>
+    <node name="collector" pkg="mlps_skills" type="collector" output="$(arg output)">
+      <param name="sim" value="sim"/>
+      <param name="tasks" value="$(arg tasks_per_actor)"/>
+      <param name="first_task" value="0"/>
+      <param name="episodes_per_task" value="$(arg episodes_per_task)"/>
+      <param name="rounds" value="$(arg rounds)"/>
+      <param name="seed" value="1"/>
+      <param name="artifact" value="$(arg out_dir)/point_goal"/>
+    </node>
+  </group>
+  <group ns="actor1">
+    <include file="$(dirname)/sim.launch">
+      <arg name="config" value="$(arg sim_config)"/>
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="family" value="$(arg family)"/>
+      <arg name="use_sim_time" value="false"/>
+      <arg name="output" value="$(arg output)"/>
+    </include>
+    <param name="sim/publish_clock" value="false"/>
+    <param name="sim/marker_rate" value="0.0"/>
+    <node name="collector" pkg="mlps_skills" type="collector" output="$(arg output)">
+      <param name="sim" value="sim"/>
+      <param name="tasks" value="$(arg tasks_per_actor)"/>
+      <param name="first_task" value="$(arg tasks_per_actor)"/>
+      <param name="episodes_per_task" value="$(arg episodes_per_task)"/>
+      <param name="rounds" value="$(arg rounds)"/>
+      <param name="seed" value="2"/>
+      <param name="artifact" value="$(arg out_dir)/point_goal"/>
+    </node>
+  </group>
+  <node name="trainer" pkg="mlps_skills" type="trainer_node" output="$(arg output)" required="true">
+    <param name="skill_config" value="$(arg skill_config)"/>
+    <rosparam param="topics">[/actor0/sim/transition, /actor1/sim/transition]</rosparam>
+    <param name="out_dir" value="$(arg out_dir)"/>
+    <param name="max_rounds" value="$(arg max_rounds)"/>
+  </node>
+</launch>

@@ -1,0 +1,353 @@
+#include "skill_server.h"
+
+#include <mlps_msgs/Command.h>
+#include <mlps_msgs/ResetEnv.h>
+
+#include <chrono>
+
+#include "mlps_sim/ros/conversions.h"
+#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_skills/learned_skill.h"
+
+namespace mlps_skills {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+using Obs = mlps_msgs::Observation;
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::microseconds(static_cast<long long>(seconds * 1e6));
+}
+}  // namespace
+
+ros_conv::SkillServerConfig SkillServer::loadConfig(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue params;
+  YAML::Node root(YAML::NodeType::Map);
+  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
+  try {
+    return ros_conv::readSkillServerConfig(mlps_sim::ConfigReader(root, ""));
+  } catch (const mlps_sim::ConfigError& e) {
+    throw mlps_sim::ConfigError("skill_server parameters under " + pnh.getNamespace() + ": " + e.what());
+  }
+}
+
+SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::SkillServerConfig cfg)
+    : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)), lib_(ros_conv::makeLibrary(cfg_)) {
+  cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
+  obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &SkillServer::onObservation, this,
+                           ros::TransportHints().tcpNoDelay());
+  reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");
+  list_srv_ = pnh_.advertiseService("list_skills", &SkillServer::onList, this);
+  reload_srv_ = pnh_.advertiseService("reload", &SkillServer::onReload, this);
+  worker_ = std::thread([this] { workerLoop(); });
+  // One server per skill, plus <action_ns>/execute that takes the skill by name or k (for
+  // callers that pick k, like the HPS agent).
+  std::vector<std::string> servers = lib_.names();
+  for (const auto& n : servers)
+    if (n == "execute") throw mlps_sim::ConfigError("skill name 'execute' is reserved (" + cfg_.action_ns + "/execute)");
+  servers.push_back("");
+  for (const std::string& name : servers) {
+    auto s = std::make_unique<ActionServer>(
+        nh_, cfg_.action_ns + "/" + (name.empty() ? "execute" : name),
+        [this, name](GoalHandle gh) { onGoal(name, gh); }, [this](GoalHandle gh) { onCancel(gh); }, false);
+    s->start();
+    servers_.push_back(std::move(s));
+  }
+  if (cfg_.reload_period > 0)
+    reload_timer_ = nh_.createWallTimer(ros::WallDuration(cfg_.reload_period), &SkillServer::onReloadTimer, this);
+  ROS_INFO("skill_server: %d skills under %s (%s), sim %s, mode %s", lib_.size(), cfg_.action_ns.c_str(),
+           mlps_sim::joinStrings(lib_.names()).c_str(), cfg_.sim.c_str(), cfg_.runner.mode.c_str());
+}
+
+SkillServer::~SkillServer() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    preempt_ = true;
+    preempt_why_ = "skill_server shutting down";
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void SkillServer::onObservation(const ros::MessageEvent<Obs const>& ev) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = ev.getConstMessage();
+    latest_publisher_ = ev.getPublisherName();
+    ++obs_count_;
+  }
+  cv_.notify_all();
+}
+
+bool SkillServer::simConnected() const {
+  return obs_sub_.getNumPublishers() > 0 && cmd_pub_.getNumSubscribers() > 0;
+}
+
+void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
+  const auto goal = gh.getGoal();
+  CheckedGoal checked;
+  {
+    std::lock_guard<std::mutex> lock(lib_mutex_);
+    checked = checkGoal(lib_, ros_conv::goalFromMsg(*goal), cfg_.runner, server);
+  }
+  if (!checked.ok) {
+    ROS_WARN("skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
+             server.empty() ? "execute" : server.c_str(),
+             checked.message.c_str());
+    gh.setRejected(ros_conv::rejectedResult(checked.message), checked.message);
+    return;
+  }
+  gh.setAccepted(checked.clipped ? checked.message : "");
+  std::optional<GoalHandle> superseded;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) superseded = pending_->gh;
+    pending_ = Pending{gh, checked};
+    if (active_) {  // one robot: the newest goal wins (see README, "Preemption")
+      preempt_ = true;
+      preempt_why_ = "preempted by a new goal on " + cfg_.action_ns + "/" + (server.empty() ? "execute" : server);
+    }
+  }
+  if (superseded) {
+    mlps_msgs::ExecuteSkillResult r;
+    r.outcome = mlps_msgs::ExecuteSkillResult::PREEMPTED;
+    r.message = "superseded by a newer goal before it started";
+    superseded->setCanceled(r, r.message);
+  }
+  cv_.notify_all();
+}
+
+void SkillServer::onCancel(GoalHandle gh) {
+  std::optional<GoalHandle> recalled;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_ && *active_ == gh) {
+      preempt_ = true;
+      preempt_why_ = "canceled by the client";
+    } else if (pending_ && pending_->gh == gh) {
+      recalled = pending_->gh;
+      pending_.reset();
+    }
+  }
+  cv_.notify_all();
+  if (recalled) {
+    mlps_msgs::ExecuteSkillResult r;
+    r.outcome = mlps_msgs::ExecuteSkillResult::PREEMPTED;
+    r.message = "canceled before it started";
+    recalled->setCanceled(r, r.message);
+  }
+}
+
+void SkillServer::workerLoop() {
+  while (true) {
+    Pending p;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [&] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      p = std::move(*pending_);
+      pending_.reset();
+      active_ = p.gh;
+      preempt_ = false;
+      preempt_why_.clear();
+    }
+    {
+      std::lock_guard<std::mutex> run(run_mutex_);
+      std::string report;
+      if (applyStaged(&report)) ROS_INFO("skill_server: %s", report.c_str());
+      execute(std::move(p));
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_.reset();
+  }
+}
+
+mlps_msgs::Observation::ConstPtr SkillServer::waitForSim(double timeout) {
+  const auto deadline = after(timeout);
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    if (!simConnected()) latest_.reset();  // a stale observation of a sim_node that is gone
+    else if (latest_) return latest_;
+    if (preempt_ || Clock::now() >= deadline) return nullptr;
+    cv_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+}
+
+mlps_msgs::Observation::ConstPtr SkillServer::waitForObservation(
+    std::uint64_t after_count, double timeout, const std::function<bool(const Obs&)>& accept) {
+  const auto deadline = after(timeout);
+  std::unique_lock<std::mutex> lock(mutex_);
+  std::uint64_t seen = after_count;
+  while (true) {
+    if (obs_count_ > seen && latest_) {
+      seen = obs_count_;
+      if (accept(*latest_)) return latest_;
+    }
+    if (Clock::now() >= deadline) return nullptr;
+    cv_.wait_until(lock, std::min(deadline, after(0.05)));
+  }
+}
+
+void SkillServer::sendCommand(const std::vector<double>& action) {
+  mlps_msgs::Command c;
+  c.header.stamp = ros::Time::now();
+  c.data = action;
+  cmd_pub_.publish(c);
+}
+
+void SkillServer::execute(Pending p) {
+  GoalHandle& gh = p.gh;
+  Skill& skill = lib_.at(p.goal.k);
+  const std::string where = cfg_.action_ns + "/" + skill.info().name;
+  const bool lockstep = cfg_.runner.mode == "lockstep";
+  SkillRun run(skill, p.goal, cfg_.runner.feedback_every);
+  auto finish = [&](const RunStatus& st, const Obs* last) {
+    if (!lockstep && last) sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
+    const auto result = ros_conv::toResultMsg(st, run.steps(), run.totalReturn(), last);
+    ROS_INFO("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
+             st.message.c_str(), run.totalReturn());
+    if (st.outcome == SkillOutcome::Succeeded) gh.setSucceeded(result, st.message);
+    else if (st.outcome == SkillOutcome::Preempted) gh.setCanceled(result, st.message);
+    else gh.setAborted(result, st.message);
+  };
+
+  Obs::ConstPtr obs = waitForSim(cfg_.runner.sim_wait);
+  if (!obs) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (preempt_) return finish(run.preempt(preempt_why_), nullptr);
+    return finish(run.abort("no sim_node at " + cfg_.sim + " (waited " + std::to_string(cfg_.runner.sim_wait) +
+                            " s for " + cfg_.sim + "/observation and a subscriber of " + cfg_.sim +
+                            "/command)"), nullptr);
+  }
+  if (obs->done && cfg_.runner.reset_if_done) {
+    mlps_msgs::ResetEnv srv;
+    if (!reset_client_.call(srv) || !srv.response.success)
+      return finish(run.abort("the episode had ended and " + cfg_.sim + "/reset failed: " + srv.response.message), obs.get());
+    obs = boost::make_shared<Obs>(srv.response.observation);
+  }
+  std::uint64_t count;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    count = obs_count_;
+  }
+  try {
+    binding_.ensure(lib_, mlps_sim::ros_conv::layoutFromMsg(obs->layout));
+  } catch (const std::exception& e) {
+    binding_.invalidate();
+    return finish(run.abort(std::string("the skills cannot read this observation: ") + e.what()), obs.get());
+  }
+  RunStatus st = run.start(obs->data, obs->done, obs->reason);
+  mlps_msgs::ExecuteSkillFeedback fb;
+  while (!st.finished) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (preempt_) {
+        st = run.preempt(preempt_why_);
+        break;
+      }
+    }
+    sendCommand(run.action());
+    const std::uint64_t episode = obs->episode;
+    const std::uint32_t step = obs->step;
+    // Lockstep: exactly the observation of this command. Realtime: the next one that arrives.
+    Obs::ConstPtr next = waitForObservation(count, cfg_.runner.step_timeout, [&](const Obs& o) {
+      return o.episode != episode || o.step != step;
+    });
+    if (!next) {
+      st = run.abort("no observation from " + cfg_.sim + " within " + std::to_string(cfg_.runner.step_timeout) +
+                     " s of a command (sim_node gone or paused?)");
+      break;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      count = obs_count_;
+    }
+    if (next->episode != episode || (lockstep && next->step != step + 1) || next->step < step) {
+      obs = next;
+      st = run.abort("sim_node started a new episode (or restarted) during the goal: expected episode " +
+                     std::to_string(episode) + " step " + std::to_string(step + 1) + ", got episode " +
+                     std::to_string(next->episode) + " step " + std::to_string(next->step));
+      break;
+    }
+    obs = next;
+    st = run.observe(ros_conv::observedStep(*obs));
+    if (!st.finished && run.feedbackDue()) {
+      fb.step = static_cast<std::uint32_t>(run.steps());
+      fb.return_so_far = run.totalReturn();
+      fb.observation = *obs;
+      gh.publishFeedback(fb);
+    }
+  }
+  finish(st, obs.get());
+}
+
+bool SkillServer::applyStaged(std::string* report) {
+  bool any = false;
+  std::lock_guard<std::mutex> lock(lib_mutex_);
+  for (int k = 0; k < lib_.size(); ++k) {
+    auto* l = dynamic_cast<LearnedSkill*>(&lib_.at(k));
+    if (l && l->applyStaged()) {
+      any = true;
+      if (report)
+        *report += "skill '" + l->info().name + "': now serving artifact generation " +
+                   std::to_string(l->generation()) + " of " + l->artifactDir() + "; ";
+    }
+  }
+  return any;
+}
+
+std::string SkillServer::checkArtifacts(bool force, bool* ok) {
+  std::string msg;
+  std::lock_guard<std::mutex> lock(lib_mutex_);  // loading reads what applyStaged writes
+  for (int k = 0; k < lib_.size(); ++k) {
+    auto* l = dynamic_cast<LearnedSkill*>(&lib_.at(k));
+    if (!l) continue;
+    try {
+      if (force) {
+        l->stageReload();
+        msg += "skill '" + l->info().name + "': loaded; ";
+      } else if (l->reloadIfChanged()) {
+        msg += "skill '" + l->info().name + "': changed on disk, loaded; ";
+      }
+    } catch (const std::exception& e) {
+      if (ok) *ok = false;
+      msg += "skill '" + l->info().name + "': reload refused, keeps the running weights: " + e.what() + "; ";
+    }
+  }
+  return msg;
+}
+
+bool SkillServer::onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  bool ok = true;
+  std::string msg = checkArtifacts(true, &ok);
+  std::unique_lock<std::mutex> run(run_mutex_, std::try_to_lock);
+  if (run.owns_lock()) {
+    applyStaged(nullptr);
+    msg += "applied now (no goal active)";
+  } else {
+    msg += "applies from the next goal (a goal is active)";
+  }
+  res.success = ok;
+  res.message = msg;
+  ROS_INFO("skill_server: reload: %s", msg.c_str());
+  return true;
+}
+
+void SkillServer::onReloadTimer(const ros::WallTimerEvent&) {
+  bool ok = true;
+  const std::string msg = checkArtifacts(false, &ok);
+  if (!msg.empty() && ok) ROS_INFO("skill_server: %s", msg.c_str());
+  if (!msg.empty() && !ok) ROS_ERROR("skill_server: %s", msg.c_str());
+  std::unique_lock<std::mutex> run(run_mutex_, std::try_to_lock);
+  std::string report;
+  if (run.owns_lock() && applyStaged(&report)) ROS_INFO("skill_server: %s", report.c_str());
+}
+
+bool SkillServer::onList(mlps_msgs::ListSkills::Request&, mlps_msgs::ListSkills::Response& res) {
+  std::lock_guard<std::mutex> lock(lib_mutex_);
+  for (int k = 0; k < lib_.size(); ++k) res.skills.push_back(ros_conv::toSkillInfoMsg(lib_.info(k), k));
+  return true;
+}
+
+}  // namespace mlps_skills

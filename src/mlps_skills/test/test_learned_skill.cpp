@@ -1,0 +1,168 @@
+// LearnedSkill: artifact loading through the skill registry, exact actions of a known policy,
+// binding against an env layout, artifact directories in order, and hot reload between goals.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/skill_library.h"
+#include "mlps_skills/synthetic_artifact.h"
+
+namespace fs = std::filesystem;
+
+namespace mlps_skills {
+namespace {
+
+std::unique_ptr<mlps_sim::Env> pointGoal() {
+  YAML::Node empty(YAML::NodeType::Map);
+  return mlps_sim::makeEnv("point", mlps_sim::ConfigReader(empty, "robot"), "goal",
+                           mlps_sim::ConfigReader(YAML::Clone(empty), "family"));
+}
+
+struct TmpDir {
+  fs::path path;
+  TmpDir() {
+    std::string t = (fs::temp_directory_path() / "learned_skill_XXXXXX").string();
+    path = ::mkdtemp(&t[0]);
+  }
+  ~TmpDir() { fs::remove_all(path); }
+};
+
+SyntheticArtifactSpec spec(const mlps_sim::Env& env, double bias0) {
+  SyntheticArtifactSpec s;
+  s.name = "push";
+  s.layout = env.layout();
+  s.action_dim = env.actionDim();
+  s.z_dim = 2;
+  s.duration = 77;
+  s.z_lower = {-0.5, -2.0};
+  s.z_upper = {0.5, 2.0};
+  s.action_bias = {bias0, 0.0};
+  s.z_gain = 0.5;
+  return s;
+}
+
+TEST(LearnedSkill, LoadsThroughTheRegistryAndActsAsTheArtifactSays) {
+  auto env = pointGoal();
+  env->resetSampled(3);
+  TmpDir tmp;
+  writeSyntheticArtifact((tmp.path / "push").string(), spec(*env, 0.3));
+  setSkillBaseDir(tmp.path.string());
+  SkillLibrary lib = SkillLibrary::fromString("[{name: mover, kind: learned, artifact: push}]");
+  setSkillBaseDir("");
+  ASSERT_EQ(lib.size(), 1);
+  const SkillInfo& info = lib.info(0);
+  EXPECT_EQ(info.name, "mover");
+  EXPECT_EQ(info.z_dim, 2);
+  EXPECT_EQ(info.duration, 77);
+  EXPECT_EQ(info.z_lower, (std::vector<double>{-0.5, -2.0}));
+  lib.bind(env->layout());
+  std::vector<double> a;
+  lib.at(0).begin({0.4, -1.0});
+  lib.at(0).act(env->observation(), a);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_NEAR(a[0], std::tanh(0.3 + 0.5 * 0.4), 1e-5);
+  EXPECT_NEAR(a[1], std::tanh(0.5 * -1.0), 1e-5);
+}
+
+TEST(LearnedSkill, MissingArtifactAndUnknownKeysNameTheProblem) {
+  try {
+    SkillLibrary::fromString("[{name: a, kind: learned, artifact: /nonexistent/skill}]");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/skill"), std::string::npos) << e.what();
+  }
+  try {
+    SkillLibrary::fromString("[{name: a, kind: learned, artifact: x, gain: 2}]");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("gain"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LearnedSkill, BindRejectsALayoutWithoutThePolicyInputs) {
+  auto env = pointGoal();
+  env->resetSampled(0);
+  TmpDir tmp;
+  writeSyntheticArtifact((tmp.path / "s").string(), spec(*env, 0.0));
+  LearnedSkill skill({"", (tmp.path / "s").string(), 0, true, 0});
+  mlps_sim::ObsLayout other;
+  other.add("x", 1);
+  other.add("q", 4);
+  try {
+    skill.bind(other);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'y'"), std::string::npos) << e.what();
+  }
+  std::vector<double> a;
+  EXPECT_THROW(skill.act(env->observation(), a), std::logic_error);  // never bound
+}
+
+TEST(LearnedSkill, ArtifactDirectoriesDefineKInTheConfiguredOrder) {
+  auto env = pointGoal();
+  env->resetSampled(0);
+  TmpDir tmp;
+  for (const char* n : {"b_skill", "a_skill", "c_skill"}) {
+    auto s = spec(*env, 0.0);
+    s.name = n;
+    writeSyntheticArtifact((tmp.path / n).string(), s);
+  }
+  fs::create_directory(tmp.path / "not_an_artifact");
+  SkillLibrary sorted = loadArtifactLibrary(tmp.path.string());
+  EXPECT_EQ(sorted.names(), (std::vector<std::string>{"a_skill", "b_skill", "c_skill"}));
+  SkillLibrary ordered = loadArtifactLibrary(tmp.path.string(), {"c_skill", "a_skill"});
+  EXPECT_EQ(ordered.names(), (std::vector<std::string>{"c_skill", "a_skill"}));
+  EXPECT_EQ(ordered.index("a_skill"), 1);
+  try {
+    artifactDirs(tmp.path.string(), {"a_skill", "zzz"});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("zzz"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(artifactDirs((tmp.path / "not_an_artifact").string()), std::invalid_argument);
+}
+
+TEST(LearnedSkill, HotReloadAppliesOnlyWhenTheServerSaysSo) {
+  auto env = pointGoal();
+  env->resetSampled(0);
+  TmpDir tmp;
+  const std::string dir = (tmp.path / "s").string();
+  writeSyntheticArtifact(dir, spec(*env, 0.5));
+  LearnedSkill skill({"", dir, 0, true, 0});
+  skill.bind(env->layout());
+  skill.begin({0.0, 0.0});
+  std::vector<double> a;
+  skill.act(env->observation(), a);
+  EXPECT_NEAR(a[0], std::tanh(0.5), 1e-5);
+  EXPECT_FALSE(skill.reloadIfChanged());  // unchanged files: nothing to do
+
+  writeSyntheticArtifact(dir, spec(*env, -0.5));  // a trainer replaced it mid-goal
+  EXPECT_TRUE(skill.reloadIfChanged());
+  EXPECT_TRUE(skill.hasStaged());
+  skill.act(env->observation(), a);  // the active goal keeps its weights
+  EXPECT_NEAR(a[0], std::tanh(0.5), 1e-5);
+  EXPECT_TRUE(skill.applyStaged());  // between goals
+  EXPECT_EQ(skill.generation(), 2);
+  skill.begin({0.0, 0.0});
+  skill.act(env->observation(), a);  // binding kept across the swap
+  EXPECT_NEAR(a[0], std::tanh(-0.5), 1e-5);
+  EXPECT_FALSE(skill.applyStaged());
+
+  auto bad = spec(*env, 0.0);
+  bad.z_dim = 1;
+  bad.z_lower = {-1};
+  bad.z_upper = {1};
+  writeSyntheticArtifact(dir, bad);  // no longer fits: refused, old weights stay
+  EXPECT_THROW(skill.reloadIfChanged(), ArtifactError);
+  EXPECT_FALSE(skill.reloadIfChanged());  // reported once per change
+  EXPECT_FALSE(skill.hasStaged());
+  skill.act(env->observation(), a);
+  EXPECT_NEAR(a[0], std::tanh(-0.5), 1e-5);
+}
+
+}  // namespace
+}  // namespace mlps_skills

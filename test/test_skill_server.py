@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""rostest: skill_server's actions and services against a running lockstep sim_node."""
+import math
+import threading
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult, Observation
+from mlps_msgs.srv import ListSkills, ResetEnv
+
+R = ExecuteSkillResult
+
+
+class SkillServerTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_skill_server")
+        cls.clients = {}
+        for name in ("door", "go", "execute"):
+            c = actionlib.SimpleActionClient("/skills/" + name, ExecuteSkillAction)
+            assert c.wait_for_server(rospy.Duration(30)), "no /skills/" + name
+            cls.clients[name] = c
+        rospy.wait_for_service("/sim/reset", 30)
+        rospy.wait_for_service("/skill_server/list_skills", 30)
+        cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
+        cls.latest = None
+        cls.obs_event = threading.Event()
+        rospy.Subscriber("/sim/observation", Observation, cls.on_obs)
+
+    @classmethod
+    def on_obs(cls, msg):
+        cls.latest = msg
+        cls.obs_event.set()
+
+    def reset(self):
+        res = self.reset_srv()
+        self.assertTrue(res.success, res.message)
+        return res.observation
+
+    def call(self, name, z, skill="", k=0, max_steps=0, timeout=60.0):
+        feedback = []
+        c = self.clients[name]
+        c.send_goal(ExecuteSkillGoal(skill=skill, k=k, z=z, max_steps=max_steps),
+                    feedback_cb=feedback.append)
+        self.assertTrue(c.wait_for_result(rospy.Duration(timeout)), "no result from /skills/" + name)
+        return c.get_state(), c.get_result(), feedback
+
+    def test_list_skills(self):
+        skills = rospy.ServiceProxy("/skill_server/list_skills", ListSkills)().skills
+        self.assertEqual([s.name for s in skills], ["door", "go"])
+        self.assertEqual([s.k for s in skills], [0, 1])
+        self.assertEqual(skills[0].z_dim, 1)
+        self.assertEqual(list(skills[1].z_lower), [-1.0, -1.0])
+        self.assertEqual(skills[0].duration, 300)
+
+    def test_call_succeeds_with_feedback(self):
+        start = self.reset()
+        state, result, feedback = self.call("door", [0.4])
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        self.assertEqual(result.outcome, R.SUCCEEDED)
+        self.assertGreater(result.steps, 10)
+        self.assertGreater(result.total_return, 0.0)
+        self.assertTrue(result.final_observation.success)
+        self.assertEqual(result.final_observation.episode, start.episode)
+        self.assertEqual(result.final_observation.step, result.steps)
+        self.assertGreaterEqual(len(feedback), result.steps // 5 - 1)  # feedback_every 5
+        self.assertEqual([f.step for f in feedback[:3]], [5, 10, 15])
+        self.assertEqual(feedback[0].observation.step, 5)
+
+    def test_cancel_is_preempted_quickly_and_leaves_the_sim_still(self):
+        self.reset()
+        c = self.clients["door"]
+        got_feedback = threading.Event()
+        c.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=5000),  # a wrong door: runs long
+                    feedback_cb=lambda f: got_feedback.set())
+        self.assertTrue(got_feedback.wait(10.0))
+        t0 = time.monotonic()
+        c.cancel_goal()
+        self.assertTrue(c.wait_for_result(rospy.Duration(5)))
+        latency = time.monotonic() - t0
+        self.assertLess(latency, 1.0, "PREEMPTED must arrive within 1 s of the cancel")
+        self.assertEqual(c.get_state(), GoalStatus.PREEMPTED)
+        result = c.get_result()
+        self.assertEqual(result.outcome, R.PREEMPTED)
+        self.assertIn("canceled", result.message)
+        # No command after the cancel: the sim stays at the final observation's step.
+        time.sleep(0.3)
+        self.assertEqual(self.latest.step, result.final_observation.step)
+        self.assertFalse(self.latest.done)
+
+    def test_bad_goals_are_rejected_and_the_server_keeps_serving(self):
+        bad = [
+            ("door", dict(z=[0.1, 0.2]), "expects z of length 1"),
+            ("door", dict(z=[float("nan")]), "not finite"),
+            ("door", dict(z=[float("inf")]), "not finite"),
+            ("door", dict(z=[0.1], skill="fly"), "/skills/fly"),
+            ("execute", dict(z=[0.1], skill="fly"), "door, go"),
+            ("execute", dict(z=[], k=7), "k = 7"),
+            ("go", dict(z=[0.1, 0.1], max_steps=10 ** 6), "max_steps"),
+        ]
+        for server, kw, expected in bad:
+            state, result, _ = self.call(server, **kw)
+            self.assertEqual(state, GoalStatus.REJECTED, (server, kw))
+            self.assertEqual(result.outcome, R.REJECTED)
+            self.assertIn(expected, result.message)
+        self.reset()
+        state, result, _ = self.call("execute", [0.4], k=0)  # door by k
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+
+    def test_out_of_bounds_z_is_clipped_and_said_so(self):
+        self.reset()
+        state, result, _ = self.call("go", [0.2, 1.5])
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        self.assertIn("clipped", result.message)
+
+    def test_step_limit_and_episode_end(self):
+        self.reset()
+        state, result, _ = self.call("door", [0.4], max_steps=7)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(result.outcome, R.TIMED_OUT)
+        self.assertEqual(result.steps, 7)
+        # Walking into the wall until the episode's horizon (400) ends it: FAILED with the reason.
+        state, result, _ = self.call("door", [-0.9], max_steps=5000)
+        self.assertEqual(result.outcome, R.FAILED, result.message)
+        self.assertIn("timeout", result.message)
+        # A goal on the ended episode fails at once and says to reset; after a reset it works.
+        state, result, _ = self.call("door", [0.4])
+        self.assertEqual(result.outcome, R.FAILED)
+        self.assertIn("reset", result.message)
+
+    def test_reset_between_goals(self):
+        self.reset()
+        state, result, _ = self.call("go", [0.1, 0.2])
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        obs = self.reset()
+        state, result, _ = self.call("door", [0.4])
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        self.assertEqual(result.final_observation.episode, obs.episode)
+
+    def test_new_goal_preempts_the_active_one(self):
+        self.reset()
+        first = self.clients["door"]
+        started = threading.Event()
+        first.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=5000), feedback_cb=lambda f: started.set())
+        self.assertTrue(started.wait(10.0))
+        state, result, _ = self.call("go", [0.1, -0.1])
+        self.assertTrue(first.wait_for_result(rospy.Duration(5)))
+        self.assertEqual(first.get_state(), GoalStatus.PREEMPTED)
+        self.assertIn("preempted by a new goal on /skills/go", first.get_result().message)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("mlps_sim", "test_skill_server", SkillServerTest)

@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""rostest: record a bag of collected Transitions -> trainer_node -> artifact -> skill_server;
+and hot reload of an artifact between goals (never during one)."""
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import actionlib
+import rosbag
+import rosgraph
+import roslib.packages
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult
+from mlps_msgs.srv import ListSkills, ResetEnv
+from std_srvs.srv import Trigger
+
+
+def exe(pkg, name):
+    found = roslib.packages.find_node(pkg, name)
+    assert found, "%s/%s not built" % (pkg, name)
+    return found[0]
+
+
+class LearnedSkillsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_skills_learned")
+        cls.tmp = tempfile.mkdtemp(prefix="skills_learned_")
+        cls.procs = []
+
+    @classmethod
+    def tearDownClass(cls):
+        for p in cls.procs:
+            if p.poll() is None:
+                p.terminate()
+                p.wait(10)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def spawn(self, args, name):
+        log = open(os.path.join(self.tmp, name + ".log"), "w")
+        p = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT)
+        self.procs.append(p)
+        return p
+
+    def log(self, name):
+        with open(os.path.join(self.tmp, name + ".log")) as f:
+            return f.read()
+
+    def wait_subscribed(self, topic, timeout=20.0):
+        master = rosgraph.Master("/test_skills_learned")
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            _, subs, _ = master.getSystemState()
+            if any(t == topic and len(nodes) > 0 for t, nodes in subs):
+                return
+            time.sleep(0.1)
+        self.fail("nobody subscribed to " + topic)
+
+    def start_server(self, name, sim, action_ns, skill_dir, reload_period=0.0):
+        self.spawn([exe("mlps_skills", "skill_server"), "__name:=" + name, "_sim:=" + sim,
+                    "_action_ns:=" + action_ns, "_skill_dir:=" + skill_dir,
+                    "_reload_period:=%g" % reload_period], name)
+        rospy.wait_for_service("/%s/list_skills" % name, 30)
+
+    def client(self, server):
+        c = actionlib.SimpleActionClient(server, ExecuteSkillAction)
+        self.assertTrue(c.wait_for_server(rospy.Duration(30)), server)
+        return c
+
+    def test_bag_to_trainer_to_served_artifact(self):
+        bag = os.path.join(self.tmp, "transitions.bag")
+        rec = self.spawn(["rosbag", "record", "-O", bag, "/sim/transition"], "record")
+        self.wait_subscribed("/sim/transition")
+        # 4 tasks x 1 episode of the 60-step horizon = 240 transitions, random actions.
+        collector = self.spawn([exe("mlps_skills", "collector"), "__name:=collector", "_sim:=/sim",
+                                "_tasks:=4", "_episodes_per_task:=1", "_rounds:=1"], "collector")
+        self.assertEqual(collector.wait(60), 0, self.log("collector"))
+        time.sleep(0.5)  # let rosbag write the last messages it received
+        rec.send_signal(signal.SIGINT)
+        rec.wait(20)
+        with rosbag.Bag(bag) as b:
+            msgs = [m for _, m, _ in b.read_messages(topics=["/sim/transition"])]
+        self.assertEqual(len(msgs), 240)
+        self.assertEqual(sorted({m.task_id for m in msgs}), [0, 1, 2, 3])
+        self.assertEqual(sum(m.done for m in msgs), 4)
+
+        out = os.path.join(self.tmp, "trained")
+        trainer = self.spawn([exe("mlps_skills", "trainer_node"), "__name:=trainer",
+                              "_skill_config:=" + rospy.get_param("~skill_config"),
+                              "_topics:=[]", "_bags:=[%s]" % bag, "_out_dir:=" + out,
+                              "_max_rounds:=2", "_updates_per_round:=5",
+                              "_min_transitions_per_task:=60"], "trainer")
+        self.assertEqual(trainer.wait(120), 0, self.log("trainer"))
+        self.assertIn("round 2", self.log("trainer"))
+        self.assertTrue(os.path.exists(os.path.join(out, "point_goal", "skill.yaml")))
+        self.assertTrue(os.path.exists(os.path.join(out, "checkpoint", "state.yaml")))
+
+        self.start_server("learned_server", "/sim", "/learned", out)
+        skills = rospy.ServiceProxy("/learned_server/list_skills", ListSkills)().skills
+        self.assertEqual([s.name for s in skills], ["point_goal"])
+        self.assertEqual(skills[0].z_dim, 2)
+        rospy.ServiceProxy("/sim/reset", ResetEnv)()
+        c = self.client("/learned/point_goal")
+        c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=20))
+        self.assertTrue(c.wait_for_result(rospy.Duration(30)))
+        r = c.get_result()
+        self.assertIn(r.outcome, (ExecuteSkillResult.TIMED_OUT, ExecuteSkillResult.SUCCEEDED,
+                                  ExecuteSkillResult.FAILED), r.message)
+        self.assertGreater(r.steps, 0)
+
+    def make_artifact(self, d, bias_x):
+        subprocess.check_call([exe("mlps_skills", "mlps_make_artifact"), "--sim-config",
+                               rospy.get_param("~sim_config"), "--out", d, "--name", "push",
+                               "--bias", "%g,0" % bias_x], stdout=subprocess.DEVNULL)
+
+    def test_hot_reload_swaps_weights_between_goals(self):
+        skills = os.path.join(self.tmp, "reload")
+        os.makedirs(skills)
+        art = os.path.join(skills, "push")
+        self.make_artifact(art, 0.3)  # pushes +x
+        self.start_server("reload_server", "/sim_long", "/reload", skills, reload_period=0.2)
+        c = self.client("/reload/push")
+        rospy.ServiceProxy("/sim_long/reset", ResetEnv)()
+
+        def run(max_steps):
+            c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=max_steps))
+            self.assertTrue(c.wait_for_result(rospy.Duration(60)))
+            r = c.get_result()
+            self.assertEqual(r.outcome, ExecuteSkillResult.TIMED_OUT, r.message)
+            return r.final_observation.data[0]
+
+        x0 = rospy.ServiceProxy("/sim_long/reset", ResetEnv)().observation.data[0]
+        x1 = run(30)
+        self.assertGreater(x1 - x0, 0.3)
+
+        # A long goal is active while the artifact is replaced: it keeps the old weights.
+        feedback = []
+        got = threading.Event()
+        c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=100000),
+                    feedback_cb=lambda f: (feedback.append(f.observation.data[0]), got.set()))
+        self.assertTrue(got.wait(10))
+        self.make_artifact(art, -0.3)  # pushes -x
+        res = rospy.ServiceProxy("/reload_server/reload", Trigger)()
+        self.assertTrue(res.success, res.message)
+        self.assertIn("next goal", res.message)
+        n = len(feedback)
+        time.sleep(0.5)
+        self.assertEqual(c.get_state(), GoalStatus.ACTIVE)
+        c.cancel_goal()
+        self.assertTrue(c.wait_for_result(rospy.Duration(10)))
+        self.assertGreater(len(feedback), n)
+        after = feedback[n - 1:]
+        self.assertTrue(all(b >= a - 1e-6 for a, b in zip(after, after[1:])),
+                        "x decreased during the active goal: new weights applied mid-goal")
+        x2 = c.get_result().final_observation.data[0]
+
+        x3 = run(30)  # the next goal uses the new weights
+        self.assertLess(x3 - x2, -0.3)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("mlps_sim", "test_skills_learned", LearnedSkillsTest)
