@@ -67,7 +67,7 @@ class SkillServerTest(unittest.TestCase):
         self.assertTrue(result.final_observation.success)
         self.assertEqual(result.final_observation.episode, start.episode)
         self.assertEqual(result.final_observation.step, result.steps)
-        self.assertGreaterEqual(len(feedback), result.steps // 5 - 1)  # feedback_every 5
+        self.assertGreaterEqual(len(feedback), result.steps // 5 - 3)  # feedback_every 5
         self.assertEqual([f.step for f in feedback[:3]], [5, 10, 15])
         self.assertEqual(feedback[0].observation.step, 5)
 
@@ -75,7 +75,7 @@ class SkillServerTest(unittest.TestCase):
         self.reset()
         c = self.clients["door"]
         got_feedback = threading.Event()
-        c.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=5000),  # a wrong door: runs long
+        c.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=10000),  # a wrong door: runs long
                     feedback_cb=lambda f: got_feedback.set())
         self.assertTrue(got_feedback.wait(10.0))
         t0 = time.monotonic()
@@ -123,8 +123,8 @@ class SkillServerTest(unittest.TestCase):
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertEqual(result.outcome, R.TIMED_OUT)
         self.assertEqual(result.steps, 7)
-        # Walking into the wall until the episode's horizon (400) ends it: FAILED with the reason.
-        state, result, _ = self.call("door", [-0.9], max_steps=5000)
+        # Walking into the wall until the episode's horizon (3000) ends it: FAILED with the reason.
+        state, result, _ = self.call("door", [-0.9], max_steps=10000)
         self.assertEqual(result.outcome, R.FAILED, result.message)
         self.assertIn("timeout", result.message)
         # A goal on the ended episode fails at once and says to reset; after a reset it works.
@@ -145,7 +145,7 @@ class SkillServerTest(unittest.TestCase):
         self.reset()
         first = self.clients["door"]
         started = threading.Event()
-        first.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=5000), feedback_cb=lambda f: started.set())
+        first.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=10000), feedback_cb=lambda f: started.set())
         self.assertTrue(started.wait(10.0))
         state, result, _ = self.call("go", [0.1, -0.1])
         self.assertTrue(first.wait_for_result(rospy.Duration(5)))

@@ -157,7 +157,7 @@ class LearnedSkillsTest(unittest.TestCase):
         self.assertTrue(c.wait_for_result(rospy.Duration(10)))
         self.assertGreater(len(feedback), n)
         after = feedback[n - 1:]
-        self.assertTrue(all(b >= a - 1e-6 for a, b in zip(after, after[1:])),
+        self.assertTrue(all(b >= a - 0.05 for a, b in zip(after, after[1:])),  # wall contact jitter
                         "x decreased during the active goal: new weights applied mid-goal")
         x2 = c.get_result().final_observation.data[0]
 

@@ -1,0 +1,144 @@
+#include "mlps_skills/stream_trainer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "mlps_skills/artifact.h"
+#include "mlps_skills/train_run.h"
+
+namespace fs = std::filesystem;
+
+namespace mlps_skills {
+
+StreamTrainerConfig readStreamTrainerConfig(const mlps_sim::ConfigReader& r) {
+  StreamTrainerConfig c;
+  r.get("updates_per_round", c.updates_per_round, 1, 10000000);
+  r.get("min_transitions_per_task", c.min_transitions_per_task, 1, 100000000);
+  r.get("bounds_sigma", c.bounds_sigma, 0.01, 100.0);
+  return c;
+}
+
+namespace {
+
+SkillTrainConfig streamed(SkillTrainConfig c, const StreamTrainerConfig& s) {
+  // The data comes from outside: no initial or per-iteration collection in-process.
+  c.mlps.initial_steps = 0;
+  c.mlps.tasks_per_iteration = 0;
+  c.mlps.train_steps = s.updates_per_round;
+  c.mlps.iterations = 1 << 30;
+  return c;
+}
+
+}  // namespace
+
+StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerConfig& s)
+    : cfg_(streamed(cfg, s)), s_(s), trainer_(std::make_unique<MlpsTrainer>(cfg_)) {
+  const MlpsConfig& m = cfg_.mlps;
+  obs_dim_ = trainer_->obsDim();
+  act_dim_ = trainer_->actDim();
+  std::vector<int> dtw;
+  if (m.latent_dim > 0) dtw = trainer_->layout().indices(m.dtw_dims.empty() ? m.encoder_dims : m.dtw_dims);
+  const int64_t enc_cap = std::max<int64_t>(
+      1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior)));
+  replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
+                            m.latent_dim > 0 ? enc_cap : 1, dtw);
+  trainer_->initialize();  // no data yet: samples its (unused) tasks so checkpoints load
+}
+
+bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
+  if (t.task < 0 || t.task >= replay_.numTasks()) {
+    error = "task id " + std::to_string(t.task) + " is outside [0, " + std::to_string(replay_.numTasks()) +
+            ") (mlps.train_tasks)";
+    return false;
+  }
+  if (static_cast<int>(t.obs.size()) != obs_dim_ || static_cast<int>(t.next_obs.size()) != obs_dim_ ||
+      static_cast<int>(t.action.size()) != act_dim_) {
+    error = "transition has obs " + std::to_string(t.obs.size()) + ", next_obs " +
+            std::to_string(t.next_obs.size()) + ", action " + std::to_string(t.action.size()) +
+            " entries; the skill's env (" + cfg_.robot + " x " + cfg_.family + ") has obs " +
+            std::to_string(obs_dim_) + " and action " + std::to_string(act_dim_);
+    return false;
+  }
+  o_.assign(t.obs.begin(), t.obs.end());
+  a_.assign(t.action.begin(), t.action.end());
+  n_.assign(t.next_obs.begin(), t.next_obs.end());
+  const bool terminal = t.done && t.reason != "timeout";
+  replay_.add(t.task, o_.data(), a_.data(), static_cast<float>(t.reward), n_.data(), terminal,
+              cfg_.mlps.latent_dim > 0);
+  ++added_;
+  if (t.done) {
+    replay_.endTrajectory(t.task, t.success);
+    ++episodes_;
+  }
+  return true;
+}
+
+bool StreamTrainer::ready() const {
+  for (int t = 0; t < replay_.numTasks(); ++t)
+    if (replay_.rl(t).size() < s_.min_transitions_per_task) return false;
+  return true;
+}
+
+std::string StreamTrainer::readiness() const {
+  std::string out;
+  for (int t = 0; t < replay_.numTasks(); ++t) {
+    const auto n = replay_.rl(t).size();
+    if (n < s_.min_transitions_per_task)
+      out += "task " + std::to_string(t) + ": " + std::to_string(n) + "/" +
+             std::to_string(s_.min_transitions_per_task) + "; ";
+  }
+  return out.empty() ? "ready" : out;
+}
+
+IterationMetrics StreamTrainer::round() {
+  if (!ready()) throw std::logic_error("StreamTrainer::round before ready(): " + readiness());
+  // MlpsTrainer keeps its replay private; its checkpoint is the public way in: write it, put
+  // our buffers in its place, load it back (nets, optimizers and rng states round-trip exactly).
+  std::string tmpl = (fs::temp_directory_path() / "mlps_stream_XXXXXX").string();
+  if (!::mkdtemp(&tmpl[0])) throw std::runtime_error("cannot create a temporary directory");
+  const fs::path dir = fs::path(tmpl) / "ckpt";
+  try {
+    trainer_->saveCheckpoint(dir.string());
+    replay_.save((dir / "replay.bin").string());
+    trainer_->loadCheckpoint(dir.string());
+  } catch (...) {
+    fs::remove_all(tmpl);
+    throw;
+  }
+  fs::remove_all(tmpl);
+  if (rounds_ == 0) trainer_->initialize();  // again, now with data: fits the normalizers
+  ++rounds_;
+  return trainer_->iterate();
+}
+
+void StreamTrainer::writeArtifact(const std::string& dir) const {
+  const MlpsConfig& m = cfg_.mlps;
+  SkillMeta meta;
+  meta.name = cfg_.name;
+  meta.robot = cfg_.robot;
+  meta.family = cfg_.family;
+  meta.kind = m.latent_dim > 0 ? "parameterized" : "discrete";
+  meta.z_dim = m.latent_dim;
+  meta.action_dim = act_dim_;
+  meta.duration = cfg_.duration > 0 ? cfg_.duration : trainer_->horizon();
+  meta.bounds.lower.assign(m.latent_dim, -s_.bounds_sigma);
+  meta.bounds.upper.assign(m.latent_dim, s_.bounds_sigma);
+  meta.observation = SkillMeta::entriesOf(trainer_->layout());
+  for (const auto& e : trainer_->layout().entries()) meta.policy_inputs.push_back(e.name);
+  if (m.latent_dim > 0) meta.encoder_inputs = m.encoder_dims;
+  meta.hyperparameters = YAML::Clone(cfg_.mlps_node);
+  meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg_.robot_config);
+  meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg_.family_config);
+  meta.provenance.git_commit = gitCommit();
+  meta.provenance.seed = m.seed;
+  meta.provenance.steps = static_cast<std::uint64_t>(added_);
+  meta.provenance.metrics = {{"rounds", static_cast<double>(rounds_)},
+                             {"train_steps", static_cast<double>(trainer_->trainSteps())}};
+  saveArtifact(dir, meta, trainer_->exportWeights());
+}
+
+void StreamTrainer::writeCheckpoint(const std::string& dir) const { trainer_->saveCheckpoint(dir); }
+
+}  // namespace mlps_skills
