@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const double ups = rate([&] { agent.update(b); }, 3.0);
   std::printf("BENCH hps.updates_per_s %.1f updates/s\n", ups);
 
-  mlps_skills::Critic critic(3, 2, 4, {300, 300});
+  mlps_skills::Critic critic(3, 2, 4, std::vector<int>{300, 300});
   torch::optim::Adam opt(critic->parameters(), torch::optim::AdamOptions(3e-4));
   torch::Tensor onehot = torch::one_hot(b.k, 4).to(torch::kFloat);
   const double cps = rate([&] {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mlps_hps/hps_agent.h"
+#include "mlps_hps/hyar_agent.h"
 #include "mlps_hps/pdqn_agent.h"
 
 namespace mlps_hps {
@@ -14,6 +15,7 @@ AgentRegistry& agentRegistry() {
     auto* reg = new AgentRegistry("PAMDP algorithm");
     reg->add("hps", &HpsAgent::create);
     reg->add("pdqn", &PdqnAgent::create);
+    reg->add("hyar", &HyarAgent::create);
     return reg;
   }();
   return *r;

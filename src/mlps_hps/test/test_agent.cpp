@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "mlps_hps/hps_agent.h"
+#include "mlps_hps/hyar_agent.h"
 #include "mlps_hps/pdqn_agent.h"
 
 namespace mlps_hps {
@@ -131,6 +132,25 @@ TEST(PdqnAgent, LearnsTheBestSkillAndParameterOfABandit) {
   ASSERT_EQ(d.z.size(), 2u);
   EXPECT_NEAR(d.z[0], 0.5, 0.2);
   EXPECT_NEAR(d.z[1], 0.0, 0.2);
+}
+
+TEST(HyarAgent, VaeReconstructsParametersAndThePolicyFindsTheBanditOptimum) {
+  HyarConfig cfg;
+  cfg.hidden = {64, 64};
+  cfg.vae_hidden = {64, 64};
+  cfg.lr_actor = 1e-3;
+  cfg.lr_critic = 1e-3;
+  HyarAgent agent(context(), cfg);
+  at::Generator gen = at::detail::createCPUGenerator(9);
+  double recon = 0;
+  for (int i = 0; i < agent.pretrainSteps(); ++i) recon = agent.pretrain(banditBatch(gen, 128))["loss_recon"];
+  EXPECT_LT(recon, 0.05) << "the conditional VAE must reconstruct x_k from (s, k, latent)";
+  for (int i = 0; i < 1500; ++i) agent.update(banditBatch(gen, 128));
+  Decision d = agent.act({1.0, 1.0}, false);
+  EXPECT_EQ(d.k, 1);
+  ASSERT_EQ(d.z.size(), 2u);
+  EXPECT_NEAR(d.z[0], 0.5, 0.3);
+  EXPECT_NEAR(d.z[1], 0.0, 0.3);
 }
 
 }  // namespace
