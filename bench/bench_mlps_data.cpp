@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <random>
 
 #include "mlps_skills/dtw.h"
@@ -33,7 +32,9 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Best of `reps` timings of f() run `inner` times, in seconds per call.
+// Best of `reps` timings of f() run `inner` times, in seconds per call. The machine is shared
+// (load average often far above the 2 cores): many short windows, of which some run undisturbed,
+// give stable minima where long averages do not.
 template <class F>
 double bestOf(int reps, int inner, F f) {
   double best = 1e30;
@@ -65,8 +66,8 @@ void benchDtw() {
   for (int t = 0; t < 400; ++t) a.row(t) << n(rng), n(rng), b.row(t) << n(rng), n(rng);
   std::vector<double> scratch;
   const double cells = 400.0 * 400.0;
-  const double fast = bestOf(5, 20, [&] { g_sink = g_sink + mlps_skills::dtw(a, b, scratch); });
-  const double naive = bestOf(3, 3, [&] { g_sink = g_sink + naiveDtw(a, b); });
+  const double fast = bestOf(300, 1, [&] { g_sink = g_sink + mlps_skills::dtw(a, b, scratch); });
+  const double naive = bestOf(100, 1, [&] { g_sink = g_sink + naiveDtw(a, b); });
   std::printf("BENCH dtw.ns_per_cell %.2f ns\n", fast / cells * 1e9);
   std::printf("BENCH dtw.naive_ns_per_cell %.2f ns\n", naive / cells * 1e9);
 }
@@ -81,14 +82,14 @@ void benchPolicy() {
   mlps_skills::EigenTanhGaussianPolicy policy(w);
   std::mt19937_64 rng(2);
   std::vector<float> o(obs, 0.3f), zz(z, -0.2f);
-  const double eigen_s = bestOf(5, 2000, [&] {
+  const double eigen_s = bestOf(300, 20, [&] {
     o[0] += 1e-3f;  // a new observation each step
     g_sink = g_sink + policy.act(o.data(), zz.data(), false, rng)[0];
   });
   torch::NoGradGuard no_grad;
   auto gen = at::detail::createCPUGenerator(3);
   torch::Tensor to = torch::full({1, obs}, 0.3f), tz = torch::full({1, z}, -0.2f);
-  const double torch_s = bestOf(5, 300, [&] {
+  const double torch_s = bestOf(100, 5, [&] {
     auto out = actor->forward(to, tz, false, gen);
     g_sink = g_sink + out.action[0][0].item<float>();
   });
@@ -106,7 +107,7 @@ void benchReplay() {
   mlps_skills::TransitionBatch batch;
   batch.resize(256, obs, act);
   std::mt19937_64 rng(4);
-  const double s = bestOf(5, 200, [&] { buf.sample(256, rng, batch); });
+  const double s = bestOf(200, 5, [&] { buf.sample(256, rng, batch); });
   std::printf("BENCH replay.sample_ns_per_row %.1f ns\n", s / 256 * 1e9);
 }
 
@@ -117,7 +118,7 @@ void benchSgemm() {
   const int M = 256, K = 300, N = 300;
   const double flops = 2.0 * M * K * N;
   Eigen::MatrixXf A = Eigen::MatrixXf::Random(M, K), B = Eigen::MatrixXf::Random(K, N), C(M, N);
-  const double eigen_s = bestOf(5, 20, [&] {
+  const double eigen_s = bestOf(60, 1, [&] {
     C.noalias() = A * B;
     g_sink = g_sink + C(0, 0);
   });
@@ -128,9 +129,12 @@ void benchSgemm() {
   void* lib = dlopen("libblas.so.3", RTLD_NOW | RTLD_NOLOAD);
   if (!lib) lib = dlopen("libblas.so.3", RTLD_NOW);
   auto sgemm = lib ? reinterpret_cast<SgemmFn>(dlsym(lib, "cblas_sgemm")) : nullptr;
+  // OpenBLAS read OPENBLAS_NUM_THREADS when it was loaded; force one thread in any case.
+  if (auto set = lib ? reinterpret_cast<void (*)(int)>(dlsym(lib, "openblas_set_num_threads")) : nullptr)
+    set(1);
   if (sgemm) {
     // CblasColMajor = 102, CblasNoTrans = 111.
-    const double s = bestOf(5, 20, [&] {
+    const double s = bestOf(60, 1, [&] {
       sgemm(102, 111, 111, M, N, K, 1.0f, A.data(), M, B.data(), K, 0.0f, C.data(), M);
       g_sink = g_sink + C(0, 0);
     });
@@ -147,7 +151,6 @@ void benchSgemm() {
 
 int main() {
   torch::set_num_threads(1);
-  setenv("OPENBLAS_NUM_THREADS", "1", 0);
   benchDtw();
   benchPolicy();
   benchReplay();

@@ -1,5 +1,7 @@
 #include "mlps_skills/policy_eigen.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -7,9 +9,46 @@
 namespace mlps_skills {
 namespace {
 
+int padTo8(int n) { return (n + 7) / 8 * 8; }
+
+__attribute__((target("avx2,fma"))) inline float hsum(__m256 v) {
+  __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
+  return _mm_cvtss_f32(s);
+}
+
+// y = W x + b for W [out, in_pad] row-major, four rows at a time with 8-wide FMA accumulators.
+// Compiled for AVX2+FMA regardless of the build's -march and only called when the CPU has them.
+__attribute__((target("avx2,fma"))) void linearAvx2(const float* w, const float* b, int out,
+                                                   int in_pad, const float* x, float* y) {
+  int r = 0;
+  for (; r + 4 <= out; r += 4) {
+    const float* w0 = w + static_cast<size_t>(r) * in_pad;
+    __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+    for (int c = 0; c < in_pad; c += 8) {
+      const __m256 xv = _mm256_loadu_ps(x + c);
+      a0 = _mm256_fmadd_ps(_mm256_loadu_ps(w0 + c), xv, a0);
+      a1 = _mm256_fmadd_ps(_mm256_loadu_ps(w0 + in_pad + c), xv, a1);
+      a2 = _mm256_fmadd_ps(_mm256_loadu_ps(w0 + 2 * in_pad + c), xv, a2);
+      a3 = _mm256_fmadd_ps(_mm256_loadu_ps(w0 + 3 * in_pad + c), xv, a3);
+    }
+    y[r] = b[r] + hsum(a0);
+    y[r + 1] = b[r + 1] + hsum(a1);
+    y[r + 2] = b[r + 2] + hsum(a2);
+    y[r + 3] = b[r + 3] + hsum(a3);
+  }
+  for (; r < out; ++r) {
+    const float* wr = w + static_cast<size_t>(r) * in_pad;
+    __m256 a = _mm256_setzero_ps();
+    for (int c = 0; c < in_pad; c += 8) a = _mm256_fmadd_ps(_mm256_loadu_ps(wr + c), _mm256_loadu_ps(x + c), a);
+    y[r] = b[r] + hsum(a);
+  }
+}
+
 using LinearParams = std::pair<EigenTanhGaussianPolicy::RowMatrix, Eigen::VectorXf>;
 
-LinearParams linear(const WeightFile& w, const std::string& name, int64_t in) {
+LinearParams readLinear(const WeightFile& w, const std::string& name, int64_t in) {
   const auto& wt = w.get(name + ".weight");
   if (wt.shape.size() != 2 || (in >= 0 && wt.shape[1] != in))
     throw WeightFileError("weight tensor '" + name + ".weight' has shape " +
@@ -60,7 +99,7 @@ EigenTanhGaussianPolicy::EigenTanhGaussianPolicy(const WeightFile& weights,
   }
   int64_t in = -1;
   for (const auto& kv : indices) {
-    auto l = linear(weights, kv.second, in);
+    auto l = readLinear(weights, kv.second, in);
     if (in < 0) {
       if (l.first.cols() < obs_dim_)
         throw WeightFileError("weight tensor '" + kv.second + ".weight' has " +
@@ -69,39 +108,65 @@ EigenTanhGaussianPolicy::EigenTanhGaussianPolicy(const WeightFile& weights,
       z_dim_ = static_cast<int>(l.first.cols()) - obs_dim_;
     }
     in = l.first.rows();
-    layers_.push_back({std::move(l.first), std::move(l.second)});
+    layers_.push_back(pack(l.first, l.second));
   }
-  auto mean = linear(weights, prefix + "mean", in);
+  auto mean = readLinear(weights, prefix + "mean", in);
   act_dim_ = static_cast<int>(mean.first.rows());
-  auto log_std = linear(weights, prefix + "log_std", in);
+  auto log_std = readLinear(weights, prefix + "log_std", in);
   if (log_std.first.rows() != act_dim_)
     throw WeightFileError("weight tensor '" + prefix + "log_std.weight' has " +
                           std::to_string(log_std.first.rows()) + " outputs, '" + prefix +
                           "mean.weight' has " + std::to_string(act_dim_));
-  head_.w.resize(2 * act_dim_, in);
-  head_.w << mean.first, log_std.first;
-  head_.b.resize(2 * act_dim_);
-  head_.b << mean.second, log_std.second;
+  RowMatrix hw(2 * act_dim_, in);
+  hw << mean.first, log_std.first;
+  Eigen::VectorXf hb(2 * act_dim_);
+  hb << mean.second, log_std.second;
+  head_ = pack(hw, hb);
 
-  x_.setZero(obs_dim_ + z_dim_);
-  for (const auto& l : layers_) h_.emplace_back(Eigen::VectorXf::Zero(l.w.rows()));
-  head_out_.setZero(2 * act_dim_);
+  __builtin_cpu_init();
+  avx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  x_.assign(static_cast<size_t>(padTo8(obs_dim_ + z_dim_)), 0.0f);
+  for (const auto& l : layers_) h_.emplace_back(static_cast<size_t>(padTo8(l.out)), 0.0f);
+  head_out_.assign(static_cast<size_t>(2 * act_dim_), 0.0f);
   mean_.setZero(act_dim_);
   log_std_.setZero(act_dim_);
   action_.setZero(act_dim_);
 }
 
+EigenTanhGaussianPolicy::Layer EigenTanhGaussianPolicy::pack(const RowMatrix& w,
+                                                             const Eigen::VectorXf& b) {
+  Layer l;
+  l.out = static_cast<int>(w.rows());
+  l.in = static_cast<int>(w.cols());
+  l.in_pad = padTo8(l.in);
+  l.w.assign(static_cast<size_t>(l.out) * l.in_pad, 0.0f);
+  for (int r = 0; r < l.out; ++r)
+    for (int c = 0; c < l.in; ++c) l.w[static_cast<size_t>(r) * l.in_pad + c] = w(r, c);
+  l.b.assign(b.data(), b.data() + b.size());
+  return l;
+}
+
+void EigenTanhGaussianPolicy::linear(const Layer& l, const float* x, float* y) const {
+  if (avx2_) return linearAvx2(l.w.data(), l.b.data(), l.out, l.in_pad, x, y);
+  using Map = Eigen::Map<const RowMatrix>;
+  Eigen::Map<Eigen::VectorXf> out(y, l.out);
+  out.noalias() = Map(l.w.data(), l.out, l.in_pad) * Eigen::Map<const Eigen::VectorXf>(x, l.in_pad);
+  out += Eigen::Map<const Eigen::VectorXf>(l.b.data(), l.out);
+}
+
 const Eigen::VectorXf& EigenTanhGaussianPolicy::forward(bool deterministic, std::mt19937_64& rng) {
-  const Eigen::VectorXf* in = &x_;
+  const float* in = x_.data();
   for (size_t i = 0; i < layers_.size(); ++i) {
-    h_[i].noalias() = layers_[i].w * *in;
-    h_[i] = (h_[i] + layers_[i].b).cwiseMax(0.0f);
-    in = &h_[i];
+    float* h = h_[i].data();
+    linear(layers_[i], in, h);
+    for (int k = 0; k < layers_[i].out; ++k) h[k] = std::max(h[k], 0.0f);
+    in = h;
   }
-  head_out_.noalias() = head_.w * *in;
-  head_out_ += head_.b;
-  mean_ = head_out_.head(act_dim_);
-  log_std_ = head_out_.tail(act_dim_).cwiseMax(kLogStdMin).cwiseMin(kLogStdMax);
+  linear(head_, in, head_out_.data());
+  for (int k = 0; k < act_dim_; ++k) {
+    mean_[k] = head_out_[k];
+    log_std_[k] = std::clamp(head_out_[act_dim_ + k], kLogStdMin, kLogStdMax);
+  }
   if (deterministic) {
     for (int k = 0; k < act_dim_; ++k) action_[k] = std::tanh(mean_[k]);
   } else {

@@ -169,6 +169,24 @@ TEST(EigenPolicy, RejectsInconsistentWeightsNamingTheTensor) {
   expectError(WeightFile(), "actor.trunk.0.weight");
 }
 
+TEST(EigenPolicy, AvxAndGenericKernelsAgree) {
+  const auto w = randomActor(27, 2, {300, 300}, 8, 11);
+  EigenTanhGaussianPolicy fast(w), generic(w);
+  generic.useGenericKernel();
+  std::mt19937_64 data(12), r1(13), r2(13);
+  for (int trial = 0; trial < 10; ++trial) {
+    const auto obs = randomVec(27, data), z = randomVec(2, data);
+    const auto ref = reference(w, obs, z, 2);
+    const Eigen::VectorXf a = fast.act(obs.data(), z.data(), false, r1);
+    const Eigen::VectorXf b = generic.act(obs.data(), z.data(), false, r2);
+    for (int k = 0; k < 8; ++k) {
+      EXPECT_NEAR(a[k], b[k], 1e-5);
+      EXPECT_NEAR(generic.lastMean()[k], ref.mean[k], 1e-4 * (1 + std::abs(ref.mean[k])));
+      EXPECT_NEAR(fast.lastMean()[k], ref.mean[k], 1e-4 * (1 + std::abs(ref.mean[k])));
+    }
+  }
+}
+
 TEST(EigenPolicy, EigenOverloadChecksSizes) {
   EigenTanhGaussianPolicy p(randomActor(5, 2, {10}, 3, 10));
   std::mt19937_64 rng(1);

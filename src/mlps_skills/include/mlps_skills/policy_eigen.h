@@ -43,24 +43,35 @@ class EigenTanhGaussianPolicy {
                              std::mt19937_64& rng);
   const Eigen::VectorXf& act(const Eigen::VectorXf& obs, const Eigen::VectorXf& z,
                              bool deterministic, std::mt19937_64& rng);
+  // Uses the portable Eigen kernel even on an AVX2+FMA CPU (tests compare the two; results differ
+  // only by float rounding).
+  void useGenericKernel() { avx2_ = false; }
+  bool usesAvx2() const { return avx2_; }
   // Pre-tanh mean and clamped log_std of the last call (for tests and diagnostics).
   const Eigen::VectorXf& lastMean() const { return mean_; }
   const Eigen::VectorXf& lastLogStd() const { return log_std_; }
 
  private:
+  // Linear layer with rows padded to a multiple of 8 floats (zeros), so the AVX2 kernel needs no
+  // tail handling; padded input entries are kept at zero.
   struct Layer {
-    RowMatrix w;  // [out, in]
-    Eigen::VectorXf b;
+    int out = 0, in = 0, in_pad = 0;
+    std::vector<float> w;  // [out, in_pad] row-major
+    std::vector<float> b;  // [out]
   };
+  static Layer pack(const RowMatrix& w, const Eigen::VectorXf& b);
+  void linear(const Layer& l, const float* x, float* y) const;
   const Eigen::VectorXf& forward(bool deterministic, std::mt19937_64& rng);
 
   int obs_dim_ = 0, z_dim_ = 0, act_dim_ = 0;
+  bool avx2_ = false;  // CPU has AVX2 + FMA (checked once; the Eigen path is the fallback)
   std::vector<Layer> layers_;
   Layer head_;  // mean and log_std stacked: rows [0, act) mean, [act, 2 act) log_std
   Eigen::VectorXf obs_mean_, obs_inv_std_;
-  Eigen::VectorXf x_;                 // input buffer
-  std::vector<Eigen::VectorXf> h_;    // hidden activations
-  Eigen::VectorXf head_out_, mean_, log_std_, action_;
+  std::vector<float> x_;               // padded input
+  std::vector<std::vector<float>> h_;  // padded hidden activations
+  std::vector<float> head_out_;
+  Eigen::VectorXf mean_, log_std_, action_;
 };
 
 }  // namespace mlps_skills
