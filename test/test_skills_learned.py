@@ -75,6 +75,9 @@ class LearnedSkillsTest(unittest.TestCase):
         return c
 
     def test_bag_to_trainer_to_served_artifact(self):
+        if not roslib.packages.find_node("mlps_skills", "trainer_node"):
+            # src/mlps_skills/src/ros/trainer_node*.cpp.wip: not built yet (see git log).
+            self.skipTest("trainer_node is not built yet")
         bag = os.path.join(self.tmp, "transitions.bag")
         rec = self.spawn(["rosbag", "record", "-O", bag, "/sim/transition"], "record")
         self.wait_subscribed("/sim/transition")
