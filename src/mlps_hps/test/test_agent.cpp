@@ -88,7 +88,7 @@ TEST(HpsAgent, LearnsTheBestSkillAndParameterOfABandit) {
     cfg.alpha = 0.05;
     HpsAgent agent(context(), cfg);
     at::Generator gen = at::detail::createCPUGenerator(11);
-    for (int i = 0; i < 1500; ++i) agent.update(banditBatch(gen, 128));
+    for (int i = 0; i < 800; ++i) agent.update(banditBatch(gen, 128));
     Decision d = agent.act({1.0, 1.0}, false);
     EXPECT_EQ(d.k, 1) << critic;
     ASSERT_EQ(d.z.size(), 2u);
@@ -140,12 +140,13 @@ TEST(HyarAgent, VaeReconstructsParametersAndThePolicyFindsTheBanditOptimum) {
   cfg.vae_hidden = {64, 64};
   cfg.lr_actor = 1e-3;
   cfg.lr_critic = 1e-3;
+  cfg.vae_pretrain_steps = 1000;
   HyarAgent agent(context(), cfg);
   at::Generator gen = at::detail::createCPUGenerator(9);
   double recon = 0;
   for (int i = 0; i < agent.pretrainSteps(); ++i) recon = agent.pretrain(banditBatch(gen, 128))["loss_recon"];
   EXPECT_LT(recon, 0.05) << "the conditional VAE must reconstruct x_k from (s, k, latent)";
-  for (int i = 0; i < 1500; ++i) agent.update(banditBatch(gen, 128));
+  for (int i = 0; i < 1000; ++i) agent.update(banditBatch(gen, 128));
   Decision d = agent.act({1.0, 1.0}, false);
   EXPECT_EQ(d.k, 1);
   ASSERT_EQ(d.z.size(), 2u);

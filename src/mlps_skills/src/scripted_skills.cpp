@@ -85,9 +85,9 @@ void BridgeSkill::act(const std::vector<double>& obs, std::vector<double>& a) {
   }
   // Steady state of the point: velocity = max_speed * force, so cancelling a drift w takes
   // force -w / max_speed; the weak lateral feedback leaves a wrong estimate visibly wrong.
-  const double wind = z().at(0) * cfg_.scale;
+  const double drift = z().at(0) * cfg_.scale * cfg_.drift_scale;
   a.assign(2, 0.0);
-  a[0] = std::clamp(-wind / cfg_.max_speed - cfg_.x_gain * p.x(), -1.0, 1.0);
+  a[0] = std::clamp(-drift / cfg_.max_speed - cfg_.x_gain * p.x(), -1.0, 1.0);
   a[1] = 1.0;
 }
 
@@ -120,20 +120,25 @@ BoxSkill::BoxSkill(SkillInfo info, BoxSkillConfig cfg) : ScriptedSkill(std::move
 
 void BoxSkill::begin(const std::vector<double>& z) {
   ScriptedSkill::begin(z);
-  behind_ = false;
+  phase_ = 0;
+  settle_ = 0;
 }
 
 void BoxSkill::act(const std::vector<double>& obs, std::vector<double>& a) {
   const Eigen::Vector2d p = position(obs);
-  const Eigen::Vector2d stand(cfg_.box_x, cfg_.box_y - cfg_.box_half - 0.8);
-  if (!behind_ && ((p - stand).norm() < 0.3 || p.y() > cfg_.box_y)) behind_ = true;
-  if (!behind_) {
+  // Already past the gap (a previous call placed the box): straight to the goal.
+  if (phase_ == 0 && p.y() > cfg_.push_until + 1.0) phase_ = 3;
+  const Eigen::Vector2d stand(cfg_.box_x, cfg_.stand_y);
+  if (phase_ == 0) {
     goTo(obs, stand, a);
-    return;
-  }
-  if (p.y() < cfg_.goal_y - 1.5) {
+    if ((p - stand).norm() < 0.25) phase_ = 1;
+  } else if (phase_ == 1) {
     goTo(obs, {cfg_.box_x, cfg_.goal_y}, a);
-    a[1] = 1.0;  // push at full force: the box must go all the way into the gap
+    a[1] = std::min(a[1], cfg_.push_force);
+    if (p.y() >= cfg_.push_until) phase_ = 2;
+  } else if (phase_ == 2) {
+    goTo(obs, {cfg_.box_x, cfg_.back_y}, a);
+    if (++settle_ >= cfg_.settle_steps) phase_ = 3;
   } else {
     goTo(obs, {0.0, cfg_.goal_y}, a);
   }
@@ -232,6 +237,7 @@ std::unique_ptr<Skill> makeScriptedSkill(const mlps_sim::ConfigReader& r) {
     r.get("bridge_start", c.bridge_start, -1000.0, 1000.0);
     r.get("bridge_end", c.bridge_end, -1000.0, 1000.0);
     r.get("max_speed", c.max_speed, 0.01, 1000.0);
+    r.get("drift_scale", c.drift_scale, 0.0, 100.0);
     r.get("x_gain", c.x_gain, 0.0, 100.0);
     skill = std::make_unique<BridgeSkill>(info, c);
   } else if (controller == "gather") {
@@ -246,8 +252,11 @@ std::unique_ptr<Skill> makeScriptedSkill(const mlps_sim::ConfigReader& r) {
   } else if (controller == "box") {
     BoxSkillConfig c;
     r.get("box_x", c.box_x, -1000.0, 1000.0);
-    r.get("box_y", c.box_y, -1000.0, 1000.0);
-    r.get("box_half", c.box_half, 0.01, 100.0);
+    r.get("stand_y", c.stand_y, -1000.0, 1000.0);
+    r.get("push_force", c.push_force, 0.01, 1.0);
+    r.get("push_until", c.push_until, -1000.0, 1000.0);
+    r.get("back_y", c.back_y, -1000.0, 1000.0);
+    r.get("settle_steps", c.settle_steps, 0, 100000);
     r.get("goal_y", c.goal_y, -1000.0, 1000.0);
     skill = std::make_unique<BoxSkill>(info, c);
   } else if (controller == "waypoint") {

@@ -56,8 +56,8 @@ TEST(SkillLibrary, ErrorsNameTheEntryAndWhatIsAllowed) {
     }
     return std::string();
   };
-  // No LearnedSkill registered in this binary: kind learned is reported with the valid kinds.
-  std::string e = error("- {name: a, kind: learned, artifact: x}");
+  // An unregistered kind is reported with the valid kinds.
+  std::string e = error("- {name: a, kind: mystery, artifact: x}");
   EXPECT_NE(e.find("skills[0].kind"), std::string::npos) << e;
   EXPECT_NE(e.find("scripted"), std::string::npos) << e;
   e = error("- {name: a, controller: doorway, speed: 3}");
@@ -123,6 +123,60 @@ TEST(ScriptedSkill, ValidatesZ) {
   SkillInfo i = lib.info(0);
   EXPECT_THROW(validateZ(i, {1.5}), std::invalid_argument);
   EXPECT_NO_THROW(validateZ(i, {0.5}));
+}
+
+}  // namespace
+}  // namespace mlps_skills
+
+namespace mlps_skills {
+namespace {
+
+std::unique_ptr<mlps_sim::Env> familyEnv(const std::string& family) {
+  return mlps_sim::makeEnv("point", mlps_sim::ConfigReader::fromString("{}", "robot"), family,
+                           mlps_sim::ConfigReader::fromString("{}", "family"));
+}
+
+mlps_sim::StepResult runToEnd(mlps_sim::Env& env, Skill& skill, const std::vector<double>& z) {
+  skill.bind(env.layout());
+  skill.begin(z);
+  mlps_sim::StepResult r;
+  std::vector<double> a;
+  for (int t = 0; t < skill.info().duration && !r.done; ++t) {
+    skill.act(env.observation(), a);
+    r = env.step(a);
+    if (skill.finished(env.observation(), r)) break;
+  }
+  return r;
+}
+
+TEST(ScriptedBridge, CounterSteersTheMatchingWind) {
+  auto lib = SkillLibrary::fromString("- {name: bridge, controller: bridge, duration: 300}");
+  auto env = familyEnv("bridge");
+  for (double wind : {-3.0, 0.0, 2.5}) {
+    env->reset({wind}, 1);
+    auto r = runToEnd(*env, lib.at(0), {wind / 3.0});
+    EXPECT_TRUE(r.success) << "wind " << wind << ": " << r.reason;
+  }
+  env->reset({3.0}, 1);
+  EXPECT_FALSE(runToEnd(*env, lib.at(0), {-1.0}).success) << "the opposite estimate must fail";
+}
+
+TEST(ScriptedGather, VisitsTheCoinsAtTheGivenX) {
+  auto lib = SkillLibrary::fromString("- {name: gather, controller: gather, duration: 400}");
+  auto env = familyEnv("gather");
+  env->reset({3.0, -2.0}, 1);
+  auto r = runToEnd(*env, lib.at(0), {3.0 / 4.5, -2.0 / 4.5});
+  EXPECT_TRUE(r.success) << r.reason;
+  env->reset({3.0, -2.0}, 1);
+  EXPECT_FALSE(runToEnd(*env, lib.at(0), {-3.0 / 4.5, 2.0 / 4.5}).success);
+}
+
+TEST(ScriptedBox, PushesTheBoxInAndCrosses) {
+  auto lib = SkillLibrary::fromString("- {name: box, controller: box, duration: 500}");
+  auto env = familyEnv("box");
+  env->reset({}, 1);
+  auto r = runToEnd(*env, lib.at(0), {});
+  EXPECT_TRUE(r.success) << r.reason;
 }
 
 }  // namespace

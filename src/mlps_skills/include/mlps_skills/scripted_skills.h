@@ -57,12 +57,13 @@ class DoorwaySkill : public ScriptedSkill {
 };
 
 // bridge(z): cross along x = 0 to the goal, counter-steering a wind estimate w = z * scale
-// (units of m/s, as the family's wind) while on the bridge.
+// (the family's wind parameter; drift speed w * drift_scale m/s) while on the bridge.
 struct BridgeSkillConfig {
   double scale = 3.0;
   double goal_y = 16.0;
-  double bridge_start = -5.0;  // bridge extent in y relative to the midlane
-  double bridge_end = 5.0;
+  double bridge_start = -4.0;  // bridge extent in y relative to the midlane (bridge family:
+  double bridge_end = 4.0;     // midlane +- chasm_length / 2)
+  double drift_scale = 0.5;    // drift speed per unit of wind (the bridge family's drift_scale)
   double max_speed = 5.0;      // robot speed at full force (point: gear / damping)
   double x_gain = 0.05;        // weak lateral feedback, so that a wrong estimate drifts
 };
@@ -93,12 +94,17 @@ class GatherSkill : public ScriptedSkill {
   int icoins_ = -1;
 };
 
-// box(): line up behind the box, push it straight into the gap, roll over it to the goal.
+// box(): line up behind the box, push it gently (a fast push makes it yaw and jam) until it is
+// over the gap, back off while it settles in, then roll over it to the goal. Open loop in the
+// box state (the observation has none), so the phases use positions and a settle time.
 struct BoxSkillConfig {
   double box_x = 0.0;
-  double box_y = -4.0;     // box centre relative to the midlane
-  double box_half = 1.0;   // box half size
-  double goal_y = 10.0;
+  double stand_y = -6.0;     // behind the box, relative to the midlane (box family: box at -4)
+  double push_force = 0.5;   // cap on the forward force while pushing
+  double push_until = -1.8;  // robot y at which the box is over the gap (gap starts at -1.05)
+  double back_y = -3.0;      // where to wait while the box settles
+  int settle_steps = 40;
+  double goal_y = 8.0;       // box family: length 18 - midlane 10
 };
 class BoxSkill : public ScriptedSkill {
  public:
@@ -108,7 +114,8 @@ class BoxSkill : public ScriptedSkill {
 
  private:
   BoxSkillConfig cfg_;
-  bool behind_ = false;
+  int phase_ = 0;
+  int settle_ = 0;
 };
 
 // waypoint(z): go to the start position + (z0 * scale_x, z1 * scale_y); ends there.
