@@ -123,7 +123,7 @@ TEST(SequentialEncoder, OutputShapeAndCausalPooling) {
 
 TEST(TanhGaussianActor, ExportedWeightsGiveTheSameActionsInEigen) {
   torch::manual_seed(1);
-  TanhGaussianActor actor(9, 2, 2, {32, 32});
+  TanhGaussianActor actor(9, 2, 2, std::vector<int>{32, 32});
   // Non-trivial heads and normaliser so the comparison is meaningful.
   {
     torch::NoGradGuard ng;
@@ -149,17 +149,17 @@ TEST(TanhGaussianActor, ExportedWeightsGiveTheSameActionsInEigen) {
     for (int k = 0; k < 2; ++k) EXPECT_NEAR(a[k], o.action[0][k].item<float>(), 1e-5);
   }
   // Round trip into a fresh module.
-  TanhGaussianActor other(9, 2, 2, {32, 32});
+  TanhGaussianActor other(9, 2, 2, std::vector<int>{32, 32});
   importModule(*other, "actor.", w);
   EXPECT_TRUE(torch::equal(other->mean->weight, actor->mean->weight));
   EXPECT_TRUE(torch::equal(other->obs_mean, actor->obs_mean));
-  TanhGaussianActor wrong(9, 2, 2, {16, 16});
+  TanhGaussianActor wrong(9, 2, 2, std::vector<int>{16, 16});
   EXPECT_THROW(importModule(*wrong, "actor.", w), WeightFileError);
 }
 
 TEST(TanhGaussianActor, LogProbMatchesChangeOfVariables) {
   torch::manual_seed(2);
-  TanhGaussianActor actor(4, 0, 1, {8});
+  TanhGaussianActor actor(4, 0, 1, std::vector<int>{8});
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(5);
   ActorOutput o = actor->forward(torch::randn({6, 4}), torch::Tensor(), false, gen);
   for (int i = 0; i < 6; ++i) {
