@@ -1,0 +1,22 @@
+// Private: skill.yaml parsing shared by loadArtifact and metaFromYaml (artifact_yaml.cpp).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mlps_skills/artifact.h"
+
+namespace mlps_skills {
+
+struct ParsedArtifactYaml {
+  SkillMeta meta;
+  std::string weights_file;                              // weights.file
+  std::map<std::string, std::vector<int64_t>> shapes;   // weights.tensors
+};
+
+// Every field checked (validateMeta included); throws ArtifactError prefixed with `where`.
+ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& where);
+
+}  // namespace mlps_skills
