@@ -1,5 +1,6 @@
 #include "mlps_hps/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -86,11 +87,12 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume)
 
 void Trainer::progress(double ret, double succ) {
   if (!e_.train.progress) return;
-  const double frac = static_cast<double>(steps_) / e_.train.steps;
+  // Episodes end past the budget (the last one is finished), so clamp the bar.
+  const double frac = std::min(1.0, static_cast<double>(steps_) / e_.train.steps);
   const int width = 30, filled = static_cast<int>(frac * width);
   const double elapsed = now() - start_time_;
   const double rate = (steps_ - start_steps_done_) / std::max(elapsed, 1e-9);
-  const double eta = rate > 0 ? (e_.train.steps - steps_) / rate : 0.0;
+  const double eta = rate > 0 ? std::max<double>(0.0, e_.train.steps - steps_) / rate : 0.0;
   const int em = static_cast<int>(eta) / 60, es = static_cast<int>(eta) % 60;
   std::fprintf(stderr, "\r[%s%s] %lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  "
                "%.0f steps/s  ETA %02d:%02d ",
