@@ -94,5 +94,30 @@ TEST_F(Artifact, MissingDirectoryIsAnError) {
   EXPECT_THROW(loadArtifact(dir + "_nope", e.tpamdp.state, ctx), ArtifactError);
 }
 
+TEST(ArtifactSweep, EveryAlgorithmRoundTripsThroughItsArtifact) {
+  for (const std::string& algorithm : agentRegistry().names()) {
+    SCOPED_TRACE(algorithm);
+    Experiment e = test::experiment();
+    e.algorithm = algorithm;
+    e.agent = YAML::Node(YAML::NodeType::Map);
+    e.agent["algorithm"] = algorithm;
+    e.agent["hidden"] = std::vector<int>{16, 16};
+    auto tp = makeTpamdp(e);
+    AgentContext ctx = agentContext(e, *tp);
+    auto agent = makeAgent(e, ctx);
+    const std::string dir =
+        (fs::temp_directory_path() / ("hps_sweep_" + algorithm + std::to_string(::getpid()))).string();
+    ArtifactMeta m{algorithm, e.tpamdp.state, tp->stateDim(), tp->skills().infos(), e.agent};
+    saveArtifact(dir, m, *agent);
+    auto loaded = loadArtifact(dir, e.tpamdp.state, ctx);
+    EXPECT_EQ(loaded->algorithm(), algorithm);
+    Decision a = agent->act({0.5, 3.0, 0.0}, false), b = loaded->act({0.5, 3.0, 0.0}, false);
+    EXPECT_EQ(a.k, b.k);
+    EXPECT_EQ(a.z, b.z);
+    EXPECT_EQ(static_cast<int>(a.z.size()), tp->skills().info(a.k).z_dim);
+    fs::remove_all(dir);
+  }
+}
+
 }  // namespace
 }  // namespace mlps_hps
