@@ -42,7 +42,9 @@ TEST(InfoNce, GradientRaisesPositiveAndLowersNegativeScores) {
   EXPECT_GT(g[1][0].item<double>(), 0.0);
   // The target side is a constant (EMA encoder): no gradient flows into it.
   torch::Tensor zt = torch::eye(2).requires_grad_(true);
-  infoNceBilinear(z, zt, torch::eye(2)).backward();
+  torch::Tensor za = torch::eye(2).requires_grad_(true);
+  infoNceBilinear(za, zt, torch::eye(2)).backward();
+  EXPECT_TRUE(za.grad().defined());
   EXPECT_FALSE(zt.grad().defined());
 }
 

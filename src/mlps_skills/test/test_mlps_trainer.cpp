@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include <chrono>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "mlps_skills/mlps_trainer.h"
@@ -14,14 +15,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A tiny run: seconds per configuration.
+// A tiny run: seconds per configuration. `extra` is a YAML map of mlps overrides.
 std::string tinyConfig(const std::string& extra) {
-  return "robot: point\nfamily: goal\nfamily_config: {horizon: 60}\n"
-         "mlps: {train_tasks: 4, meta_batch: 3, embedding_batch: 16, encoder_hidden: [16, 16],\n"
-         "       hidden: [16, 16], batch_size: 16, iterations: 4, initial_steps: 60,\n"
-         "       tasks_per_iteration: 2, steps_prior: 30, steps_extra_posterior: 30,\n"
-         "       train_steps: 5, replay_capacity: 2000, seq_length: 16, seq_channels: 8,\n"
-         "       seq_layers: 2, seed: 7" + extra + "}\n";
+  YAML::Node mlps = YAML::Load(
+      "{train_tasks: 4, meta_batch: 3, embedding_batch: 16, encoder_hidden: [16, 16],"
+      " hidden: [16, 16], batch_size: 16, iterations: 4, initial_steps: 60,"
+      " tasks_per_iteration: 2, steps_prior: 30, steps_extra_posterior: 30, train_steps: 5,"
+      " replay_capacity: 2000, seq_length: 16, seq_channels: 8, seq_layers: 2, seed: 7}");
+  YAML::Node over = YAML::Load(extra.empty() ? "{}" : extra);
+  for (const auto& kv : over) mlps[kv.first.as<std::string>()] = kv.second;
+  YAML::Node top;
+  top["robot"] = "point";
+  top["family"] = "goal";
+  top["family_config"]["horizon"] = 60;
+  top["mlps"] = mlps;
+  return YAML::Dump(top);
 }
 
 WeightFile allWeights(MlpsTrainer& t) {
@@ -63,11 +71,11 @@ void expectResumeIdentical(const std::string& extra) {
 TEST(MlpsTrainer, ResumeFromCheckpointGivesIdenticalWeights) { expectResumeIdentical(""); }
 
 TEST(MlpsTrainer, ResumeIdenticalWithSequentialEncoderAndSmoothness) {
-  expectResumeIdentical(", encoder: sequential, beta: 1");
+  expectResumeIdentical("{encoder: sequential, beta: 1}");
 }
 
 TEST(MlpsTrainer, ResumeIdenticalForDiscreteSkill) {
-  expectResumeIdentical(", latent_dim: 0, train_tasks: 1, meta_batch: 1, tasks_per_iteration: 1");
+  expectResumeIdentical("{latent_dim: 0, train_tasks: 1, meta_batch: 1, tasks_per_iteration: 1}");
 }
 
 TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
@@ -76,7 +84,7 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
   MlpsTrainer t(cfg);
   t.initialize();
   t.saveCheckpoint((dir / "checkpoint").string());
-  MlpsTrainer other(readSkillTrainConfigString(tinyConfig(", alpha: 3")));
+  MlpsTrainer other(readSkillTrainConfigString(tinyConfig("{alpha: 3}")));
   try {
     other.loadCheckpoint((dir / "checkpoint").string());
     ADD_FAILURE() << "expected a refusal";
@@ -88,24 +96,24 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
 
 TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {
   try {
-    readSkillTrainConfigString(tinyConfig(", alpah: 3"));
+    readSkillTrainConfigString(tinyConfig("{alpah: 3}"));
     ADD_FAILURE() << "expected a ConfigError";
   } catch (const mlps_sim::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("mlps.alpah"), std::string::npos) << e.what();
   }
   try {
-    readSkillTrainConfigString(tinyConfig(", encoder: lstm"));
+    readSkillTrainConfigString(tinyConfig("{encoder: lstm}"));
     ADD_FAILURE() << "expected a ConfigError";
   } catch (const mlps_sim::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("product, sequential"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(readSkillTrainConfigString(tinyConfig(", meta_batch: 9")), mlps_sim::ConfigError);
+  EXPECT_THROW(readSkillTrainConfigString(tinyConfig("{meta_batch: 9}")), mlps_sim::ConfigError);
   EXPECT_THROW(readSkillTrainConfigString(tinyConfig(""), "fast"), mlps_sim::ConfigError);
 }
 
 TEST(MlpsConfig, ProfileOverridesOnlyItsKeys) {
   SkillTrainConfig c = readSkillTrainConfigString(
-      "robot: point\nfamily: goal\nmlps: {alpha: 10, train_tasks: 8}\n"
+      "robot: point\nfamily: goal\nmlps: {alpha: 10, train_tasks: 8, meta_batch: 4}\n"
       "profiles: {fast: {alpha: 2, meta_test: {tasks: 3}}}\n",
       "fast");
   EXPECT_DOUBLE_EQ(c.mlps.alpha, 2.0);
