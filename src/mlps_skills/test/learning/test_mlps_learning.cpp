@@ -20,8 +20,8 @@ constexpr double kMinSuccess = 0.5;
 
 std::string configPath() {
   namespace fs = std::filesystem;
-  // test/ -> src/mlps_skills -> src -> workspace root
-  return (fs::path(__FILE__).parent_path() / ".." / ".." / ".." / "config" / "skills" /
+  // test/learning -> test -> src/mlps_skills -> src -> workspace root
+  return (fs::path(__FILE__).parent_path() / ".." / ".." / ".." / ".." / "config" / "skills" /
           "point_goal.yaml").lexically_normal().string();
 }
 
