@@ -47,7 +47,8 @@ TEST_F(TwoDoors, RightDoorwayCallsEndAtEachBarrierAndSumTheSparseReward) {
   ASSERT_EQ(s.size(), 3u);
   EXPECT_EQ(tp->stateDim(), 3);
   HighLevelStep h1 = tp->step(0, {0.6});  // door 0 at x = 6
-  EXPECT_EQ(h1.z, (std::vector<double>{0.6}));  // bounds [-1, 1]: identity
+  ASSERT_EQ(h1.z.size(), 1u);
+  EXPECT_NEAR(h1.z[0], 0.6, 1e-12);  // bounds [-1, 1]: identity
   EXPECT_FALSE(h1.done);
   EXPECT_DOUBLE_EQ(h1.reward, 5.0);           // one barrier, summed over the call
   EXPECT_LT(h1.low_steps, 120);               // ended early on subtask_done, not by T
