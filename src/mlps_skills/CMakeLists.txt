@@ -70,7 +70,7 @@ if(CATKIN_ENABLE_TESTING)
   # Run it by hand: devel/lib/mlps_skills/mlps_skills_learning_test. Register it with
   # catkin_add_gtest once it passes reliably.
   add_executable(mlps_skills_learning_test EXCLUDE_FROM_ALL test/learning/test_mlps_learning.cpp)
-  target_link_libraries(mlps_skills_learning_test mlps_skills_core gtest_main)
+  target_link_libraries(mlps_skills_learning_test mlps_skills_core gtest_main gtest pthread)
   target_compile_options(mlps_skills_learning_test PRIVATE ${MLPS_WARNINGS})
   add_dependencies(tests mlps_skills_learning_test)
 endif()
