@@ -49,7 +49,7 @@ class DoorwayController {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
     while (ros::ok() && (!landmarks_ || cmd_pub_.getNumSubscribers() == 0)) {
       if (ros::WallTime::now() > deadline) {
-        std::printf("doorway_controller: no scene markers / command subscriber from %s within %.0f s\n",
+        std::printf("doorway_controller: no scene markers / command subscriber from %s within %g s\n",
                     sim_.c_str(), timeout);
         return false;
       }
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   while (ok && ros::ok() && !c.result() && ros::WallTime::now() < deadline) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
   }
-  if (ok && !c.result()) std::printf("doorway_controller: RESULT FAILURE: no end of episode within %.0f s\n", timeout);
+  if (ok && !c.result()) std::printf("doorway_controller: RESULT FAILURE: no end of episode within %g s\n", timeout);
   std::fflush(stdout);
   return c.result().value_or(false) ? 0 : 1;
 }
