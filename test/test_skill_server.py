@@ -41,12 +41,20 @@ class SkillServerTest(unittest.TestCase):
         self.assertTrue(res.success, res.message)
         return res.observation
 
+    @staticmethod
+    def send(client, goal, feedback_cb=None):
+        """Sends a goal; returns an event set when its result arrives. Timeouts are wall-clock:
+        rospy.Duration would be sim time, which runs ~100x faster than the wall in lockstep
+        (and stands still when nobody steps)."""
+        done = threading.Event()
+        client.send_goal(goal, done_cb=lambda state, result: done.set(), feedback_cb=feedback_cb)
+        return done
+
     def call(self, name, z, skill="", k=0, max_steps=0, timeout=60.0):
         feedback = []
         c = self.clients[name]
-        c.send_goal(ExecuteSkillGoal(skill=skill, k=k, z=z, max_steps=max_steps),
-                    feedback_cb=feedback.append)
-        self.assertTrue(c.wait_for_result(rospy.Duration(timeout)), "no result from /skills/" + name)
+        done = self.send(c, ExecuteSkillGoal(skill=skill, k=k, z=z, max_steps=max_steps), feedback.append)
+        self.assertTrue(done.wait(timeout), "no result from /skills/" + name)
         return c.get_state(), c.get_result(), feedback
 
     def test_list_skills(self):
@@ -75,12 +83,12 @@ class SkillServerTest(unittest.TestCase):
         self.reset()
         c = self.clients["door"]
         got_feedback = threading.Event()
-        c.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=10000),  # a wrong door: runs long
-                    feedback_cb=lambda f: got_feedback.set())
+        done = self.send(c, ExecuteSkillGoal(z=[-0.9], max_steps=10000),  # a wrong door: runs long
+                         lambda f: got_feedback.set())
         self.assertTrue(got_feedback.wait(10.0))
         t0 = time.monotonic()
         c.cancel_goal()
-        self.assertTrue(c.wait_for_result(rospy.Duration(5)))
+        self.assertTrue(done.wait(5.0))
         latency = time.monotonic() - t0
         self.assertLess(latency, 1.0, "PREEMPTED must arrive within 1 s of the cancel")
         self.assertEqual(c.get_state(), GoalStatus.PREEMPTED)
@@ -113,7 +121,8 @@ class SkillServerTest(unittest.TestCase):
 
     def test_out_of_bounds_z_is_clipped_and_said_so(self):
         self.reset()
-        state, result, _ = self.call("go", [0.2, 1.5])
+        # go is relative to the start: x clipped to +1 (10 m right), well inside the corridor.
+        state, result, _ = self.call("go", [1.5, 0.2])
         self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
         self.assertIn("clipped", result.message)
 
@@ -145,10 +154,10 @@ class SkillServerTest(unittest.TestCase):
         self.reset()
         first = self.clients["door"]
         started = threading.Event()
-        first.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=10000), feedback_cb=lambda f: started.set())
+        first_done = self.send(first, ExecuteSkillGoal(z=[-0.9], max_steps=10000), lambda f: started.set())
         self.assertTrue(started.wait(10.0))
         state, result, _ = self.call("go", [0.1, -0.1])
-        self.assertTrue(first.wait_for_result(rospy.Duration(5)))
+        self.assertTrue(first_done.wait(5.0))
         self.assertEqual(first.get_state(), GoalStatus.PREEMPTED)
         self.assertIn("preempted by a new goal on /skills/go", first.get_result().message)
         self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)

@@ -43,8 +43,7 @@ LearnedSkill::LearnedSkill(const LearnedSkillConfig& cfg) : cfg_(cfg), rng_(cfg.
   if (cfg_.duration < 0)
     throw std::invalid_argument("learned skill: duration " + std::to_string(cfg_.duration) +
                                 " must be >= 0 (0: the artifact's)");
-  install(load());
-  generation_ = 0;
+  install(load());  // generation 1: the artifact found at construction
 }
 
 LearnedSkill::Loaded LearnedSkill::load() const {

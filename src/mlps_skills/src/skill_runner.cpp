@@ -27,6 +27,7 @@ SkillRunnerConfig readSkillRunnerConfig(const mlps_sim::ConfigReader& r) {
   r.get("sim_wait", c.sim_wait, 0.0, 3600.0);
   r.get("step_timeout", c.step_timeout, 0.001, 3600.0);
   r.get("reset_if_done", c.reset_if_done);
+  r.get("done_grace", c.done_grace, 0.0, 60.0);
   r.getChoice("mode", c.mode, {"lockstep", "realtime"});
   return c;
 }

@@ -104,9 +104,9 @@ TEST(SkillRun, DoorwaySkillSucceedsWhenZMatchesTheDoor) {
 
 TEST(SkillRun, StepLimitGivesTimedOutAndEpisodeEndGivesFailedWithTheReason) {
   auto env = pointGoal(30);
+  env->reset({4.0}, 1);  // the layout exists once the task is set
   SkillLibrary lib = SkillLibrary::fromString(kLib);
   lib.bind(env->layout());
-  env->reset({4.0}, 1);
   InProcessResult r = runInProcess(*env, lib.at(0), checkGoal(lib, {"door", 0, {0.4}, 12}, {}));
   EXPECT_EQ(r.status.outcome, SkillOutcome::TimedOut) << r.status.message;
   EXPECT_EQ(r.steps, 12);

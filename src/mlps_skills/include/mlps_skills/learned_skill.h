@@ -62,7 +62,7 @@ class LearnedSkill : public Skill {
   bool hasStaged() const;
   // Swaps in the staged artifact; true if one was applied. Call between goals only.
   bool applyStaged();
-  // How many artifacts were applied (0 after construction).
+  // Which artifact is in use: 1 after construction, +1 per applyStaged() that swapped one in.
   int generation() const { return generation_; }
 
  private:

@@ -25,9 +25,12 @@ struct SkillRunnerConfig {
   double sim_wait = 5.0;        // s to wait for sim_node before a goal ends ABORTED
   double step_timeout = 2.0;    // s to wait for the observation of a command (lockstep)
   bool reset_if_done = false;   // goal on an ended episode: call ~reset first (else FAILED)
+  double done_grace = 0.2;      // s to wait for a newer observation (a ~reset just before the
+                                // goal, still in flight) before a goal on an ended episode FAILS
   std::string mode = "lockstep";  // lockstep | realtime (how sim_node steps)
 };
-// Keys: feedback_every, clip_z, max_steps_limit, sim_wait, step_timeout, reset_if_done, mode.
+// Keys: feedback_every, clip_z, max_steps_limit, sim_wait, step_timeout, reset_if_done,
+// done_grace, mode.
 SkillRunnerConfig readSkillRunnerConfig(const mlps_sim::ConfigReader& r);
 
 struct GoalRequest {

@@ -220,13 +220,24 @@ void SkillServer::execute(Pending p) {
                             " s for " + cfg_.sim + "/observation and a subscriber of " + cfg_.sim +
                             "/command)"), nullptr);
   }
+  std::uint64_t count;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    obs = latest_ ? latest_ : obs;
+    count = obs_count_;
+  }
+  if (obs->done && cfg_.runner.done_grace > 0) {
+    // The client may have called <sim>/reset just before sending the goal: the new episode's
+    // observation comes over another connection than the goal and can still be on its way.
+    if (auto newer = waitForObservation(count, cfg_.runner.done_grace, [](const Obs& o) { return !o.done; }))
+      obs = newer;
+  }
   if (obs->done && cfg_.runner.reset_if_done) {
     mlps_msgs::ResetEnv srv;
     if (!reset_client_.call(srv) || !srv.response.success)
       return finish(run.abort("the episode had ended and " + cfg_.sim + "/reset failed: " + srv.response.message), obs.get());
     obs = boost::make_shared<Obs>(srv.response.observation);
   }
-  std::uint64_t count;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     count = obs_count_;
@@ -239,6 +250,7 @@ void SkillServer::execute(Pending p) {
   }
   RunStatus st = run.start(obs->data, obs->done, obs->reason);
   mlps_msgs::ExecuteSkillFeedback fb;
+  bool command_in_flight = false;
   while (!st.finished) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -247,7 +259,8 @@ void SkillServer::execute(Pending p) {
         break;
       }
     }
-    sendCommand(run.action());
+    if (!command_in_flight) sendCommand(run.action());
+    command_in_flight = false;
     const std::uint64_t episode = obs->episode;
     const std::uint32_t step = obs->step;
     // Lockstep: exactly the observation of this command. Realtime: the next one that arrives.
@@ -262,6 +275,23 @@ void SkillServer::execute(Pending p) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       count = obs_count_;
+    }
+    if (lockstep && run.steps() == 0 && next->episode > episode && next->step == 0 && !next->done) {
+      // A ~reset that sim_node handled before our first command but whose observation reached
+      // us only after the goal started (the client reset, then sent the goal at once): that
+      // command acts on the new episode. Restart the call there and wait for its observation;
+      // its first action is the one computed from the pre-reset observation.
+      obs = next;
+      try {
+        binding_.ensure(lib_, mlps_sim::ros_conv::layoutFromMsg(obs->layout));
+      } catch (const std::exception& e) {
+        binding_.invalidate();
+        st = run.abort(std::string("the skills cannot read this observation: ") + e.what());
+        break;
+      }
+      st = run.start(obs->data, obs->done, obs->reason);
+      command_in_flight = true;
+      continue;
     }
     if (next->episode != episode || (lockstep && next->step != step + 1) || next->step < step) {
       obs = next;
