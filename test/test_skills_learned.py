@@ -145,16 +145,25 @@ class LearnedSkillsTest(unittest.TestCase):
 
         # A long goal is active while the artifact is replaced: it keeps the old weights.
         feedback = []
-        got = threading.Event()
-        c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=100000),
-                    feedback_cb=lambda f: (feedback.append(f.observation.data[0]), got.set()))
-        self.assertTrue(got.wait(10))
+        fed = threading.Condition()
+
+        def on_feedback(f):
+            with fed:
+                feedback.append(f.observation.data[0])
+                fed.notify_all()
+
+        def wait_feedback(count, timeout=10.0):
+            with fed:
+                return fed.wait_for(lambda: len(feedback) >= count, timeout)
+
+        c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=100000), feedback_cb=on_feedback)
+        self.assertTrue(wait_feedback(1))
         self.make_artifact(art, -0.3)  # pushes -x
         res = rospy.ServiceProxy("/reload_server/reload", Trigger)()
         self.assertTrue(res.success, res.message)
         self.assertIn("next goal", res.message)
         n = len(feedback)
-        time.sleep(0.5)
+        self.assertTrue(wait_feedback(n + 5), "the active goal stalled after the reload")
         self.assertEqual(c.get_state(), GoalStatus.ACTIVE)
         c.cancel_goal()
         self.assertTrue(c.wait_for_result(rospy.Duration(10)))
