@@ -75,9 +75,6 @@ class LearnedSkillsTest(unittest.TestCase):
         return c
 
     def test_bag_to_trainer_to_served_artifact(self):
-        if not roslib.packages.find_node("mlps_skills", "trainer_node"):
-            # src/mlps_skills/src/ros/trainer_node*.cpp.wip: not built yet (see git log).
-            self.skipTest("trainer_node is not built yet")
         bag = os.path.join(self.tmp, "transitions.bag")
         rec = self.spawn(["rosbag", "record", "-O", bag, "/sim/transition"], "record")
         self.wait_subscribed("/sim/transition")
@@ -95,11 +92,12 @@ class LearnedSkillsTest(unittest.TestCase):
         self.assertEqual(sum(m.done for m in msgs), 4)
 
         out = os.path.join(self.tmp, "trained")
-        trainer = self.spawn([exe("mlps_skills", "trainer_node"), "__name:=trainer",
-                              "_skill_config:=" + rospy.get_param("~skill_config"),
-                              "_topics:=[]", "_bags:=[%s]" % bag, "_out_dir:=" + out,
-                              "_max_rounds:=2", "_updates_per_round:=5",
-                              "_min_transitions_per_task:=60"], "trainer")
+        # Lists cannot go through roscpp's _name:=value (they arrive as strings): set the
+        # private parameters on the master instead.
+        rospy.set_param("/trainer", {"skill_config": rospy.get_param("~skill_config"), "topics": [],
+                                     "bags": [bag], "out_dir": out, "max_rounds": 2,
+                                     "updates_per_round": 5, "min_transitions_per_task": 60})
+        trainer = self.spawn([exe("mlps_skills", "trainer_node"), "__name:=trainer"], "trainer")
         self.assertEqual(trainer.wait(120), 0, self.log("trainer"))
         self.assertIn("round 2", self.log("trainer"))
         self.assertTrue(os.path.exists(os.path.join(out, "point_goal", "skill.yaml")))
