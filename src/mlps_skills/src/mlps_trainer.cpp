@@ -14,6 +14,8 @@ namespace mlps_skills {
 
 namespace {
 
+constexpr double kObsStdFloor = 1.0;
+
 double seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -144,22 +146,27 @@ void MlpsTrainer::fitNormalizers() {
     n += b.rows;
   }
   if (n == 0) return;
-  auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2, torch::Tensor& mu,
-                   torch::Tensor& sd) {
+  // The initial data come from the prior policy near the start, so some observation dims barely
+  // vary there (z and vz resting on the floor, y before the door) and span far more later: scaling
+  // them by that tiny std would feed the actor and critics values tens to thousands of stds out of
+  // range once the robot moves on (past the door, into a wall). Observation stds are floored at 1
+  // (the dims are metres and m/s); context features (reward, action) keep their own scale.
+  auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2, double floor,
+                   torch::Tensor& mu, torch::Tensor& sd) {
     const int d = static_cast<int>(a.size());
     mu = torch::zeros({d});
     sd = torch::ones({d});
     for (int k = 0; k < d; ++k) {
       double mean = a[k] / n, var = std::max(0.0, a2[k] / n - mean * mean);
       mu[k] = mean;
-      sd[k] = var < 1e-12 ? 1.0 : std::sqrt(var);  // constant dims pass through unscaled
+      sd[k] = var < 1e-12 ? 1.0 : std::max(floor, std::sqrt(var));  // constant dims: unscaled
     }
   };
   torch::Tensor mu, sd;
-  stats(s, s2, mu, sd);
+  stats(s, s2, kObsStdFloor, mu, sd);
   sac_->setNormalizer(mu, sd);
   if (encoder_) {
-    stats(c, c2, mu, sd);
+    stats(c, c2, 0.0, mu, sd);
     encoder_->setNormalizer(mu, sd);
     target_encoder_->setNormalizer(mu, sd);
   }

@@ -94,6 +94,19 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
   fs::remove_all(dir);
 }
 
+// The point robot's height and vertical speed barely move while it rests on the floor during the
+// initial collection (std ~1e-4 and ~4e-3); scaling them by that std fed the actor and critics
+// values hundreds to thousands of stds out of range whenever a contact nudged them later.
+TEST(MlpsTrainer, ObservationScalingNeverAmplifiesADim) {
+  torch::set_num_threads(1);
+  MlpsTrainer t(readSkillTrainConfigString(tinyConfig("")));
+  t.initialize();
+  for (const torch::Tensor& sd : {t.sac().actor->obs_std, t.sac().q1->obs_std}) {
+    ASSERT_EQ(sd.numel(), t.obsDim());
+    for (int k = 0; k < t.obsDim(); ++k) EXPECT_GE(sd[k].item<float>(), 1.0f) << "obs dim " << k;
+  }
+}
+
 TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {
   try {
     readSkillTrainConfigString(tinyConfig("{alpah: 3}"));

@@ -31,7 +31,21 @@ TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
   const auto t0 = std::chrono::steady_clock::now();
   MlpsTrainer trainer(cfg);
   trainer.initialize();
-  while (!trainer.finished()) trainer.iterate();
+  double collect_success = 0;
+  int smooth_iters = 0;
+  while (!trainer.finished()) {
+    IterationMetrics im = trainer.iterate();
+    collect_success += im.collect_success;
+    smooth_iters += im.dtw_active ? 1 : 0;
+    if (im.iteration % 10 == 0) {
+      std::printf("[ learning ] it %d: collect success %.2f (mean of last 10), q %.1f, "
+                  "smoothness on in %d of them\n",
+                  im.iteration, collect_success / 10, im.sac.q_mean, smooth_iters);
+      std::fflush(stdout);
+      collect_success = 0;
+      smooth_iters = 0;
+    }
+  }
   MetaTestResult r = trainer.metaTest(trainer.sampleTasks(20, 2024), 99);
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
