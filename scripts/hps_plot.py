@@ -71,8 +71,8 @@ def main():
             continue
         ys = np.stack([np.interp(grid, x, y) for x, y in curves])
         mean, std = ys.mean(0), ys.std(0)
-        ax.plot(grid, mean, label="%s (%d seeds)" % (label, len(dirs)))
-        ax.fill_between(grid, mean - std, mean + std, alpha=0.25)
+        (line,) = ax.plot(grid, mean, label="%s (%d seeds)" % (label, len(dirs)))
+        ax.fill_between(grid, mean - std, mean + std, alpha=0.2, color=line.get_color())
         print("%s: seeds %d, final %s %.3f +- %.3f at %d steps" %
               (label, len(dirs), args.metric, mean[-1], std[-1], int(grid[-1])))
     ax.set_xlabel("high-level steps")
