@@ -26,11 +26,16 @@ def main() -> int:
                 failed += errs
                 failures.append(f"{f.name}: test did not run")
             continue
+        # rostest writes a wrapper case per .test file (rostest-*.xml) beside the real cases
+        # (rosunit-*.xml): the wrapper counts only when it fails (e.g. the test node crashed).
+        wrapper = f.name.startswith("rostest-")
         for c in cases:
             name = f"{c.get('classname')}.{c.get('name')}"
             if c.find("failure") is not None or c.find("error") is not None:
                 failed += 1
                 failures.append(name)
+            elif wrapper:
+                continue
             elif c.find("skipped") is not None or c.get("status") == "notrun":
                 skipped += 1
             else:
