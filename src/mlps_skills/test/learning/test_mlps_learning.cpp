@@ -15,7 +15,11 @@
 namespace mlps_skills {
 namespace {
 
-// Measured: see the report / README; set below what the fixed seed reaches with margin.
+// NOT yet passing (not in `make test`). Measured with the obs-std floor fix (seed 0, 1 thread,
+// shared loaded 2 cores): fast profile, 80 iterations: 0.40 (collect success 0.14-0.17 at the
+// end, ~3m40 user CPU); same with 100 iterations: 0.00 (unstable, over budget); door_range
+// [-5, 5]: 0.45; door_range [-5, 5] + door_width 4: 0.35 (~3m15 user CPU each). Before the fix the
+// previous engineer measured 0.0-0.1. Set kMinSuccess below what the fixed seed reaches with margin.
 constexpr double kMinSuccess = 0.5;
 
 std::string configPath() {
