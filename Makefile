@@ -24,7 +24,9 @@ build: deps
 # one closing line `N passed, M failed`; exits non-zero on any failure or when nothing ran.
 test: build
 	@rm -rf build/test_results
-	@$(SETUP) && $(CATKIN) tests > build-tests.log 2>&1 || { tail -n 80 build-tests.log; echo "test build failed"; exit 1; }
+	@# Re-configure with devel/setup.bash sourced: catkin bakes PYTHONPATH into the test
+	@# environment at configure time, and rostest nodes import the generated mlps_msgs module.
+	@$(SETUP) && $(CATKIN) --force-cmake tests > build-tests.log 2>&1 || { tail -n 80 build-tests.log; echo "test build failed"; exit 1; }
 	@$(SETUP) && $(CATKIN) run_tests -j1 > test.log 2>&1; true
 	@/usr/bin/python3 scripts/test_summary.py build/test_results test.log
 
