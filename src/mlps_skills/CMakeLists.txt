@@ -66,7 +66,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(mlps_skills_core_test PRIVATE ${MLPS_WARNINGS})
   endif()
   # The MLPS acceptance learning test of issue 4 is built but NOT yet part of `make test`: with the
-  # current fast profile it reaches a meta-test success of 0.0-0.1 against the 0.5 it asserts.
+  # current fast profile it reaches a meta-test success of 0.00-0.45 against the 0.5 it asserts.
   # Run it by hand: devel/lib/mlps_skills/mlps_skills_learning_test. Register it with
   # catkin_add_gtest once it passes reliably.
   add_executable(mlps_skills_learning_test EXCLUDE_FROM_ALL test/learning/test_mlps_learning.cpp)
