@@ -4,5 +4,8 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_ms
 add_message_files(FILES LayoutEntry.msg Observation.msg Command.msg Transition.msg SkillInfo.msg)
 add_service_files(FILES ResetEnv.srv SetTask.srv Pause.srv ListSkills.srv)
 add_action_files(FILES ExecuteSkill.action)
+# HPS (hps_node)
+add_message_files(FILES HpsDecision.msg HpsTransition.msg)
+add_action_files(FILES Solve.action)
 generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs actionlib_msgs)
