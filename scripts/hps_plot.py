@@ -1,8 +1,8 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Learning curves of HPS runs, like the paper's figures: mean and one standard deviation over
 seeds, one curve per method.
 
-  scripts/hps_plot.py RUN_DIR... [--metric success_rate] [--out curves.png] [--group-by parent]
+  scripts/hps_plot.py RUN_DIR... [--metric success_rate] [--out curves.png] [--title T]
 
 Each RUN_DIR is an `hps_train --out` directory (its eval.csv is read). Runs are grouped into
 methods by their parent directory name (runs/hps/seed0, runs/hps/seed1 -> "hps"), or give
@@ -14,7 +14,11 @@ import csv
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:  # e.g. a pyenv python3 first on PATH: Debian's has python3-matplotlib
+    sys.exit("hps_plot: no matplotlib in %s; run it with /usr/bin/python3 (apt-get install "
+             "python3-matplotlib)" % sys.executable)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
