@@ -4,7 +4,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp mlps_sim mlps_skills mlps_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp mlps_sim mlps_skills mlps_msgs actionlib actionlib_msgs
+  visualization_msgs)
 find_package(Torch REQUIRED)  # Debian libtorch-dev 1.13, CPU only
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -12,7 +13,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mlps_hps_core
-  CATKIN_DEPENDS roscpp mlps_sim mlps_skills mlps_msgs
+  CATKIN_DEPENDS roscpp mlps_sim mlps_skills mlps_msgs actionlib actionlib_msgs visualization_msgs
 )
 
 set(MLPS_WARNINGS -Wall -Wextra -Werror)
@@ -53,11 +54,37 @@ foreach(src ${BENCH_SOURCES})
   target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
 endforeach()
 
+# ---- ROS layer (src/ros/): hps_node and its message conversions; the only code of this package
+# that includes ros/ headers. Interfaces: README.md.
+add_library(mlps_hps_ros src/ros/hps_conversions.cpp src/ros/hps_node.cpp src/ros/hps_trainer_node.cpp)
+target_include_directories(mlps_hps_ros PUBLIC src/ros)
+target_link_libraries(mlps_hps_ros PUBLIC mlps_hps_core ${catkin_LIBRARIES})
+target_compile_options(mlps_hps_ros PRIVATE ${MLPS_WARNINGS})
+add_dependencies(mlps_hps_ros ${catkin_EXPORTED_TARGETS})
+if(TARGET mlps_sim_ros)
+  add_dependencies(mlps_hps_ros mlps_sim_ros)
+endif()
+foreach(name hps_node hps_trainer_node)
+  add_executable(${name} src/ros/${name}_main.cpp)
+  target_link_libraries(${name} mlps_hps_ros)
+  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+endforeach()
+
+get_filename_component(MLPS_HPS_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures ABSOLUTE)
 if(CATKIN_ENABLE_TESTING)
   file(GLOB CORE_TESTS test/test_*.cpp)
   if(CORE_TESTS)
     catkin_add_gtest(mlps_hps_core_test ${CORE_TESTS})
     target_link_libraries(mlps_hps_core_test mlps_hps_core gtest_main)
     target_compile_options(mlps_hps_core_test PRIVATE ${MLPS_WARNINGS})
+    target_compile_definitions(mlps_hps_core_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
+  endif()
+  # hps_node's conversions, no roscore needed.
+  file(GLOB ROS_UNIT_TESTS test/ros/test_*.cpp)
+  if(ROS_UNIT_TESTS)
+    catkin_add_gtest(mlps_hps_ros_test ${ROS_UNIT_TESTS})
+    target_link_libraries(mlps_hps_ros_test mlps_hps_ros gtest_main)
+    target_compile_options(mlps_hps_ros_test PRIVATE ${MLPS_WARNINGS})
+    target_compile_definitions(mlps_hps_ros_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
   endif()
 endif()

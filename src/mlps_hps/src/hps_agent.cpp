@@ -1,7 +1,5 @@
 #include "mlps_hps/hps_agent.h"
 
-#include <ATen/CPUGeneratorImpl.h>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -10,20 +8,6 @@
 namespace mlps_hps {
 
 namespace {
-
-std::vector<int> readHidden(const mlps_sim::ConfigReader& r, const std::vector<int>& def) {
-  std::vector<double> h(def.begin(), def.end());
-  r.get("hidden", h);
-  std::vector<int> out;
-  for (double x : h) {
-    if (x < 1 || x > 100000 || x != std::floor(x)) {
-      r.fail("hidden", std::to_string(x), "a list of positive integer layer widths");
-    }
-    out.push_back(static_cast<int>(x));
-  }
-  if (out.empty()) r.fail("hidden", "[]", "at least one hidden layer");
-  return out;
-}
 
 // Per-dimension tanh-Gaussian log density of the actor's sample (the network's own log_prob
 // sums over all dims; skills use only their first z_dim of the shared head).
@@ -39,7 +23,7 @@ torch::Tensor perDimLogProb(const mlps_skills::ActorOutput& o) {
 
 HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   HpsConfig c;
-  c.hidden = readHidden(r, c.hidden);
+  c.hidden = readWidths(r, "hidden", c.hidden);
   r.get("lr", c.lr, 1e-7, 1.0);
   r.get("gamma", c.gamma, 0.0, 1.0);
   r.get("reward_scale", c.reward_scale, 1e-6, 1e6);
@@ -49,22 +33,9 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   r.get("tau_update", c.tau_update, 1e-3, 100.0);
   r.get("target_tau", c.target_tau, 1e-6, 1.0);
   r.getChoice("exploration", c.exploration, {"gumbel_softmax", "epsilon_greedy"});
-  r.get("epsilon_start", c.epsilon_start, 0.0, 1.0);
-  r.get("epsilon_end", c.epsilon_end, 0.0, 1.0);
-  r.get("epsilon_decay_steps", c.epsilon_decay_steps, 1, 100000000);
+  readEpsilon(r, c.epsilon_start, c.epsilon_end, c.epsilon_decay_steps);
   r.getChoice("critic", c.critic, {"joint", "two"});
-  r.get("state_mean", c.state_mean);
-  r.get("state_std", c.state_std);
-  if (!c.state_mean.empty() && static_cast<int>(c.state_mean.size()) != state_dim) {
-    r.fail("state_mean", std::to_string(c.state_mean.size()) + " entries",
-           std::to_string(state_dim) + " entries (the high-level state dim)");
-  }
-  if (!c.state_std.empty() && static_cast<int>(c.state_std.size()) != state_dim) {
-    r.fail("state_std", std::to_string(c.state_std.size()) + " entries",
-           std::to_string(state_dim) + " entries (the high-level state dim)");
-  }
-  for (double s : c.state_std)
-    if (!(s > 0)) r.fail("state_std", std::to_string(s), "every entry > 0");
+  readStateNorm(r, state_dim, c.state_mean, c.state_std);
   return c;
 }
 
@@ -77,19 +48,8 @@ std::unique_ptr<PamdpAgent> HpsAgent::create(const AgentContext& ctx, const mlps
 }
 
 HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
-    : cfg_(std::move(cfg)),
-      ds_(ctx.state_dim),
-      K_(static_cast<int>(ctx.skills.size())),
-      dz_(0),
-      skills_(ctx.skills),
-      gen_(at::detail::createCPUGenerator(ctx.seed)) {
-  if (K_ < 1) throw std::invalid_argument("HPS needs at least one skill");
-  for (const auto& s : skills_) dz_ = std::max(dz_, s.z_dim);
-  masks_ = torch::zeros({K_, dz_});
-  for (int k = 0; k < K_; ++k)
-    if (skills_[k].z_dim > 0) masks_.index_put_({k, torch::indexing::Slice(0, skills_[k].z_dim)}, 1.0);
-  mean_ = cfg_.state_mean.empty() ? torch::zeros({ds_}) : toTensor(cfg_.state_mean).reshape({-1});
-  std_ = cfg_.state_std.empty() ? torch::ones({ds_}) : toTensor(cfg_.state_std).reshape({-1});
+    : AgentBase(ctx, cfg.state_mean, cfg.state_std), cfg_(std::move(cfg)), dz_(maxZDim()) {
+  masks_ = skillMasks(dz_);
 
   torch::manual_seed(ctx.seed);  // network initialisation
   pi_d_ = mlps_skills::Mlp(ds_, cfg_.hidden, K_);
@@ -118,11 +78,23 @@ HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
     qd_ = mlps_skills::Critic(ds_, 0, K_, cfg_.hidden);
     opt_qd_ = adam(qd_->parameters());
   }
+  addModule("pi_d", *pi_d_);
+  if (pi_c_) addModule("pi_c", *pi_c_);
+  addModule("q", *q_);
+  if (qd_) addModule("qd", *qd_);
+  addModule("v", *v_);
+  addModule("v_target", *v_target_);
+  addOptimizer("opt.d", *opt_d_);
+  if (opt_c_) addOptimizer("opt.c", *opt_c_);
+  addOptimizer("opt.q", *opt_q_);
+  if (opt_qd_) addOptimizer("opt.qd", *opt_qd_);
+  addOptimizer("opt.v", *opt_v_);
+  addCounter(env_steps_);
+  addCounter(updates_);
 }
 
 double HpsAgent::epsilon() const {
-  const double f = std::min(1.0, static_cast<double>(env_steps_) / cfg_.epsilon_decay_steps);
-  return cfg_.epsilon_start + f * (cfg_.epsilon_end - cfg_.epsilon_start);
+  return linearEpsilon(cfg_.epsilon_start, cfg_.epsilon_end, cfg_.epsilon_decay_steps, env_steps_);
 }
 
 torch::Tensor HpsAgent::onehot(const torch::Tensor& k) const {
@@ -188,18 +160,23 @@ torch::Tensor HpsAgent::criticTarget(const Batch& b) {
   return cfg_.reward_scale * b.r + cfg_.gamma * (1.0 - b.terminal) * v(b.s2, true);
 }
 
-torch::Tensor HpsAgent::actorLoss(const torch::Tensor& s) {
-  torch::Tensor sn = norm(s);
-  PolicySample p = samplePolicy(sn);
-  if (cfg_.critic == "two") {
+HpsAgent::ActorTerms HpsAgent::actorTerms(const torch::Tensor& sn) {
+  ActorTerms a;
+  a.p = samplePolicy(sn);
+  const PolicySample& p = a.p;
+  torch::Tensor loss = cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d;
+  if (qd_) {
     // HHQN: pi_d follows Q(s, k), pi_c follows Q(s, k, z) with k fixed.
-    torch::Tensor qd = qd_->forward(sn, torch::Tensor(), p.y);
-    torch::Tensor qc = q_->forward(sn, p.z, p.y.detach());
-    return (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qd - qc).mean();
+    a.q = q_->forward(sn, p.z, p.y.detach());
+    loss = loss - qd_->forward(sn, torch::Tensor(), p.y);
+  } else {
+    a.q = q_->forward(sn, p.z, p.y);
   }
-  torch::Tensor qn = q_->forward(sn, p.z, p.y);
-  return (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qn).mean();
+  a.loss = (loss - a.q).mean();
+  return a;
 }
+
+torch::Tensor HpsAgent::actorLoss(const torch::Tensor& s) { return actorTerms(norm(s)).loss; }
 
 Losses HpsAgent::update(const Batch& b) {
   Losses out;
@@ -210,94 +187,26 @@ Losses HpsAgent::update(const Batch& b) {
   // Critic(s).
   torch::Tensor q_pred = q_->forward(sn, b.z * torch::matmul(y, masks_), y);
   torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);
-  opt_q_->zero_grad();
-  lq.backward();
-  opt_q_->step();
-  out["loss_q"] = lq.item<double>();
+  out["loss_q"] = minimize(lq, {opt_q_.get()});
   out["q_mean"] = q_pred.mean().item<double>();
   if (qd_) {
     torch::Tensor qd_pred = qd_->forward(sn, torch::Tensor(), y);
     torch::Tensor lqd = 0.5 * torch::mse_loss(qd_pred, target);
-    opt_qd_->zero_grad();
-    lqd.backward();
-    opt_qd_->step();
-    out["loss_qd"] = lqd.item<double>();
+    out["loss_qd"] = minimize(lqd, {opt_qd_.get()});
   }
 
   // Actors, then V towards the soft value of the fresh sample.
-  PolicySample p = samplePolicy(sn);
-  torch::Tensor qn = q_->forward(sn, p.z, qd_ ? p.y.detach() : p.y);
-  torch::Tensor la;
-  if (qd_) {
-    torch::Tensor qd = qd_->forward(sn, torch::Tensor(), p.y);
-    la = (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qd - qn).mean();
-  } else {
-    la = (cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d - qn).mean();
-  }
-  opt_d_->zero_grad();
-  if (opt_c_) opt_c_->zero_grad();
-  la.backward();
-  opt_d_->step();
-  if (opt_c_) opt_c_->step();
-  out["loss_actor"] = la.item<double>();
+  ActorTerms a = actorTerms(sn);
+  const PolicySample& p = a.p;
+  out["loss_actor"] = minimize(a.loss, {opt_d_.get(), opt_c_.get()});
   out["entropy_c"] = -p.logp_c.mean().item<double>();
 
-  torch::Tensor v_target = (qn - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.logp_d).detach();
+  torch::Tensor v_target = (a.q - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.logp_d).detach();
   torch::Tensor lv = 0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), v_target);
-  opt_v_->zero_grad();
-  lv.backward();
-  opt_v_->step();
-  out["loss_v"] = lv.item<double>();
+  out["loss_v"] = minimize(lv, {opt_v_.get()});
   mlps_skills::softUpdate(*v_target_, *v_, cfg_.target_tau);
   ++updates_;
   return out;
-}
-
-void HpsAgent::saveWeights(torch::serialize::OutputArchive& a) {
-  a.write("norm.mean", mean_, true);
-  a.write("norm.std", std_, true);
-  saveModule(a, "pi_d", *pi_d_);
-  if (pi_c_) saveModule(a, "pi_c", *pi_c_);
-  saveModule(a, "q", *q_);
-  if (qd_) saveModule(a, "qd", *qd_);
-  saveModule(a, "v", *v_);
-  saveModule(a, "v_target", *v_target_);
-}
-
-void HpsAgent::loadWeights(torch::serialize::InputArchive& a) {
-  a.read("norm.mean", mean_, true);
-  a.read("norm.std", std_, true);
-  loadModule(a, "pi_d", *pi_d_);
-  if (pi_c_) loadModule(a, "pi_c", *pi_c_);
-  loadModule(a, "q", *q_);
-  if (qd_) loadModule(a, "qd", *qd_);
-  loadModule(a, "v", *v_);
-  loadModule(a, "v_target", *v_target_);
-}
-
-void HpsAgent::saveState(torch::serialize::OutputArchive& a) {
-  saveWeights(a);
-  saveOptimizer(a, "opt.d", *opt_d_);
-  if (opt_c_) saveOptimizer(a, "opt.c", *opt_c_);
-  saveOptimizer(a, "opt.q", *opt_q_);
-  if (opt_qd_) saveOptimizer(a, "opt.qd", *opt_qd_);
-  saveOptimizer(a, "opt.v", *opt_v_);
-  saveGenerator(a, "gen", gen_);
-  a.write("counters", torch::tensor({env_steps_, updates_}));
-}
-
-void HpsAgent::loadState(torch::serialize::InputArchive& a) {
-  loadWeights(a);
-  loadOptimizer(a, "opt.d", *opt_d_);
-  if (opt_c_) loadOptimizer(a, "opt.c", *opt_c_);
-  loadOptimizer(a, "opt.q", *opt_q_);
-  if (opt_qd_) loadOptimizer(a, "opt.qd", *opt_qd_);
-  loadOptimizer(a, "opt.v", *opt_v_);
-  loadGenerator(a, "gen", gen_);
-  torch::Tensor c;
-  a.read("counters", c);
-  env_steps_ = c[0].item<int64_t>();
-  updates_ = c[1].item<int64_t>();
 }
 
 }  // namespace mlps_hps

@@ -1,30 +1,15 @@
 #include "mlps_hps/hyar_agent.h"
 
-#include <ATen/CPUGeneratorImpl.h>
-
-#include <cmath>
+#include <algorithm>
 
 namespace mlps_hps {
-
-namespace {
-std::vector<int> widths(const mlps_sim::ConfigReader& r, const std::string& key, std::vector<int> def) {
-  std::vector<double> h(def.begin(), def.end());
-  r.get(key, h);
-  std::vector<int> out;
-  for (double x : h) {
-    if (x < 1 || x != std::floor(x)) r.fail(key, std::to_string(x), "positive integer widths");
-    out.push_back(static_cast<int>(x));
-  }
-  return out;
-}
-}  // namespace
 
 std::unique_ptr<PamdpAgent> HyarAgent::create(const AgentContext& ctx, const mlps_sim::ConfigReader& r) {
   std::string algorithm = "hyar";
   r.getChoice("algorithm", algorithm, {"hyar"});
   HyarConfig c;
-  c.hidden = widths(r, "hidden", c.hidden);
-  c.vae_hidden = widths(r, "vae_hidden", c.vae_hidden);
+  c.hidden = readWidths(r, "hidden", c.hidden);
+  c.vae_hidden = readWidths(r, "vae_hidden", c.vae_hidden);
   r.get("embedding_dim", c.embedding_dim, 1, 256);
   r.get("latent_dim", c.latent_dim, 1, 256);
   r.get("lr_actor", c.lr_actor, 1e-7, 1.0);
@@ -42,30 +27,15 @@ std::unique_ptr<PamdpAgent> HyarAgent::create(const AgentContext& ctx, const mlp
   r.get("central_range", c.central_range, 50.0, 100.0);
   r.get("vae_pretrain_steps", c.vae_pretrain_steps, 0, 10000000);
   r.get("vae_every", c.vae_every, 1, 1000000);
-  r.get("state_mean", c.state_mean);
-  r.get("state_std", c.state_std);
-  if (!c.state_mean.empty() && static_cast<int>(c.state_mean.size()) != ctx.state_dim)
-    r.fail("state_mean", std::to_string(c.state_mean.size()) + " entries", std::to_string(ctx.state_dim) + " entries");
-  if (!c.state_std.empty() && static_cast<int>(c.state_std.size()) != ctx.state_dim)
-    r.fail("state_std", std::to_string(c.state_std.size()) + " entries", std::to_string(ctx.state_dim) + " entries");
+  readStateNorm(r, ctx.state_dim, c.state_mean, c.state_std);
   r.rejectUnknownKeys();
   return std::make_unique<HyarAgent>(ctx, c);
 }
 
 HyarAgent::HyarAgent(const AgentContext& ctx, HyarConfig cfg)
-    : cfg_(std::move(cfg)),
-      ds_(ctx.state_dim),
-      K_(static_cast<int>(ctx.skills.size())),
-      dz_(0),
-      skills_(ctx.skills),
-      gen_(at::detail::createCPUGenerator(ctx.seed)) {
-  for (const auto& s : skills_) dz_ = std::max(dz_, s.z_dim);
-  const int dx = std::max(dz_, 1);  // keep the nets well-formed when every skill is discrete
-  masks_ = torch::zeros({K_, dx});
-  for (int k = 0; k < K_; ++k)
-    if (skills_[k].z_dim > 0) masks_.index_put_({k, torch::indexing::Slice(0, skills_[k].z_dim)}, 1.0);
-  mean_ = cfg_.state_mean.empty() ? torch::zeros({ds_}) : toTensor(cfg_.state_mean).reshape({-1});
-  std_ = cfg_.state_std.empty() ? torch::ones({ds_}) : toTensor(cfg_.state_std).reshape({-1});
+    : AgentBase(ctx, cfg.state_mean, cfg.state_std), cfg_(std::move(cfg)), dz_(maxZDim()) {
+  masks_ = skillMasks(std::max(dz_, 1));  // keep the nets well-formed when every skill is discrete
+  const int dx = static_cast<int>(masks_.size(1));
   torch::manual_seed(ctx.seed);
   const int de = cfg_.embedding_dim, dl = cfg_.latent_dim;
   emb_ = (torch::rand({K_, de}) * 2 - 1).requires_grad_(true);
@@ -90,6 +60,21 @@ HyarAgent::HyarAgent(const AgentContext& ctx, HyarConfig cfg)
   std::vector<torch::Tensor> qp = q1_->parameters();
   for (auto& p : q2_->parameters()) qp.push_back(p);
   opt_q_ = std::make_unique<torch::optim::Adam>(qp, torch::optim::AdamOptions(cfg_.lr_critic));
+  addTensor("emb", emb_, false);
+  addTensor("latent.center", lat_center_, true);
+  addTensor("latent.half", lat_half_, true);
+  addModule("enc", *enc_);
+  addModule("dec", *dec_);
+  addModule("actor", *actor_);
+  addModule("actor_target", *actor_target_);
+  addModule("q1", *q1_);
+  addModule("q2", *q2_);
+  addModule("q1_target", *q1_target_);
+  addModule("q2_target", *q2_target_);
+  addOptimizer("opt.vae", *opt_vae_);
+  addOptimizer("opt.actor", *opt_actor_);
+  addOptimizer("opt.q", *opt_q_);
+  addCounter(updates_);
 }
 
 torch::Tensor HyarAgent::embUnit(const torch::Tensor& k) const {
@@ -158,9 +143,7 @@ Losses HyarAgent::vaeUpdate(const Batch& b) {
   torch::Tensor dyn = (ds_hat - (sn2 - sn)).pow(2).mean();
   torch::Tensor kl = (-0.5 * (1 + 2 * log_std - mu.pow(2) - (2 * log_std).exp())).mean();
   torch::Tensor loss = 2.0 * recon + cfg_.dynamics_weight * dyn + cfg_.kl_weight * kl;
-  opt_vae_->zero_grad();
-  loss.backward();
-  opt_vae_->step();
+  minimize(loss, {opt_vae_.get()});
   {  // Latent bound: the central range of the encoded means, per dim.
     torch::NoGradGuard ng;
     const double q = (100.0 - cfg_.central_range) / 200.0;
@@ -191,78 +174,17 @@ Losses HyarAgent::update(const Batch& b) {
   }
   torch::Tensor q1 = critic(q1_, sn, a), q2 = critic(q2_, sn, a);
   torch::Tensor lq = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
-  opt_q_->zero_grad();
-  lq.backward();
-  opt_q_->step();
-  out["loss_q"] = lq.item<double>();
+  out["loss_q"] = minimize(lq, {opt_q_.get()});
   out["q_mean"] = q1.mean().item<double>();
   if (updates_ % cfg_.policy_delay == 0) {
     torch::Tensor la = -critic(q1_, sn, torch::tanh(actor_->forward(sn))).mean();
-    opt_actor_->zero_grad();
-    la.backward();
-    opt_actor_->step();
-    out["loss_actor"] = la.item<double>();
+    out["loss_actor"] = minimize(la, {opt_actor_.get()});
     mlps_skills::softUpdate(*actor_target_, *actor_, cfg_.target_tau);
     mlps_skills::softUpdate(*q1_target_, *q1_, cfg_.target_tau);
     mlps_skills::softUpdate(*q2_target_, *q2_, cfg_.target_tau);
   }
   ++updates_;
   return out;
-}
-
-void HyarAgent::saveWeights(torch::serialize::OutputArchive& a) {
-  a.write("norm.mean", mean_, true);
-  a.write("norm.std", std_, true);
-  a.write("emb", emb_);
-  a.write("latent.center", lat_center_, true);
-  a.write("latent.half", lat_half_, true);
-  saveModule(a, "enc", *enc_);
-  saveModule(a, "dec", *dec_);
-  saveModule(a, "actor", *actor_);
-  saveModule(a, "actor_target", *actor_target_);
-  saveModule(a, "q1", *q1_);
-  saveModule(a, "q2", *q2_);
-  saveModule(a, "q1_target", *q1_target_);
-  saveModule(a, "q2_target", *q2_target_);
-}
-
-void HyarAgent::loadWeights(torch::serialize::InputArchive& a) {
-  torch::NoGradGuard ng;
-  a.read("norm.mean", mean_, true);
-  a.read("norm.std", std_, true);
-  torch::Tensor e;
-  a.read("emb", e);
-  emb_.copy_(e);
-  a.read("latent.center", lat_center_, true);
-  a.read("latent.half", lat_half_, true);
-  loadModule(a, "enc", *enc_);
-  loadModule(a, "dec", *dec_);
-  loadModule(a, "actor", *actor_);
-  loadModule(a, "actor_target", *actor_target_);
-  loadModule(a, "q1", *q1_);
-  loadModule(a, "q2", *q2_);
-  loadModule(a, "q1_target", *q1_target_);
-  loadModule(a, "q2_target", *q2_target_);
-}
-
-void HyarAgent::saveState(torch::serialize::OutputArchive& a) {
-  saveWeights(a);
-  saveOptimizer(a, "opt.vae", *opt_vae_);
-  saveOptimizer(a, "opt.actor", *opt_actor_);
-  saveOptimizer(a, "opt.q", *opt_q_);
-  saveGenerator(a, "gen", gen_);
-  a.write("counters", torch::tensor({updates_}));
-}
-
-void HyarAgent::loadState(torch::serialize::InputArchive& a) {
-  loadWeights(a);
-  loadOptimizer(a, "opt.vae", *opt_vae_);
-  loadOptimizer(a, "opt.actor", *opt_actor_);
-  loadOptimizer(a, "opt.q", *opt_q_);
-  loadGenerator(a, "gen", gen_);
-  torch::Tensor c;
-  a.read("counters", c);
-  updates_ = c[0].item<int64_t>();
 }
 
 }  // namespace mlps_hps

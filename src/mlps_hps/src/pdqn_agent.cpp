@@ -1,10 +1,6 @@
 #include "mlps_hps/pdqn_agent.h"
 
-#include <ATen/CPUGeneratorImpl.h>
-
-#include <cmath>
-
-#include "mlps_hps/hps_agent.h"
+#include <algorithm>
 
 namespace mlps_hps {
 
@@ -12,47 +8,25 @@ std::unique_ptr<PamdpAgent> PdqnAgent::create(const AgentContext& ctx, const mlp
   std::string algorithm = "pdqn";
   r.getChoice("algorithm", algorithm, {"pdqn"});
   PdqnConfig c;
-  std::vector<double> h(c.hidden.begin(), c.hidden.end());
-  r.get("hidden", h);
-  c.hidden.clear();
-  for (double x : h) {
-    if (x < 1 || x != std::floor(x)) r.fail("hidden", std::to_string(x), "positive integer widths");
-    c.hidden.push_back(static_cast<int>(x));
-  }
+  c.hidden = readWidths(r, "hidden", c.hidden);
   r.get("lr_actor", c.lr_actor, 1e-7, 1.0);
   r.get("lr_critic", c.lr_critic, 1e-7, 1.0);
   r.get("gamma", c.gamma, 0.0, 1.0);
   r.get("reward_scale", c.reward_scale, 1e-6, 1e6);
   r.get("target_tau", c.target_tau, 1e-6, 1.0);
-  r.get("epsilon_start", c.epsilon_start, 0.0, 1.0);
-  r.get("epsilon_end", c.epsilon_end, 0.0, 1.0);
-  r.get("epsilon_decay_steps", c.epsilon_decay_steps, 1, 100000000);
+  readEpsilon(r, c.epsilon_start, c.epsilon_end, c.epsilon_decay_steps);
   r.get("param_noise", c.param_noise, 0.0, 10.0);
-  r.get("state_mean", c.state_mean);
-  r.get("state_std", c.state_std);
-  for (const char* key : {"state_mean", "state_std"}) {
-    const auto& v = std::string(key) == "state_mean" ? c.state_mean : c.state_std;
-    if (!v.empty() && static_cast<int>(v.size()) != ctx.state_dim) {
-      r.fail(key, std::to_string(v.size()) + " entries", std::to_string(ctx.state_dim) + " entries");
-    }
-  }
+  readStateNorm(r, ctx.state_dim, c.state_mean, c.state_std);
   r.rejectUnknownKeys();
   return std::make_unique<PdqnAgent>(ctx, c);
 }
 
 PdqnAgent::PdqnAgent(const AgentContext& ctx, PdqnConfig cfg)
-    : cfg_(std::move(cfg)),
-      ds_(ctx.state_dim),
-      K_(static_cast<int>(ctx.skills.size())),
-      dx_(0),
-      skills_(ctx.skills),
-      gen_(at::detail::createCPUGenerator(ctx.seed)) {
+    : AgentBase(ctx, cfg.state_mean, cfg.state_std), cfg_(std::move(cfg)) {
   for (const auto& s : skills_) {
     offset_.push_back(dx_);
     dx_ += s.z_dim;
   }
-  mean_ = cfg_.state_mean.empty() ? torch::zeros({ds_}) : toTensor(cfg_.state_mean).reshape({-1});
-  std_ = cfg_.state_std.empty() ? torch::ones({ds_}) : toTensor(cfg_.state_std).reshape({-1});
   torch::manual_seed(ctx.seed);
   // A zero-width actor output is allowed (all skills discrete): then x is empty.
   actor_ = mlps_skills::Mlp(ds_, cfg_.hidden, std::max(dx_, 1));
@@ -65,11 +39,17 @@ PdqnAgent::PdqnAgent(const AgentContext& ctx, PdqnConfig cfg)
                                                     torch::optim::AdamOptions(cfg_.lr_actor));
   opt_q_ = std::make_unique<torch::optim::Adam>(q_->parameters(),
                                                 torch::optim::AdamOptions(cfg_.lr_critic));
+  addModule("actor", *actor_);
+  addModule("actor_target", *actor_target_);
+  addModule("q", *q_);
+  addModule("q_target", *q_target_);
+  addOptimizer("opt.actor", *opt_actor_);
+  addOptimizer("opt.q", *opt_q_);
+  addCounter(env_steps_);
 }
 
 double PdqnAgent::epsilon() const {
-  const double f = std::min(1.0, static_cast<double>(env_steps_) / cfg_.epsilon_decay_steps);
-  return cfg_.epsilon_start + f * (cfg_.epsilon_end - cfg_.epsilon_start);
+  return linearEpsilon(cfg_.epsilon_start, cfg_.epsilon_end, cfg_.epsilon_decay_steps, env_steps_);
 }
 
 torch::Tensor PdqnAgent::params(mlps_skills::Mlp& actor, const torch::Tensor& sn) {
@@ -108,56 +88,14 @@ Losses PdqnAgent::update(const Batch& b) {
   }
   torch::Tensor q_pred = q_->forward(torch::cat({sn, b.z}, 1)).gather(1, b.k.unsqueeze(1));
   torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);
-  opt_q_->zero_grad();
-  lq.backward();
-  opt_q_->step();
-  out["loss_q"] = lq.item<double>();
+  out["loss_q"] = minimize(lq, {opt_q_.get()});
   out["q_mean"] = q_pred.mean().item<double>();
 
   torch::Tensor la = -q_->forward(torch::cat({sn, params(actor_, sn)}, 1)).sum(1).mean();
-  opt_actor_->zero_grad();
-  la.backward();
-  opt_actor_->step();
-  out["loss_actor"] = la.item<double>();
+  out["loss_actor"] = minimize(la, {opt_actor_.get()});
   mlps_skills::softUpdate(*q_target_, *q_, cfg_.target_tau);
   mlps_skills::softUpdate(*actor_target_, *actor_, cfg_.target_tau);
   return out;
-}
-
-void PdqnAgent::saveWeights(torch::serialize::OutputArchive& a) {
-  a.write("norm.mean", mean_, true);
-  a.write("norm.std", std_, true);
-  saveModule(a, "actor", *actor_);
-  saveModule(a, "actor_target", *actor_target_);
-  saveModule(a, "q", *q_);
-  saveModule(a, "q_target", *q_target_);
-}
-
-void PdqnAgent::loadWeights(torch::serialize::InputArchive& a) {
-  a.read("norm.mean", mean_, true);
-  a.read("norm.std", std_, true);
-  loadModule(a, "actor", *actor_);
-  loadModule(a, "actor_target", *actor_target_);
-  loadModule(a, "q", *q_);
-  loadModule(a, "q_target", *q_target_);
-}
-
-void PdqnAgent::saveState(torch::serialize::OutputArchive& a) {
-  saveWeights(a);
-  saveOptimizer(a, "opt.actor", *opt_actor_);
-  saveOptimizer(a, "opt.q", *opt_q_);
-  saveGenerator(a, "gen", gen_);
-  a.write("counters", torch::tensor({env_steps_}));
-}
-
-void PdqnAgent::loadState(torch::serialize::InputArchive& a) {
-  loadWeights(a);
-  loadOptimizer(a, "opt.actor", *opt_actor_);
-  loadOptimizer(a, "opt.q", *opt_q_);
-  loadGenerator(a, "gen", gen_);
-  torch::Tensor c;
-  a.read("counters", c);
-  env_steps_ = c[0].item<int64_t>();
 }
 
 }  // namespace mlps_hps

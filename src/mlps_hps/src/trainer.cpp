@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "mlps_hps/artifact.h"
+#include "mlps_hps/stream_trainer.h"
 
 namespace mlps_hps {
 
@@ -122,19 +123,9 @@ EvalResult Trainer::run(int stop_after) {
       ret += h.reward;
       s = h.state;
       ++steps_;
-      if (replay_->size() >= t.start_steps && replay_->size() >= 1) {
-        if (!pretrained_) {
-          for (int i = 0; i < agent_->pretrainSteps(); ++i)
-            agent_->pretrain(replay_->sample(t.batch_size, agent_->generator()));
-          pretrained_ = true;
-        }
-        for (int u = 0; u < t.updates_per_step; ++u) {
-          Losses l = agent_->update(replay_->sample(t.batch_size, agent_->generator()));
-          for (const auto& kv : l) sum[kv.first] += kv.second;
-          ++n_updates;
-          ++updates_;
-        }
-      }
+      const int n = updatesAfterTransition(*agent_, *replay_, t, pretrained_, &sum);
+      n_updates += n;
+      updates_ += n;
     }
     ++episodes_;
     auto mean = [&](const char* key) {
@@ -174,13 +165,8 @@ EvalResult Trainer::run(int stop_after) {
 }
 
 void Trainer::writeArtifact() {
-  ArtifactMeta m;
-  m.algorithm = e_.algorithm;
-  m.state = e_.tpamdp.state;
-  m.state_dim = tp_->stateDim();
-  m.skills = tp_->skills().infos();
-  m.agent = e_.agent;
-  saveArtifact((fs::path(out_) / "artifact").string(), m, *agent_);
+  saveArtifact((fs::path(out_) / "artifact").string(), artifactMeta(e_, tp_->stateDim(), tp_->skills().infos()),
+               *agent_);
 }
 
 void Trainer::saveCheckpoint() {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_hps/agent.h"
+#include "mlps_hps/agent_base.h"
 #include "mlps_skills/networks.h"
 
 namespace mlps_hps {
@@ -39,7 +39,7 @@ struct HpsConfig {
 };
 HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim);
 
-class HpsAgent : public PamdpAgent {
+class HpsAgent : public AgentBase {
  public:
   HpsAgent(const AgentContext& ctx, HpsConfig cfg);
   static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
@@ -49,11 +49,6 @@ class HpsAgent : public PamdpAgent {
   int storedZDim() const override { return dz_; }
   Losses update(const Batch& batch) override;
   void onEnvStep() override { ++env_steps_; }
-  void saveWeights(torch::serialize::OutputArchive& a) override;
-  void loadWeights(torch::serialize::InputArchive& a) override;
-  void saveState(torch::serialize::OutputArchive& a) override;
-  void loadState(torch::serialize::InputArchive& a) override;
-  at::Generator& generator() override { return gen_; }
 
   // Pieces exposed for tests (hand-built batches).
   const HpsConfig& config() const { return cfg_; }
@@ -76,16 +71,18 @@ class HpsAgent : public PamdpAgent {
     torch::Tensor logp_c;  // [N, 1]
     torch::Tensor logp_d;  // [N, 1]
   };
-  torch::Tensor norm(const torch::Tensor& s) const { return (s - mean_) / std_; }
+  struct ActorTerms {
+    PolicySample p;
+    torch::Tensor q;     // Q(s, k~, z~) of the sample
+    torch::Tensor loss;  // E[alpha log pi_c + discrete_entropy log pi_d - Q]
+  };
   PolicySample samplePolicy(const torch::Tensor& sn);
+  ActorTerms actorTerms(const torch::Tensor& sn);
   torch::Tensor onehot(const torch::Tensor& k) const;
 
   HpsConfig cfg_;
-  int ds_, K_, dz_;
-  std::vector<mlps_skills::SkillInfo> skills_;
+  int dz_;
   torch::Tensor masks_;  // [K, dz]
-  torch::Tensor mean_, std_;
-  at::Generator gen_;
   mlps_skills::Mlp pi_d_{nullptr};
   mlps_skills::TanhGaussianActor pi_c_{nullptr};
   mlps_skills::Critic q_{nullptr}, qd_{nullptr}, v_{nullptr}, v_target_{nullptr};

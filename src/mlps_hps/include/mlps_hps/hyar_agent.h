@@ -12,7 +12,7 @@
 //    trained every vae_every RL updates.
 #pragma once
 
-#include "mlps_hps/agent.h"
+#include "mlps_hps/agent_base.h"
 #include "mlps_skills/networks.h"
 
 namespace mlps_hps {
@@ -40,7 +40,7 @@ struct HyarConfig {
   std::vector<double> state_mean, state_std;
 };
 
-class HyarAgent : public PamdpAgent {
+class HyarAgent : public AgentBase {
  public:
   HyarAgent(const AgentContext& ctx, HyarConfig cfg);
   static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
@@ -50,28 +50,20 @@ class HyarAgent : public PamdpAgent {
   Losses update(const Batch& batch) override;
   int pretrainSteps() const override { return cfg_.vae_pretrain_steps; }
   Losses pretrain(const Batch& batch) override { return vaeUpdate(batch); }
-  void saveWeights(torch::serialize::OutputArchive& a) override;
-  void loadWeights(torch::serialize::InputArchive& a) override;
-  void saveState(torch::serialize::OutputArchive& a) override;
-  void loadState(torch::serialize::InputArchive& a) override;
-  at::Generator& generator() override { return gen_; }
 
   Losses vaeUpdate(const Batch& b);
   // Decoded unit parameters of skill k at latent l (unit), for tests.
   torch::Tensor decode(const torch::Tensor& sn, const torch::Tensor& k, const torch::Tensor& l_unit);
 
  private:
-  torch::Tensor norm(const torch::Tensor& s) const { return (s - mean_) / std_; }
   torch::Tensor nearest(const torch::Tensor& e_unit) const;  // [N] long
   torch::Tensor embUnit(const torch::Tensor& k) const;       // E[k] in actor units
   torch::Tensor encodeUnit(const torch::Tensor& sn, const torch::Tensor& k, const torch::Tensor& x);
   torch::Tensor critic(mlps_skills::Mlp& q, const torch::Tensor& sn, const torch::Tensor& a);
 
   HyarConfig cfg_;
-  int ds_, K_, dz_;
-  std::vector<mlps_skills::SkillInfo> skills_;
-  torch::Tensor masks_, mean_, std_;
-  at::Generator gen_;
+  int dz_;
+  torch::Tensor masks_;
   torch::Tensor emb_;  // [K, de] parameter
   mlps_skills::Mlp enc_{nullptr}, dec_{nullptr}, actor_{nullptr}, actor_target_{nullptr};
   mlps_skills::Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};

@@ -5,7 +5,7 @@
 // ascends sum_k Q(s, x(s)). Replay stores the whole parameter vector.
 #pragma once
 
-#include "mlps_hps/agent.h"
+#include "mlps_hps/agent_base.h"
 #include "mlps_skills/networks.h"
 
 namespace mlps_hps {
@@ -24,7 +24,7 @@ struct PdqnConfig {
   std::vector<double> state_mean, state_std;
 };
 
-class PdqnAgent : public PamdpAgent {
+class PdqnAgent : public AgentBase {
  public:
   PdqnAgent(const AgentContext& ctx, PdqnConfig cfg);
   static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
@@ -33,23 +33,14 @@ class PdqnAgent : public PamdpAgent {
   int storedZDim() const override { return dx_; }
   Losses update(const Batch& batch) override;
   void onEnvStep() override { ++env_steps_; }
-  void saveWeights(torch::serialize::OutputArchive& a) override;
-  void loadWeights(torch::serialize::InputArchive& a) override;
-  void saveState(torch::serialize::OutputArchive& a) override;
-  void loadState(torch::serialize::InputArchive& a) override;
-  at::Generator& generator() override { return gen_; }
   double epsilon() const;
 
  private:
-  torch::Tensor norm(const torch::Tensor& s) const { return (s - mean_) / std_; }
   torch::Tensor params(mlps_skills::Mlp& actor, const torch::Tensor& sn);
 
   PdqnConfig cfg_;
-  int ds_, K_, dx_;
-  std::vector<mlps_skills::SkillInfo> skills_;
+  int dx_ = 0;
   std::vector<int> offset_;  // start of skill k's parameters in x
-  torch::Tensor mean_, std_;
-  at::Generator gen_;
   mlps_skills::Mlp actor_{nullptr}, actor_target_{nullptr}, q_{nullptr}, q_target_{nullptr};
   std::unique_ptr<torch::optim::Adam> opt_actor_, opt_q_;
   int64_t env_steps_ = 0;

@@ -1,0 +1,73 @@
+<!-- Solve a long-horizon task with a trained HPS artifact: sim_node (robot x task family),
+     skill_server (the skills the artifact was trained over: scripted from a YAML list, or
+     learned artifacts from skill_dir) and hps_node, which chooses (k, z) each high-level step and
+     calls /skills/<name>. Start a solve with the action /hps_node/solve (mlps_msgs/Solve), or
+     solve_on_start:=true to solve once and end the launch. Defaults: the point robot on the
+     2-barrier course with the four scripted skills and the fixture artifact of the hps_solve
+     rostest. Example:
+       roslaunch launch/solve.launch solve_on_start:=true
+       roslaunch launch/solve.launch artifact:=runs/hps/artifact headless:=false -->
+<launch>
+  <arg name="artifact" default="$(dirname)/../src/mlps_hps/test/fixtures/point_course_2b_small"/>
+  <!-- sim_node: a config/sim-style file, optionally with another robot / family on top -->
+  <arg name="sim_config" default="$(dirname)/../config/hps/solve/point_course_2b_sim.yaml"/>
+  <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>  <!-- base of its relative paths -->
+  <arg name="robot" default=""/>            <!-- e.g. point, ant -->
+  <arg name="robot_config" default=""/>     <!-- e.g. $(dirname)/../config/robots/ant.yaml -->
+  <arg name="family" default=""/>           <!-- e.g. course -->
+  <arg name="family_config" default=""/>    <!-- e.g. $(dirname)/../config/families/course_10b3c.yaml -->
+  <!-- skill_server: a YAML list of skills, or a directory of learned skill artifacts -->
+  <arg name="skill_config" default="$(dirname)/../config/hps/solve/point_course_2b_skills.yaml"/>
+  <arg name="skill_dir" default=""/>
+  <arg name="skill_order" default=""/>      <!-- with skill_dir, e.g. "[doorway, bridge, gather, box]" -->
+  <!-- hps_node -->
+  <arg name="max_decisions" default="10"/>
+  <arg name="explore" default="false"/>     <!-- false: the deterministic policy -->
+  <arg name="record" default="false"/>      <!-- publish /hps_node/transition -->
+  <arg name="solve_on_start" default="false"/>
+  <arg name="skill_timeout" default="60.0"/>
+  <arg name="startup_timeout" default="120.0"/>
+  <!-- graph -->
+  <arg name="lockstep" default="true"/>     <!-- false: sim_node steps in real time -->
+  <arg name="headless" default="true"/>     <!-- false: rviz -->
+  <arg name="output" default="screen"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg sim_config)"/>
+    <param name="config_dir" value="$(arg sim_config_dir)"/>
+    <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
+    <param if="$(eval robot_config != '')" name="robot/config_file" value="$(arg robot_config)"/>
+    <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
+    <param if="$(eval family_config != '')" name="family/config_file" value="$(arg family_config)"/>
+    <param if="$(arg lockstep)" name="mode" value="lockstep"/>
+    <param unless="$(arg lockstep)" name="mode" value="realtime"/>
+  </node>
+
+  <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg skill_config)"/>
+    <param name="sim" value="/sim"/>
+    <param name="action_ns" value="/skills"/>
+    <param if="$(arg lockstep)" name="mode" value="lockstep"/>
+    <param unless="$(arg lockstep)" name="mode" value="realtime"/>
+    <param name="config_dir" value="$(dirname)/../config/skills_server"/>
+    <param if="$(eval skill_dir != '')" name="skill_dir" value="$(arg skill_dir)"/>
+    <rosparam if="$(eval skill_order != '')" param="skill_order" subst_value="true">$(arg skill_order)</rosparam>
+  </node>
+
+  <node name="hps_node" pkg="mlps_hps" type="hps_node" output="$(arg output)" required="$(arg solve_on_start)">
+    <param name="artifact" value="$(arg artifact)"/>
+    <param name="sim" value="/sim"/>
+    <param name="action_ns" value="/skills"/>
+    <param name="list_skills" value="/skill_server/list_skills"/>
+    <param name="max_decisions" value="$(arg max_decisions)"/>
+    <param name="explore" value="$(arg explore)"/>
+    <param name="record" value="$(arg record)"/>
+    <param name="solve_on_start" value="$(arg solve_on_start)"/>
+    <param name="skill_timeout" value="$(arg skill_timeout)"/>
+    <param name="startup_timeout" value="$(arg startup_timeout)"/>
+    <param name="frame_id" value="world"/>
+  </node>
+
+  <node unless="$(arg headless)" name="rviz" pkg="rviz" type="rviz" output="log"/>
+</launch>

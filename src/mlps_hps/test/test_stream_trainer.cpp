@@ -1,0 +1,118 @@
+// HpsStreamTrainer (hps_trainer_node's core): recorded high-level transitions in, hps_train's
+// update schedule, artifacts hps_node can load out; transitions of other dims are refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mlps_hps/stream_trainer.h"
+#include "test_helpers.h"
+
+namespace mlps_hps {
+namespace {
+
+namespace fs = std::filesystem;
+
+class StreamTrainer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    e = test::experiment();
+    e.agent["hidden"] = std::vector<int>{16, 16};
+    e.train.start_steps = 8;
+    e.train.batch_size = 8;
+    e.train.updates_per_step = 2;
+    dir = (fs::temp_directory_path() / ("hps_stream_test_" + std::to_string(::getpid()))).string();
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  // Transitions as hps_node records them: an exploring agent on the in-process TPAMDP.
+  std::vector<HighLevelTransition> record(int n) {
+    auto tp = makeTpamdp(e);
+    auto agent = makeAgent(e, agentContext(e, *tp));
+    const auto task = experimentTask(e, tp->env().family());
+    std::vector<HighLevelTransition> out;
+    std::vector<double> s = tp->reset(task, 0);
+    while (static_cast<int>(out.size()) < n) {
+      if (tp->done()) s = tp->reset(task, out.size());
+      Decision d = agent->act(s, true);
+      HighLevelStep h = tp->step(d.k, d.z);
+      HighLevelTransition t;
+      t.state = s;
+      t.k = d.k;
+      t.stored = d.stored;
+      t.reward = h.reward;
+      t.next_state = h.state;
+      t.terminal = h.done && !h.truncated;
+      t.done = h.done;
+      out.push_back(t);
+      s = h.state;
+    }
+    return out;
+  }
+
+  Experiment e;
+  std::string dir;
+};
+
+TEST_F(StreamTrainer, UpdatesFromStartStepsOnAndWritesLoadableArtifacts) {
+  HpsStreamTrainer tr(e, dir, 10);
+  const auto ts = record(25);
+  int written = 0;
+  for (const auto& t : ts) written += tr.add(t) ? 1 : 0;
+  EXPECT_EQ(written, 2);  // after 10 and 20 transitions
+  EXPECT_EQ(tr.transitions(), 25);
+  EXPECT_EQ(tr.updates(), (25 - 8 + 1) * 2);  // from the 8th transition on, 2 per transition
+  auto tp = makeTpamdp(e);
+  auto loaded = loadArtifact(tr.artifactDir(), e.tpamdp.state, agentContext(e, *tp));
+  tr.writeArtifact();  // the latest weights, then the loaded policy must act like the trainer's
+  loaded = loadArtifact(tr.artifactDir(), e.tpamdp.state, agentContext(e, *tp));
+  for (const auto& t : ts) {
+    const Decision a = tr.agent().act(t.state, false), b = loaded->act(t.state, false);
+    EXPECT_EQ(a.k, b.k);
+    EXPECT_EQ(a.z, b.z);
+  }
+}
+
+TEST_F(StreamTrainer, RefusesTransitionsOfOtherDimsNamingThem) {
+  HpsStreamTrainer tr(e, dir, 1000);
+  HighLevelTransition t = record(1)[0];
+  auto error = [&](HighLevelTransition bad) {
+    try {
+      tr.add(bad);
+    } catch (const std::invalid_argument& ex) {
+      return std::string(ex.what());
+    }
+    return std::string();
+  };
+  HighLevelTransition s = t;
+  s.state.push_back(0.0);
+  EXPECT_NE(error(s).find("state dims 4 / 3"), std::string::npos) << error(s);
+  HighLevelTransition k = t;
+  k.k = 2;
+  EXPECT_NE(error(k).find("k = 2 outside 0..1"), std::string::npos) << error(k);
+  HighLevelTransition z = t;
+  z.stored = {0.1, 0.2, 0.3};
+  EXPECT_NE(error(z).find("z_stored has 3 entries"), std::string::npos) << error(z);
+  EXPECT_EQ(tr.transitions(), 0);
+  EXPECT_FALSE(tr.add(t));
+  EXPECT_EQ(tr.transitions(), 1);
+}
+
+TEST(HpsTrainerNodeConfig, NeedsAnExperimentAndRefusesUnknownKeys) {
+  auto error = [](const std::string& yaml) {
+    try {
+      readHpsTrainerNodeConfig(mlps_sim::ConfigReader(YAML::Load(yaml), ""));
+    } catch (const mlps_sim::ConfigError& ex) {
+      return std::string(ex.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("{out_dir: /tmp/x}").find("experiment"), std::string::npos);
+  EXPECT_NE(error("{experiment: a.yaml, artifact_evry: 3}").find("artifact_evry"), std::string::npos);
+  HpsTrainerNodeConfig c = readHpsTrainerNodeConfig(
+      mlps_sim::ConfigReader(YAML::Load("{experiment: a.yaml, topics: [/a, /b], artifact_every: 7}"), ""));
+  EXPECT_EQ(c.topics, (std::vector<std::string>{"/a", "/b"}));
+  EXPECT_EQ(c.artifact_every, 7);
+}
+
+}  // namespace
+}  // namespace mlps_hps
