@@ -10,17 +10,9 @@ node=$(catkin_find --first-only mlps_sim sim_node 2>/dev/null)
 if [ -z "$client" ] || [ -z "$node" ]; then
   echo "ros_lockstep.sh: ros_lockstep_client / sim_node not built (source devel/setup.bash)"; exit 1
 fi
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port
-# Loopback only: a machine whose hostname does not resolve must still run the graph.
-[ -n "${ROS_IP:-}" ] || export ROS_HOSTNAME=${ROS_HOSTNAME:-127.0.0.1}
+source "$here/bench/lib_roscore.sh"
 config="$here/config/sim/point_goal.yaml"
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }
-trap cleanup EXIT
-roscore -p "$port" > /dev/null 2>&1 &
-pids+=($!)
-for _ in $(seq 100); do rosparam list > /dev/null 2>&1 && break; sleep 0.1; done
+roscore_start || exit 1
 # As deployed: sim time on, so every node also handles /clock.
 rosparam set /use_sim_time true
 rosparam load "$config" /sim_bench
@@ -28,10 +20,10 @@ rosparam set /sim_bench/config_dir "$(dirname "$config")"
 rosparam set /sim_bench/family/config/horizon 1000000
 rosparam set /sim_bench/marker_rate 0.0
 log=$(mktemp /tmp/ros_lockstep.XXXXXX.log)
+bench_remove_on_exit "$log"
 "$node" __name:=sim_bench > "$log" 2>&1 &
-pids+=($!)
+bench_track $!
 "$client" /sim_bench "${STEPS:-20000}" "$config"
 status=$?
 [ $status -eq 0 ] || { echo "ros_lockstep.sh: client failed; sim_node said:"; cat "$log"; }
-rm -f "$log"
 exit $status

@@ -22,12 +22,20 @@ namespace {
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Sim time only moves when the sim steps: every deadline here is wall-clock.
+bool waitResult(Client& c, double wall_s) {
+  const auto t0 = Clock::now();
+  while (seconds(t0) < wall_s && ros::ok())
+    if (c.waitForResult(ros::Duration(0.05))) return true;
+  return false;
+}
+
 bool call(Client& c, int steps) {
   mlps_msgs::ExecuteSkillGoal g;
   g.z = {0.0, 0.0};
   g.max_steps = static_cast<std::uint32_t>(steps);
   c.sendGoal(g);
-  if (!c.waitForResult(ros::Duration(60))) return false;
+  if (!waitResult(c, 60.0)) return false;
   const auto r = c.getResult();
   return r && r->outcome == mlps_msgs::ExecuteSkillResult::TIMED_OUT && r->steps == static_cast<unsigned>(steps);
 }
@@ -43,15 +51,25 @@ int main(int argc, char** argv) {
   const std::string server = argv[1], sim = argv[2], config = argv[3], artifact = argv[4];
   ros::AsyncSpinner spinner(1);
   spinner.start();
-  Client c(server, false);
-  if (!c.waitForServer(ros::Duration(30))) {
-    std::fprintf(stderr, "skills_ros_client: no action server %s\n", server.c_str());
-    return 1;
-  }
   ros::NodeHandle nh;
   auto reset = nh.serviceClient<mlps_msgs::ResetEnv>(sim + "/reset");
   mlps_msgs::ResetEnv srv;
-  if (!reset.waitForExistence(ros::Duration(30)) || !reset.call(srv)) return 1;
+  if (!reset.waitForExistence(ros::Duration(60)) || !reset.call(srv)) return 1;
+  // The action client waits for a valid time, i.e. a /clock message: sim_node publishes one per
+  // step or reset (not latched), so reset until one has reached us.
+  for (const auto t0 = Clock::now(); !ros::Time::isValid(); ros::WallDuration(0.05).sleep()) {
+    if (seconds(t0) > 60 || !reset.call(srv)) {
+      std::fprintf(stderr, "skills_ros_client: no /clock from %s\n", sim.c_str());
+      return 1;
+    }
+  }
+  Client c(server, false);
+  for (const auto t0 = Clock::now(); !c.waitForServer(ros::Duration(0.1));) {
+    if (seconds(t0) > 60) {
+      std::fprintf(stderr, "skills_ros_client: no action server %s\n", server.c_str());
+      return 1;
+    }
+  }
   const int steps = 300, reps = 10;
   for (int i = 0; i < 3; ++i)
     if (!call(c, steps)) {

@@ -11,7 +11,11 @@
   <arg name="family" default=""/>
   <arg name="out_dir" default="/tmp/mlps_distributed"/>
   <arg name="tasks_per_actor" default="2"/>   <!-- the skill config's train_tasks = 2 x this -->
-  <arg name="episodes_per_task" default="2"/>
+  <!-- Per task visit (PEARL): steps with z from the prior, then from the posterior of that
+       context (kept as context), then from the posterior (not kept); whole episodes. -->
+  <arg name="steps_prior" default="400"/>
+  <arg name="steps_posterior" default="0"/>
+  <arg name="steps_extra_posterior" default="400"/>
   <arg name="rounds" default="0"/>            <!-- collector passes over its tasks (0: forever) -->
   <arg name="max_rounds" default="0"/>        <!-- trainer rounds (0: forever) -->
   <arg name="output" default="screen"/>
@@ -31,7 +35,9 @@
       <param name="sim" value="sim"/>
       <param name="tasks" value="$(arg tasks_per_actor)"/>
       <param name="first_task" value="0"/>
-      <param name="episodes_per_task" value="$(arg episodes_per_task)"/>
+      <param name="steps_prior" value="$(arg steps_prior)"/>
+      <param name="steps_posterior" value="$(arg steps_posterior)"/>
+      <param name="steps_extra_posterior" value="$(arg steps_extra_posterior)"/>
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="1"/>
       <param name="artifact" value="$(arg out_dir)/point_goal"/>
@@ -51,7 +57,9 @@
       <param name="sim" value="sim"/>
       <param name="tasks" value="$(arg tasks_per_actor)"/>
       <param name="first_task" value="$(arg tasks_per_actor)"/>
-      <param name="episodes_per_task" value="$(arg episodes_per_task)"/>
+      <param name="steps_prior" value="$(arg steps_prior)"/>
+      <param name="steps_posterior" value="$(arg steps_posterior)"/>
+      <param name="steps_extra_posterior" value="$(arg steps_extra_posterior)"/>
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="2"/>
       <param name="artifact" value="$(arg out_dir)/point_goal"/>

@@ -4,6 +4,9 @@
 #include <mlps_msgs/ResetEnv.h>
 #include <mlps_msgs/SetTask.h>
 
+#include <ATen/CPUGeneratorImpl.h>
+#include <torch/torch.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -18,7 +21,12 @@ CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r) {
   r.get("tasks", c.tasks, 1, 1000000);
   r.get("first_task", c.first_task, 0, 1000000);
   r.get("task_seed", c.task_seed);
-  r.get("episodes_per_task", c.episodes_per_task, 1, 1000000);
+  r.get("steps_prior", c.schedule.steps_prior, 0, 100000000);
+  r.get("steps_posterior", c.schedule.steps_posterior, 0, 100000000);
+  r.get("steps_extra_posterior", c.schedule.steps_extra_posterior, 0, 100000000);
+  if (c.schedule.total() <= 0)
+    r.fail("steps_prior", std::to_string(c.schedule.steps_prior),
+           "steps_prior + steps_posterior + steps_extra_posterior > 0");
   r.get("rounds", c.rounds, 0, 100000000);
   r.get("artifact", c.artifact);
   r.get("seed", c.seed);
@@ -38,7 +46,9 @@ CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
   }
 }
 
-Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg) : nh_(nh), cfg_(std::move(cfg)), rng_(cfg_.seed) {
+Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
+    : nh_(nh), cfg_(std::move(cfg)), gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)), rng_(cfg_.seed) {
+  torch::set_num_threads(1);
   cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &Collector::onObservation, this,
                            ros::TransportHints().tcpNoDelay());
@@ -55,20 +65,28 @@ void Collector::onObservation(const mlps_msgs::Observation::ConstPtr& m) {
 }
 
 void Collector::refreshPolicy() {
-  if (cfg_.artifact.empty() || !std::filesystem::exists(cfg_.artifact + "/skill.yaml")) return;
+  if (cfg_.artifact.empty()) return;
+  const ArtifactStamp before = artifactStamp(cfg_.artifact);
+  if (!before.exists || before == loaded_) return;
   try {
-    if (!policy_) {
-      LearnedSkillConfig c;
-      c.artifact = cfg_.artifact;
-      c.deterministic = false;  // exploration: sample the tanh-Gaussian
-      c.seed = cfg_.seed;
-      policy_ = std::make_unique<LearnedSkill>(c);
-      bound_ = false;
-      ROS_INFO("collector: acting with %s", cfg_.artifact.c_str());
-    } else if (policy_->reloadIfChanged() && policy_->applyStaged()) {
-      ROS_INFO("collector: reloaded %s (generation %d)", cfg_.artifact.c_str(), policy_->generation());
-    }
+    // Actor and encoder from one generation of the artifact: load both, and keep them only if
+    // the trainer did not replace the artifact in between (else: the next episode retries).
+    LearnedSkillConfig c;
+    c.artifact = cfg_.artifact;
+    c.deterministic = false;  // exploration: sample the tanh-Gaussian
+    c.seed = cfg_.seed + static_cast<std::uint64_t>(episodes_);
+    auto policy = std::make_unique<LearnedSkill>(c);
+    ArtifactEncoder enc = loadArtifactEncoder(loadArtifact(cfg_.artifact));
+    if (artifactStamp(cfg_.artifact) != before) return;
+    const bool first = !policy_;
+    policy_ = std::move(policy);
+    encoder_ = std::move(enc);
+    loaded_ = before;
+    bound_ = false;
+    ROS_INFO("collector: %s %s (z dim %d, %s)", first ? "acting with" : "reloaded", cfg_.artifact.c_str(),
+             policy_->info().z_dim, encoder_.net ? "posterior z from its encoder" : "no encoder");
   } catch (const std::exception& e) {
+    loaded_ = before;  // not retried until it changes again
     ROS_WARN("collector: keeping the current policy: %s", e.what());
   }
 }
@@ -86,37 +104,86 @@ void Collector::action(const mlps_msgs::Observation& o, std::vector<double>& a) 
   for (auto& v : a) v = u(rng_);
 }
 
-bool Collector::episode(int task, const mlps_msgs::Observation& first) {
-  refreshPolicy();
-  if (policy_) {  // z from the prior, one per episode
-    std::normal_distribution<double> n;
-    std::vector<double> z(policy_->info().z_dim);
-    for (auto& v : z) v = n(rng_);
-    policy_->begin(z);
-  }
+bool Collector::episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z, Episode& e) {
+  if (policy_) policy_->begin(z);
   // The robot's action dim is not in the observation: the policy's, else the first command's
   // length that sim_node accepts is the point robot's 2 (set `artifact` for other robots).
   std::vector<double> a(policy_ ? policy_->meta().action_dim : 2, 0.0);
+  const int od = static_cast<int>(first.data.size());
+  e = Episode();
+  e.obs_dim = od;
+  e.act_dim = static_cast<int>(a.size());
   mlps_msgs::Observation::ConstPtr obs = boost::make_shared<mlps_msgs::Observation>(first);
   while (ros::ok() && !obs->done) {
     action(*obs, a);
     mlps_msgs::Command c;
     c.data = a;
     cmd_pub_.publish(c);
-    std::unique_lock<std::mutex> lock(mutex_);
-    const auto ep = obs->episode;
-    const auto st = obs->step;
-    if (!cv_.wait_for(lock, std::chrono::duration<double>(cfg_.step_timeout), [&] {
-          return latest_ && latest_->episode == ep && latest_->step == st + 1;
-        })) {
-      ROS_ERROR("collector: no observation from %s within %.1f s (task %d)", cfg_.sim.c_str(),
-                cfg_.step_timeout, task);
-      return false;
+    mlps_msgs::Observation::ConstPtr next;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      const auto ep = obs->episode;
+      const auto st = obs->step;
+      if (!cv_.wait_for(lock, std::chrono::duration<double>(cfg_.step_timeout), [&] {
+            return latest_ && latest_->episode == ep && latest_->step == st + 1;
+          })) {
+        ROS_ERROR("collector: no observation from %s within %.1f s (task %d)", cfg_.sim.c_str(),
+                  cfg_.step_timeout, task);
+        return false;
+      }
+      next = latest_;
     }
-    obs = latest_;
+    // The episode as the encoder's context sees it (sim_node publishes the same Transition).
+    e.obs.insert(e.obs.end(), obs->data.begin(), obs->data.end());
+    e.action.insert(e.action.end(), a.begin(), a.end());
+    e.reward.push_back(static_cast<float>(next->reward));
+    e.next_obs.insert(e.next_obs.end(), next->data.begin(), next->data.end());
+    e.terminal.push_back(next->done && next->reason != "timeout" ? 1.0f : 0.0f);
+    e.ret += next->reward;
+    ++e.steps;
+    obs = next;
     ++steps_;
   }
+  e.success = obs->success;
+  e.reason = obs->reason;
   ++episodes_;
+  return true;
+}
+
+bool Collector::visit(int task) {
+  mlps_msgs::SetTask st;
+  st.request.task_id = static_cast<std::uint32_t>(task);
+  st.request.seed = cfg_.task_seed + static_cast<unsigned long>(task);
+  if (!set_task_.call(st) || !st.response.success) {
+    ROS_ERROR("collector: set_task %d failed: %s", task, st.response.message.c_str());
+    return false;
+  }
+  mlps_msgs::Observation first = st.response.observation;
+  TaskVisit v(cfg_.schedule);
+  while (ros::ok() && !v.done()) {
+    if (v.episodes() > 0) {
+      mlps_msgs::ResetEnv r;  // same task, next reset-noise seed
+      if (!reset_.call(r) || !r.response.success) {
+        ROS_ERROR("collector: reset failed: %s", r.response.message.c_str());
+        return false;
+      }
+      first = r.response.observation;
+    }
+    refreshPolicy();
+    std::vector<double> z;
+    if (policy_) {
+      z = v.nextZ(encoder_.net ? &encoder_ : nullptr, policy_->info().z_dim, gen_);
+      const bool posterior = v.phase() != CollectionPhase::Prior && encoder_.net && !v.context().empty();
+      if (posterior) ++posterior_episodes_;
+    }
+    Episode e;
+    if (!episode(task, first, z, e)) return false;
+    if (e.steps == 0) {
+      ROS_ERROR("collector: task %d: the episode ended at once (%s)", task, e.reason.c_str());
+      return false;
+    }
+    v.add(std::move(e));
+  }
   return true;
 }
 
@@ -129,29 +196,10 @@ int Collector::run() {
   while (ros::ok() && cmd_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.02).sleep();
   for (int round = 0; ros::ok() && (cfg_.rounds == 0 || round < cfg_.rounds); ++round) {
-    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i) {
-      const int task = cfg_.first_task + i;
-      mlps_msgs::SetTask st;
-      st.request.task_id = static_cast<std::uint32_t>(task);
-      st.request.seed = cfg_.task_seed + static_cast<unsigned long>(task);
-      if (!set_task_.call(st) || !st.response.success) {
-        ROS_ERROR("collector: set_task %d failed: %s", task, st.response.message.c_str());
-        return 1;
-      }
-      mlps_msgs::Observation first = st.response.observation;
-      for (int e = 0; e < cfg_.episodes_per_task && ros::ok(); ++e) {
-        if (e > 0) {
-          mlps_msgs::ResetEnv r;  // same task, next reset-noise seed
-          if (!reset_.call(r) || !r.response.success) {
-            ROS_ERROR("collector: reset failed: %s", r.response.message.c_str());
-            return 1;
-          }
-          first = r.response.observation;
-        }
-        if (!episode(task, first)) return 1;
-      }
-    }
-    ROS_INFO("collector: round %d done: %ld episodes, %ld steps", round + 1, episodes_, steps_);
+    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i)
+      if (!visit(cfg_.first_task + i)) return 1;
+    ROS_INFO("collector: round %d done: %ld episodes (%ld with posterior z), %ld steps", round + 1, episodes_,
+             posterior_episodes_, steps_);
   }
   return 0;
 }

@@ -1,8 +1,10 @@
 // collector: drives one sim_node through exploration episodes per task, as PEARL's data
-// collection does: ~set_task (task id i, task sampled from task_seed + i), then episodes with z
-// drawn from the prior N(0, I) per episode, acting with the latest artifact (reloaded when it
-// changes) or uniformly at random before one exists. sim_node publishes the Transitions that
-// trainer_node (live) or rosbag (record.launch) consume; the collector only acts.
+// collection does: ~set_task (task id i, task sampled from task_seed + i), then a TaskVisit
+// (collection.h): episodes with z from the prior N(0, I), then from the posterior of the
+// context collected so far in this visit, inferred by the artifact's encoder. It acts with the
+// latest artifact's actor and encoder (both reloaded when the trainer rewrites it) or uniformly
+// at random before one exists. sim_node publishes the Transitions that trainer_node (live) or
+// rosbag (record.launch) consume; the collector only acts.
 #pragma once
 
 #include <mlps_msgs/Observation.h>
@@ -14,6 +16,7 @@
 #include <random>
 #include <string>
 
+#include "collection.h"
 #include "mlps_skills/learned_skill.h"
 
 namespace mlps_skills {
@@ -23,7 +26,7 @@ struct CollectorConfig {
   int tasks = 4;                 // task ids 0 .. tasks - 1
   int first_task = 0;            // this collector's first id (two collectors split the tasks)
   unsigned long task_seed = 1000;  // task i is sampled by sim_node from seed task_seed + i
-  int episodes_per_task = 2;
+  CollectionSchedule schedule;   // steps_prior, steps_posterior, steps_extra_posterior per visit
   int rounds = 1;                // passes over the tasks (0: until shutdown)
   std::string artifact;          // "" or not yet written: uniform random actions
   unsigned long seed = 0;
@@ -39,7 +42,9 @@ class Collector {
 
  private:
   void onObservation(const mlps_msgs::Observation::ConstPtr& m);
-  bool episode(int task, const mlps_msgs::Observation& first);
+  // One episode with z (empty: none) to its end; recorded into `e`.
+  bool episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z, Episode& e);
+  bool visit(int task);
   void action(const mlps_msgs::Observation& o, std::vector<double>& a);
   void refreshPolicy();
 
@@ -52,9 +57,12 @@ class Collector {
   std::condition_variable cv_;
   mlps_msgs::Observation::ConstPtr latest_;
   std::unique_ptr<LearnedSkill> policy_;
+  ArtifactEncoder encoder_;      // of the same artifact generation as policy_
+  ArtifactStamp loaded_;
   bool bound_ = false;
+  at::Generator gen_;            // z draws
   std::mt19937_64 rng_;
-  long steps_ = 0, episodes_ = 0;
+  long steps_ = 0, episodes_ = 0, posterior_episodes_ = 0;
 };
 
 }  // namespace mlps_skills

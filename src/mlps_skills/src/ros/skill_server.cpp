@@ -33,9 +33,16 @@ ros_conv::SkillServerConfig SkillServer::loadConfig(const ros::NodeHandle& pnh) 
 
 SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::SkillServerConfig cfg)
     : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)), lib_(ros_conv::makeLibrary(cfg_)) {
-  cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
-  obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &SkillServer::onObservation, this,
-                           ros::TransportHints().tcpNoDelay());
+  ros::AdvertiseOptions ao = ros::AdvertiseOptions::create<mlps_msgs::Command>(
+      cfg_.sim + "/command", 10, [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, true); },
+      [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, false); }, ros::VoidConstPtr(),
+      &obs_queue_);
+  cmd_pub_ = nh_.advertise(ao);
+  ros::SubscribeOptions so = ros::SubscribeOptions::create<Obs>(
+      cfg_.sim + "/observation", 10, [this](const ros::MessageEvent<Obs const>& ev) { onObservation(ev); },
+      ros::VoidConstPtr(), &obs_queue_);
+  so.transport_hints = ros::TransportHints().tcpNoDelay();
+  obs_sub_ = nh_.subscribe(so);
   reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");
   list_srv_ = pnh_.advertiseService("list_skills", &SkillServer::onList, this);
   reload_srv_ = pnh_.advertiseService("reload", &SkillServer::onReload, this);
@@ -66,18 +73,49 @@ SkillServer::~SkillServer() {
     preempt_ = true;
     preempt_why_ = "skill_server shutting down";
   }
-  cv_.notify_all();
+  wakeWorker();
   if (worker_.joinable()) worker_.join();
 }
 
+namespace {
+// A no-op entry of the worker's queue: makes a blocked callOne/callAvailable return.
+class WakeUp : public ros::CallbackInterface {
+ public:
+  CallResult call() override { return Success; }
+};
+}  // namespace
+
+void SkillServer::wakeWorker() { obs_queue_.addCallback(boost::make_shared<WakeUp>()); }
+
 void SkillServer::onObservation(const ros::MessageEvent<Obs const>& ev) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    latest_ = ev.getConstMessage();
-    latest_publisher_ = ev.getPublisherName();
-    ++obs_count_;
+  latest_ = ev.getConstMessage();
+  latest_publisher_ = ev.getPublisherName();
+  inbox_.push_back(latest_);
+  // Bounded: between goals nobody takes them (only the newest matters then).
+  if (inbox_.size() > 1000) inbox_.pop_front();
+}
+
+void SkillServer::onCommandPeer(const ros::SingleSubscriberPublisher& peer, bool connected) {
+  // sim_node's command subscription going away means sim_node went away (or restarted): its
+  // last observation describes nothing any more. This runs in queue order, so an observation
+  // of the next sim_node (latched, sent as soon as we connect) always comes after it.
+  if (!connected && latest_ && peer.getSubscriberName() == latest_publisher_) {
+    ROS_WARN("skill_server: %s left (its %s subscription closed)", latest_publisher_.c_str(),
+             cmd_pub_.getTopic().c_str());
+    latest_.reset();
+    inbox_.clear();
   }
-  cv_.notify_all();
+}
+
+void SkillServer::pump(Clock::time_point deadline) {
+  const auto left = std::chrono::duration<double>(deadline - Clock::now()).count();
+  // Capped so that a change without an event (a publisher link appearing) is seen soon.
+  obs_queue_.callAvailable(ros::WallDuration(std::max(0.0, std::min(left, 0.1))));
+}
+
+bool SkillServer::preempted() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return preempt_;
 }
 
 bool SkillServer::simConnected() const {
@@ -115,7 +153,7 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
     r.message = "superseded by a newer goal before it started";
     superseded->setCanceled(r, r.message);
   }
-  cv_.notify_all();
+  wakeWorker();
 }
 
 void SkillServer::onCancel(GoalHandle gh) {
@@ -130,7 +168,7 @@ void SkillServer::onCancel(GoalHandle gh) {
       pending_.reset();
     }
   }
-  cv_.notify_all();
+  wakeWorker();
   if (recalled) {
     mlps_msgs::ExecuteSkillResult r;
     r.outcome = mlps_msgs::ExecuteSkillResult::PREEMPTED;
@@ -144,8 +182,14 @@ void SkillServer::workerLoop() {
     Pending p;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait(lock, [&] { return stop_ || pending_.has_value(); });
       if (stop_) return;
+      if (!pending_) {
+        lock.unlock();
+        // Idle: keep taking observations and connection events (a goal posts a wake-up).
+        obs_queue_.callAvailable(ros::WallDuration(0.1));
+        inbox_.clear();  // a goal starts from the newest observation
+        continue;
+      }
       p = std::move(*pending_);
       pending_.reset();
       active_ = p.gh;
@@ -156,6 +200,8 @@ void SkillServer::workerLoop() {
       std::lock_guard<std::mutex> run(run_mutex_);
       std::string report;
       if (applyStaged(&report)) ROS_INFO("skill_server: %s", report.c_str());
+      obs_queue_.callAvailable();  // whatever arrived meanwhile
+      inbox_.clear();
       execute(std::move(p));
     }
     std::lock_guard<std::mutex> lock(mutex_);
@@ -165,27 +211,26 @@ void SkillServer::workerLoop() {
 
 mlps_msgs::Observation::ConstPtr SkillServer::waitForSim(double timeout) {
   const auto deadline = after(timeout);
-  std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    if (!simConnected()) latest_.reset();  // a stale observation of a sim_node that is gone
-    else if (latest_) return latest_;
-    if (preempt_ || Clock::now() >= deadline) return nullptr;
-    cv_.wait_for(lock, std::chrono::milliseconds(20));
+    if (latest_ && simConnected()) return latest_;
+    if (preempted() || Clock::now() >= deadline) return nullptr;
+    pump(deadline);
   }
 }
 
 mlps_msgs::Observation::ConstPtr SkillServer::waitForObservation(
-    std::uint64_t after_count, double timeout, const std::function<bool(const Obs&)>& accept) {
+    double timeout, const std::function<bool(const Obs&)>& accept) {
+  const bool realtime = cfg_.runner.mode != "lockstep";
   const auto deadline = after(timeout);
-  std::unique_lock<std::mutex> lock(mutex_);
-  std::uint64_t seen = after_count;
   while (true) {
-    if (obs_count_ > seen && latest_) {
-      seen = obs_count_;
-      if (accept(*latest_)) return latest_;
+    if (realtime && inbox_.size() > 1) inbox_.erase(inbox_.begin(), inbox_.end() - 1);
+    while (!inbox_.empty()) {
+      Obs::ConstPtr o = inbox_.front();
+      inbox_.pop_front();
+      if (accept(*o)) return o;
     }
     if (Clock::now() >= deadline) return nullptr;
-    cv_.wait_until(lock, std::min(deadline, after(0.05)));
+    pump(deadline);
   }
 }
 
@@ -220,16 +265,11 @@ void SkillServer::execute(Pending p) {
                             " s for " + cfg_.sim + "/observation and a subscriber of " + cfg_.sim +
                             "/command)"), nullptr);
   }
-  std::uint64_t count;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    obs = latest_ ? latest_ : obs;
-    count = obs_count_;
-  }
+  inbox_.clear();  // obs is the newest; the loop below looks only at later ones
   if (obs->done && cfg_.runner.done_grace > 0) {
     // The client may have called <sim>/reset just before sending the goal: the new episode's
     // observation comes over another connection than the goal and can still be on its way.
-    if (auto newer = waitForObservation(count, cfg_.runner.done_grace, [](const Obs& o) { return !o.done; }))
+    if (auto newer = waitForObservation(cfg_.runner.done_grace, [](const Obs& o) { return !o.done; }))
       obs = newer;
   }
   if (obs->done && cfg_.runner.reset_if_done) {
@@ -237,10 +277,7 @@ void SkillServer::execute(Pending p) {
     if (!reset_client_.call(srv) || !srv.response.success)
       return finish(run.abort("the episode had ended and " + cfg_.sim + "/reset failed: " + srv.response.message), obs.get());
     obs = boost::make_shared<Obs>(srv.response.observation);
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    count = obs_count_;
+    inbox_.clear();  // older than the reset's observation (its own copy may still come: skipped below)
   }
   try {
     binding_.ensure(lib_, mlps_sim::ros_conv::layoutFromMsg(obs->layout));
@@ -264,17 +301,13 @@ void SkillServer::execute(Pending p) {
     const std::uint64_t episode = obs->episode;
     const std::uint32_t step = obs->step;
     // Lockstep: exactly the observation of this command. Realtime: the next one that arrives.
-    Obs::ConstPtr next = waitForObservation(count, cfg_.runner.step_timeout, [&](const Obs& o) {
+    Obs::ConstPtr next = waitForObservation(cfg_.runner.step_timeout, [&](const Obs& o) {
       return o.episode != episode || o.step != step;
     });
     if (!next) {
       st = run.abort("no observation from " + cfg_.sim + " within " + std::to_string(cfg_.runner.step_timeout) +
                      " s of a command (sim_node gone or paused?)");
       break;
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      count = obs_count_;
     }
     if (lockstep && run.steps() == 0 && next->episode > episode && next->step == 0 && !next->done) {
       // A ~reset that sim_node handled before our first command but whose observation reached

@@ -2,16 +2,25 @@
 // service and a reload service. Goals run one at a time against one sim_node (the robot): a new
 // accepted goal on any of the servers preempts the active one. Validation, clipping and outcome
 // decisions are the core's (skill_runner.h); this class waits for observations and converts.
+//
+// Threads: the action servers and services run on the global queue (AsyncSpinner); sim_node's
+// observations and the command topic's connect/disconnect events go to a queue of their own that
+// only the worker thread services. So the worker sees every observation in arrival order with
+// no hand-over between threads (the lockstep round trip is latency-bound), and a sim_node that
+// went away is forgotten before any later observation is looked at. Goals and cancels wake the
+// worker by posting to that queue.
 #pragma once
 
 #include <actionlib/server/action_server.h>
 #include <mlps_msgs/ExecuteSkillAction.h>
 #include <mlps_msgs/ListSkills.h>
 #include <mlps_msgs/Observation.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 
-#include <condition_variable>
+#include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -44,7 +53,10 @@ class SkillServer {
 
   void onGoal(const std::string& server, GoalHandle gh);
   void onCancel(GoalHandle gh);
+  // Worker thread (obs_queue_): an observation, and sim_node's command subscription coming/going.
   void onObservation(const ros::MessageEvent<mlps_msgs::Observation const>& ev);
+  void onCommandPeer(const ros::SingleSubscriberPublisher& peer, bool connected);
+  void wakeWorker();
   bool onList(mlps_msgs::ListSkills::Request&, mlps_msgs::ListSkills::Response& res);
   bool onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void onReloadTimer(const ros::WallTimerEvent&);
@@ -55,12 +67,16 @@ class SkillServer {
   bool applyStaged(std::string* report);
   // Checks (force: stages unconditionally) the learned skills' artifacts; returns messages.
   std::string checkArtifacts(bool force, bool* ok);
-  // Waits until sim_node is connected and has sent an observation; null after `timeout`.
+  // Worker thread only. Services obs_queue_ until `deadline` or one batch of callbacks ran.
+  void pump(std::chrono::steady_clock::time_point deadline);
+  bool preempted();
+  // Waits until sim_node is connected and has sent an observation; null after `timeout` or on
+  // preemption.
   mlps_msgs::Observation::ConstPtr waitForSim(double timeout);
-  // Waits for an observation newer than `last` that `accept` takes; null on timeout.
+  // The next observation not looked at yet (in arrival order; realtime: the newest, older ones
+  // are dropped) that `accept` takes; null on timeout.
   mlps_msgs::Observation::ConstPtr waitForObservation(
-      std::uint64_t after_count, double timeout,
-      const std::function<bool(const mlps_msgs::Observation&)>& accept);
+      double timeout, const std::function<bool(const mlps_msgs::Observation&)>& accept);
   bool simConnected() const;
   void sendCommand(const std::vector<double>& action);
 
@@ -70,13 +86,14 @@ class SkillServer {
   LayoutBinding binding_;
   int action_dim_ = -1;  // from the last observation's layout-consistent command size
 
-  // Observation state (guarded by mutex_).
-  std::mutex mutex_;
-  std::condition_variable cv_;
+  // Declared before the subscriber and publisher that post to it, so it outlives them.
+  ros::CallbackQueue obs_queue_;
+  // Observation state (worker thread only).
   mlps_msgs::Observation::ConstPtr latest_;
-  std::string latest_publisher_;
-  std::uint64_t obs_count_ = 0;
+  std::string latest_publisher_;        // caller id of sim_node
+  std::deque<mlps_msgs::Observation::ConstPtr> inbox_;  // not looked at yet, oldest first
   // Goal state (guarded by mutex_).
+  std::mutex mutex_;
   std::optional<Pending> pending_;
   std::optional<GoalHandle> active_;
   bool preempt_ = false;

@@ -4,8 +4,11 @@
 #include <rosbag/view.h>
 #include <torch/torch.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
+#include "artifact_tools.h"
 #include "mlps_sim/ros/xmlrpc_yaml.h"
 
 namespace mlps_skills {
@@ -21,6 +24,8 @@ TrainerNodeConfig readTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   r.get("out_dir", c.out_dir);
   r.get("artifact_every", c.artifact_every, 1, 1000000);
   r.get("max_rounds", c.max_rounds, 0, 100000000);
+  r.getChoice("bounds", c.bounds, {"meta_test", "prior"});
+  r.get("task_seed", c.task_seed);
   c.stream = readStreamTrainerConfig(r);
   if (c.topics.empty() && c.bags.empty()) r.fail("topics", "[]", "at least one topic or one bag");
   r.rejectUnknownKeys();
@@ -87,6 +92,37 @@ void TrainerNode::readBags() {
   }
 }
 
+std::string TrainerNode::writeArtifact() {
+  // Staged next to the artifact (".tmp-" names are skipped by skill directories), then saved
+  // with its bounds in one atomic replace, so a server never loads the prior's bounds first.
+  const std::string staging = artifactDir() + ".tmp-bounds-" + std::to_string(::getpid());
+  trainer_->writeArtifact(staging);
+  Artifact a = loadArtifact(staging);
+  std::filesystem::remove_all(staging);
+  std::string what;
+  auto& metrics = a.meta.provenance.metrics;
+  if (cfg_.bounds == "meta_test" && a.meta.z_dim > 0) {
+    auto env = makeArtifactEnv(a.meta);
+    const auto tasks = setTaskTasks(env->family(), cfg_.task_seed, 0, train_cfg_.mlps.train_tasks);
+    const BoundsResult b = artifactBounds(a, *env, tasks, train_cfg_.mlps.seed + 31337);
+    a.meta.bounds = b.bounds;
+    metrics["bounds_meta_test"] = 1.0;
+    metrics["bounds_success"] = b.success_rate;
+    metrics["bounds_samples"] = static_cast<double>(b.samples.size());
+    what = "bounds from " + std::to_string(b.samples.size()) + " meta-test z, success " + std::to_string(b.success_rate);
+    for (int k = 0; k < b.bounds.dim(); ++k)
+      what += ", z" + std::to_string(k) + " in [" + std::to_string(b.bounds.lower[k]) + ", " +
+              std::to_string(b.bounds.upper[k]) + "]";
+  } else {
+    // Not the paper's bounds: +-bounds_sigma of the N(0, I) prior, and the artifact says so.
+    metrics["bounds_meta_test"] = 0.0;
+    metrics["bounds_prior_sigma"] = cfg_.stream.bounds_sigma;
+    what = a.meta.z_dim > 0 ? "prior bounds +-" + std::to_string(cfg_.stream.bounds_sigma) : "discrete skill";
+  }
+  saveArtifact(artifactDir(), a.meta, a.weights);
+  return what;
+}
+
 int TrainerNode::run() {
   torch::set_num_threads(1);
   readBags();
@@ -119,9 +155,10 @@ int TrainerNode::run() {
     const bool last = cfg_.max_rounds > 0 && trainer_->rounds() >= cfg_.max_rounds;
     if (trainer_->rounds() % cfg_.artifact_every == 0 || last) {
       std::filesystem::create_directories(cfg_.out_dir);
-      trainer_->writeArtifact(artifactDir());
+      const std::string what = writeArtifact();
       trainer_->writeCheckpoint(cfg_.out_dir + "/checkpoint");
-      ROS_INFO("trainer_node: wrote %s and %s/checkpoint", artifactDir().c_str(), cfg_.out_dir.c_str());
+      ROS_INFO("trainer_node: wrote %s (%s) and %s/checkpoint", artifactDir().c_str(), what.c_str(),
+               cfg_.out_dir.c_str());
     }
     if (last) return 0;
   }

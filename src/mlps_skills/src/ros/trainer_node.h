@@ -3,6 +3,9 @@
 // and/or bag files (rosbag C++ API), fills per-task replay buffers (task = Transition.task_id)
 // and runs StreamTrainer rounds, i.e. mlps_train's updates; every `artifact_every` rounds it
 // writes the skill artifact and a checkpoint atomically, which skill_server hot-reloads.
+// The artifact's z bounds are computed as mlps_train computes them (bounds: meta_test): repeated
+// meta-tests of the new actor and encoder in an in-process copy of the env, over the collectors'
+// tasks (re-drawn as sim_node's ~set_task draws them from task_seed + id).
 #pragma once
 
 #include <mlps_msgs/Transition.h>
@@ -27,6 +30,8 @@ struct TrainerNodeConfig {
   std::string out_dir = "/tmp/mlps_trainer";  // <out_dir>/<name> (artifact), checkpoint/
   int artifact_every = 1;             // rounds between artifact + checkpoint writes
   int max_rounds = 0;                 // stop after this many rounds (0: run until shutdown)
+  std::string bounds = "meta_test";   // meta_test (Sec. 3.2, in-process rollouts) | prior (+-bounds_sigma)
+  unsigned long task_seed = 1000;     // the collectors' task_seed: task id i = sample(Rng(task_seed + i))
   StreamTrainerConfig stream;
 };
 // Keys: the above and StreamTrainerConfig's. Throws ConfigError.
@@ -44,6 +49,8 @@ class TrainerNode {
   void onTransition(const mlps_msgs::Transition::ConstPtr& m);
   void add(const mlps_msgs::Transition& m);
   void readBags();
+  // The artifact with its bounds (see `bounds`), written atomically; returns a log line.
+  std::string writeArtifact();
 
   ros::NodeHandle nh_;
   TrainerNodeConfig cfg_;

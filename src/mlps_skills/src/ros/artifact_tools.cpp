@@ -1,0 +1,81 @@
+#include "artifact_tools.h"
+
+#include <stdexcept>
+
+#include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/torch_weights.h"
+
+namespace mlps_skills {
+
+namespace {
+YAML::Node envSection(const SkillMeta& meta, const char* key) {
+  const YAML::Node hp = meta.hyperparameters;
+  if (hp && hp.IsMap() && hp["env"] && hp["env"][key]) return YAML::Clone(hp["env"][key]);
+  return YAML::Node(YAML::NodeType::Map);
+}
+}  // namespace
+
+MlpsConfig artifactMlpsConfig(const SkillMeta& meta) {
+  YAML::Node hp = meta.hyperparameters && meta.hyperparameters.IsMap() ? YAML::Clone(meta.hyperparameters)
+                                                                       : YAML::Node(YAML::NodeType::Map);
+  hp.remove("env");
+  return readMlpsConfig(mlps_sim::ConfigReader(hp, "hyperparameters"));
+}
+
+std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta) {
+  const YAML::Node rc = envSection(meta, "robot_config"), fc = envSection(meta, "family_config");
+  auto env = mlps_sim::makeEnv(meta.robot, mlps_sim::ConfigReader(rc, "robot_config"), meta.family,
+                               mlps_sim::ConfigReader(fc, "family_config"));
+  mlps_sim::Rng probe(0);
+  env->reset(env->family().sample(probe), 0);
+  if (!(env->layout() == meta.layout()))
+    throw ArtifactError("skill '" + meta.name + "': the observation layout of " + meta.robot + " x " +
+                        meta.family + " differs from the artifact's");
+  return env;
+}
+
+ArtifactEncoder loadArtifactEncoder(const Artifact& a) {
+  const SkillMeta& meta = a.meta;
+  ArtifactEncoder out;
+  if (meta.z_dim == 0) return out;
+  const MlpsConfig m = artifactMlpsConfig(meta);
+  const mlps_sim::ObsLayout layout = meta.layout();
+  out.spec.enc_idx = layout.indices(meta.encoder_inputs);
+  out.spec.obs_dim = layout.size();
+  out.spec.act_dim = meta.action_dim;
+  out.spec.next_obs = m.context_next_obs;
+  out.spec.encoder = m.encoder;
+  out.spec.seq_length = m.seq_length;
+  EncoderSpec es;
+  es.type = m.encoder;
+  es.in_dim = out.spec.dim();
+  es.z_dim = meta.z_dim;
+  es.hidden = m.encoder_hidden;
+  es.channels = m.seq_channels;
+  es.layers = m.seq_layers;
+  out.net = makeEncoder(es);
+  importModule(*out.net, "encoder.", a.weights);  // throws naming a missing / misshaped tensor
+  out.net->eval();
+  return out;
+}
+
+std::vector<mlps_sim::TaskParams> setTaskTasks(const mlps_sim::TaskFamily& family, std::uint64_t task_seed,
+                                               int first, int n) {
+  std::vector<mlps_sim::TaskParams> out;
+  for (int i = first; i < first + n; ++i) {
+    mlps_sim::Rng rng(task_seed + static_cast<std::uint64_t>(i));
+    out.push_back(family.sample(rng));
+  }
+  return out;
+}
+
+BoundsResult artifactBounds(const Artifact& a, mlps_sim::Env& env,
+                            const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed) {
+  const MlpsConfig m = artifactMlpsConfig(a.meta);
+  EigenTanhGaussianPolicy policy(a.weights);
+  ArtifactEncoder enc = loadArtifactEncoder(a);
+  return collectBounds(env, policy, enc.net.get(), enc.spec, m.meta_test, m.bounds, a.meta.z_dim, tasks,
+                       seed);
+}
+
+}  // namespace mlps_skills
