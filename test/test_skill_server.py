@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
-"""rostest: skill_server's actions and services against a running lockstep sim_node."""
-import math
+"""rostest: skill_server's actions and services against a running lockstep sim_node.
+
+Robust under load (2 shared cores): every wait is on a condition (an action result, feedback,
+an observation) with a generous wall-clock timeout, never a fixed sleep; the timeouts bound a
+hang, they are not the behaviour under test (the cancel latency bound is)."""
 import threading
 import time
 import unittest
@@ -9,32 +12,65 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult, Observation
+from mlps_msgs.msg import (ExecuteSkillAction, ExecuteSkillActionFeedback, ExecuteSkillGoal,
+                           ExecuteSkillResult, Observation)
 from mlps_msgs.srv import ListSkills, ResetEnv
 
 R = ExecuteSkillResult
+STARTUP = 120.0  # s: nodes start slowly on a loaded machine
+RESULT = 120.0   # s: bound on any one skill call (they take well under a second idle)
 
 
 class SkillServerTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_skill_server")
+        cls.latest = None
+        cls.obs_cond = threading.Condition()
+        rospy.Subscriber("/sim/observation", Observation, cls.on_obs, tcp_nodelay=True)
+        # Feedback straight from the topic, per goal id: the action client drops feedback that it
+        # processes after the result (another connection, another thread), which a fast call
+        # makes likely under load; on the topic every message arrives, in order.
+        cls.door_feedback = {}
+        rospy.Subscriber("/skills/door/feedback", ExecuteSkillActionFeedback, cls.on_door_feedback,
+                         queue_size=None, tcp_nodelay=True)
         cls.clients = {}
+        # Wall-clock deadlines: with /use_sim_time a rospy.Duration would wait on a sim clock
+        # that stands still until someone steps the sim.
+        deadline = time.monotonic() + STARTUP
         for name in ("door", "go", "execute"):
             c = actionlib.SimpleActionClient("/skills/" + name, ExecuteSkillAction)
-            assert c.wait_for_server(rospy.Duration(30)), "no /skills/" + name
+            while not c.wait_for_server(rospy.Duration(0.5)):
+                assert time.monotonic() < deadline and not rospy.is_shutdown(), "no /skills/" + name
             cls.clients[name] = c
-        rospy.wait_for_service("/sim/reset", 30)
-        rospy.wait_for_service("/skill_server/list_skills", 30)
+        rospy.wait_for_service("/sim/reset", STARTUP)
+        rospy.wait_for_service("/skill_server/list_skills", STARTUP)
         cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
-        cls.latest = None
-        cls.obs_event = threading.Event()
-        rospy.Subscriber("/sim/observation", Observation, cls.on_obs)
+        assert cls.wait_obs(lambda o: True, STARTUP), "no /sim/observation"
 
     @classmethod
     def on_obs(cls, msg):
-        cls.latest = msg
-        cls.obs_event.set()
+        with cls.obs_cond:
+            cls.latest = msg
+            cls.obs_cond.notify_all()
+
+    @classmethod
+    def on_door_feedback(cls, msg):
+        with cls.obs_cond:
+            cls.door_feedback.setdefault(msg.status.goal_id.id, []).append(msg.feedback)
+            cls.obs_cond.notify_all()
+
+    @classmethod
+    def wait_door_feedback(cls, goal_id, count, timeout):
+        with cls.obs_cond:
+            cls.obs_cond.wait_for(lambda: len(cls.door_feedback.get(goal_id, [])) >= count, timeout)
+            return list(cls.door_feedback.get(goal_id, []))
+
+    @classmethod
+    def wait_obs(cls, pred, timeout):
+        """Waits until the latest observation satisfies pred."""
+        with cls.obs_cond:
+            return cls.obs_cond.wait_for(lambda: cls.latest is not None and pred(cls.latest), timeout)
 
     def reset(self):
         res = self.reset_srv()
@@ -50,7 +86,7 @@ class SkillServerTest(unittest.TestCase):
         client.send_goal(goal, done_cb=lambda state, result: done.set(), feedback_cb=feedback_cb)
         return done
 
-    def call(self, name, z, skill="", k=0, max_steps=0, timeout=60.0):
+    def call(self, name, z, skill="", k=0, max_steps=0, timeout=RESULT):
         feedback = []
         c = self.clients[name]
         done = self.send(c, ExecuteSkillGoal(skill=skill, k=k, z=z, max_steps=max_steps), feedback.append)
@@ -67,7 +103,7 @@ class SkillServerTest(unittest.TestCase):
 
     def test_call_succeeds_with_feedback(self):
         start = self.reset()
-        state, result, feedback = self.call("door", [0.4])
+        state, result, _ = self.call("door", [0.4])
         self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
         self.assertEqual(result.outcome, R.SUCCEEDED)
         self.assertGreater(result.steps, 10)
@@ -75,9 +111,12 @@ class SkillServerTest(unittest.TestCase):
         self.assertTrue(result.final_observation.success)
         self.assertEqual(result.final_observation.episode, start.episode)
         self.assertEqual(result.final_observation.step, result.steps)
-        self.assertGreaterEqual(len(feedback), result.steps // 5 - 3)  # feedback_every 5
-        self.assertEqual([f.step for f in feedback[:3]], [5, 10, 15])
-        self.assertEqual(feedback[0].observation.step, 5)
+        # feedback_every 5: after steps 5, 10, ... before the last one (which has the result).
+        goal_id = self.clients["door"].gh.comm_state_machine.action_goal.goal_id.id
+        expected = (result.steps - 1) // 5
+        feedback = self.wait_door_feedback(goal_id, expected, RESULT)
+        self.assertEqual([f.step for f in feedback], [5 * (i + 1) for i in range(expected)])
+        self.assertEqual([f.observation.step for f in feedback[:3]], [5, 10, 15])
 
     def test_cancel_is_preempted_quickly_and_leaves_the_sim_still(self):
         self.reset()
@@ -85,19 +124,24 @@ class SkillServerTest(unittest.TestCase):
         got_feedback = threading.Event()
         done = self.send(c, ExecuteSkillGoal(z=[-0.9], max_steps=10000),  # a wrong door: runs long
                          lambda f: got_feedback.set())
-        self.assertTrue(got_feedback.wait(10.0))
+        self.assertTrue(got_feedback.wait(RESULT))
         t0 = time.monotonic()
         c.cancel_goal()
-        self.assertTrue(done.wait(5.0))
+        self.assertTrue(done.wait(RESULT))
         latency = time.monotonic() - t0
         self.assertLess(latency, 1.0, "PREEMPTED must arrive within 1 s of the cancel")
         self.assertEqual(c.get_state(), GoalStatus.PREEMPTED)
         result = c.get_result()
         self.assertEqual(result.outcome, R.PREEMPTED)
         self.assertIn("canceled", result.message)
-        # No command after the cancel: the sim stays at the final observation's step.
-        time.sleep(0.3)
-        self.assertEqual(self.latest.step, result.final_observation.step)
+        # The final observation is the sim's state: it reaches our subscriber too ...
+        final = result.final_observation
+        self.assertTrue(self.wait_obs(lambda o: (o.episode, o.step) >= (final.episode, final.step), RESULT))
+        # ... and no command follows it. (A window is the only way to see that nothing comes;
+        # it can miss a late command under load, never fail a correct server.)
+        self.assertFalse(self.wait_obs(lambda o: (o.episode, o.step) > (final.episode, final.step), 0.3),
+                         "the sim stepped after the PREEMPTED result")
+        self.assertEqual(self.latest.step, final.step)
         self.assertFalse(self.latest.done)
 
     def test_bad_goals_are_rejected_and_the_server_keeps_serving(self):
@@ -155,9 +199,9 @@ class SkillServerTest(unittest.TestCase):
         first = self.clients["door"]
         started = threading.Event()
         first_done = self.send(first, ExecuteSkillGoal(z=[-0.9], max_steps=10000), lambda f: started.set())
-        self.assertTrue(started.wait(10.0))
+        self.assertTrue(started.wait(RESULT))
         state, result, _ = self.call("go", [0.1, -0.1])
-        self.assertTrue(first_done.wait(5.0))
+        self.assertTrue(first_done.wait(RESULT))
         self.assertEqual(first.get_state(), GoalStatus.PREEMPTED)
         self.assertIn("preempted by a new goal on /skills/go", first.get_result().message)
         self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)

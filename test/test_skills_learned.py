@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
-"""rostest: record a bag of collected Transitions -> trainer_node -> artifact -> skill_server;
-and hot reload of an artifact between goals (never during one)."""
+"""rostest: record a bag of collected Transitions -> trainer_node -> artifact (with meta-test
+bounds) -> skill_server; and hot reload of an artifact between goals (never during one).
+
+Robust under load: every wait is on a condition (a connection, a process exit, a result,
+feedback) with a generous timeout; rosbag stops by itself after the expected message count."""
 import os
 import shutil
 import signal
@@ -14,12 +17,20 @@ import actionlib
 import rosbag
 import rosgraph
 import roslib.packages
+import yaml
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult
 from mlps_msgs.srv import ListSkills, ResetEnv
 from std_srvs.srv import Trigger
+
+try:
+    from xmlrpc.client import ServerProxy
+except ImportError:  # python 2
+    from xmlrpclib import ServerProxy
+
+STARTUP = 120.0  # s: nodes start slowly on a loaded machine
 
 
 def exe(pkg, name):
@@ -53,38 +64,49 @@ class LearnedSkillsTest(unittest.TestCase):
         with open(os.path.join(self.tmp, name + ".log")) as f:
             return f.read()
 
-    def wait_subscribed(self, topic, timeout=20.0):
+    def wait_connected(self, node, topic, timeout=STARTUP):
+        """Waits until `node` has an outgoing connection on `topic` (a subscriber that is really
+        connected, not only registered with the master: messages before that are lost)."""
         master = rosgraph.Master("/test_skills_learned")
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
-            _, subs, _ = master.getSystemState()
-            if any(t == topic and len(nodes) > 0 for t, nodes in subs):
-                return
-            time.sleep(0.1)
-        self.fail("nobody subscribed to " + topic)
+            try:
+                _, _, bus = ServerProxy(master.lookupNode(node)).getBusInfo("/test_skills_learned")
+                if any(len(c) > 4 and c[2] == "o" and c[4] == topic for c in bus):
+                    return
+            except Exception:  # node not registered yet
+                pass
+            time.sleep(0.05)  # polls the graph state; bounded by the deadline above
+        self.fail("no connection from %s on %s within %g s" % (node, topic, timeout))
 
     def start_server(self, name, sim, action_ns, skill_dir, reload_period=0.0):
         self.spawn([exe("mlps_skills", "skill_server"), "__name:=" + name, "_sim:=" + sim,
                     "_action_ns:=" + action_ns, "_skill_dir:=" + skill_dir,
                     "_reload_period:=%g" % reload_period], name)
-        rospy.wait_for_service("/%s/list_skills" % name, 30)
+        rospy.wait_for_service("/%s/list_skills" % name, STARTUP)
 
     def client(self, server):
         c = actionlib.SimpleActionClient(server, ExecuteSkillAction)
-        self.assertTrue(c.wait_for_server(rospy.Duration(30)), server)
+        self.assertTrue(c.wait_for_server(rospy.Duration(STARTUP)), server)
         return c
 
     def test_bag_to_trainer_to_served_artifact(self):
         bag = os.path.join(self.tmp, "transitions.bag")
-        rec = self.spawn(["rosbag", "record", "-O", bag, "/sim/transition"], "record")
-        self.wait_subscribed("/sim/transition")
-        # 4 tasks x 1 episode of the 60-step horizon = 240 transitions, random actions.
+        # 4 tasks x 1 episode of the 60-step horizon = 240 transitions, random actions (no
+        # artifact yet). rosbag stops by itself after 240 messages (--limit).
+        rec = self.spawn(["rosbag", "record", "--tcpnodelay", "-l", "240", "-O", bag, "/sim/transition"],
+                         "record")
+        self.wait_connected("/sim", "/sim/transition")
         collector = self.spawn([exe("mlps_skills", "collector"), "__name:=collector", "_sim:=/sim",
-                                "_tasks:=4", "_episodes_per_task:=1", "_rounds:=1"], "collector")
-        self.assertEqual(collector.wait(60), 0, self.log("collector"))
-        time.sleep(0.5)  # let rosbag write the last messages it received
-        rec.send_signal(signal.SIGINT)
-        rec.wait(20)
+                                "_tasks:=4", "_steps_prior:=60", "_steps_posterior:=0",
+                                "_steps_extra_posterior:=0", "_rounds:=1"], "collector")
+        self.assertEqual(collector.wait(STARTUP), 0, self.log("collector"))
+        try:
+            rec.wait(STARTUP)
+        except subprocess.TimeoutExpired:
+            rec.send_signal(signal.SIGINT)
+            rec.wait(STARTUP)
+            self.fail("rosbag did not receive 240 transitions: " + self.log("record"))
         with rosbag.Bag(bag) as b:
             msgs = [m for _, m, _ in b.read_messages(topics=["/sim/transition"])]
         self.assertEqual(len(msgs), 240)
@@ -98,10 +120,19 @@ class LearnedSkillsTest(unittest.TestCase):
                                      "bags": [bag], "out_dir": out, "max_rounds": 2,
                                      "updates_per_round": 5, "min_transitions_per_task": 60})
         trainer = self.spawn([exe("mlps_skills", "trainer_node"), "__name:=trainer"], "trainer")
-        self.assertEqual(trainer.wait(120), 0, self.log("trainer"))
+        self.assertEqual(trainer.wait(2 * STARTUP), 0, self.log("trainer"))
         self.assertIn("round 2", self.log("trainer"))
         self.assertTrue(os.path.exists(os.path.join(out, "point_goal", "skill.yaml")))
         self.assertTrue(os.path.exists(os.path.join(out, "checkpoint", "state.yaml")))
+        # The bounds come from meta-test z (Sec. 3.2), and the artifact says so.
+        with open(os.path.join(out, "point_goal", "skill.yaml")) as f:
+            meta = yaml.safe_load(f)
+        self.assertEqual(meta["provenance"]["metrics"]["bounds_meta_test"], 1)
+        self.assertEqual(meta["provenance"]["metrics"]["bounds_samples"], 3 * 4)  # repeats x tasks
+        lower, upper = meta["bounds"]["lower"], meta["bounds"]["upper"]
+        self.assertEqual(len(lower), 2)
+        self.assertTrue(all(lo <= hi for lo, hi in zip(lower, upper)))
+        self.assertNotEqual([lower, upper], [[-2.0, -2.0], [2.0, 2.0]])
 
         self.start_server("learned_server", "/sim", "/learned", out)
         skills = rospy.ServiceProxy("/learned_server/list_skills", ListSkills)().skills
@@ -110,7 +141,7 @@ class LearnedSkillsTest(unittest.TestCase):
         rospy.ServiceProxy("/sim/reset", ResetEnv)()
         c = self.client("/learned/point_goal")
         c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=20))
-        self.assertTrue(c.wait_for_result(rospy.Duration(30)))
+        self.assertTrue(c.wait_for_result(rospy.Duration(STARTUP)))
         r = c.get_result()
         self.assertIn(r.outcome, (ExecuteSkillResult.TIMED_OUT, ExecuteSkillResult.SUCCEEDED,
                                   ExecuteSkillResult.FAILED), r.message)
@@ -132,7 +163,7 @@ class LearnedSkillsTest(unittest.TestCase):
 
         def run(max_steps):
             c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=max_steps))
-            self.assertTrue(c.wait_for_result(rospy.Duration(60)))
+            self.assertTrue(c.wait_for_result(rospy.Duration(STARTUP)))
             r = c.get_result()
             self.assertEqual(r.outcome, ExecuteSkillResult.TIMED_OUT, r.message)
             return r.final_observation.data[0]
@@ -150,7 +181,7 @@ class LearnedSkillsTest(unittest.TestCase):
                 feedback.append(f.observation.data[0])
                 fed.notify_all()
 
-        def wait_feedback(count, timeout=10.0):
+        def wait_feedback(count, timeout=STARTUP):
             with fed:
                 return fed.wait_for(lambda: len(feedback) >= count, timeout)
 
@@ -164,7 +195,7 @@ class LearnedSkillsTest(unittest.TestCase):
         self.assertTrue(wait_feedback(n + 5), "the active goal stalled after the reload")
         self.assertEqual(c.get_state(), GoalStatus.ACTIVE)
         c.cancel_goal()
-        self.assertTrue(c.wait_for_result(rospy.Duration(10)))
+        self.assertTrue(c.wait_for_result(rospy.Duration(STARTUP)))
         self.assertGreater(len(feedback), n)
         after = feedback[n - 1:]
         self.assertTrue(all(b >= a - 0.05 for a, b in zip(after, after[1:])),  # wall contact jitter
