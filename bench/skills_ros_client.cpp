@@ -2,13 +2,16 @@
 // starts roscore, a lockstep sim_node and skill_server serving a 2 x 300 synthetic artifact):
 //   skills_ros_client <action server> <sim ns> <sim config> <artifact dir>
 // Ratio = wall time of a 300-step call through ROS / the same 300 steps in-process (same
-// artifact, same env, SkillRun); target <= 2.0. calls_per_s: back-to-back 5-step calls.
+// artifact, same env, SkillRun), medians of 21 interleaved repetitions (_best: the fastest of
+// each); target <= 2.0. calls_per_s: back-to-back 5-step calls.
 #include <actionlib/client/simple_action_client.h>
 #include <mlps_msgs/ExecuteSkillAction.h>
 #include <mlps_msgs/ResetEnv.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <cstdio>
 
 #include "mlps_sim/sim_config.h"
@@ -70,17 +73,12 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const int steps = 300, reps = 10;
+  const int steps = 300, reps = 21;
   for (int i = 0; i < 3; ++i)
     if (!call(c, steps)) {
       std::fprintf(stderr, "skills_ros_client: warm-up call failed\n");
       return 1;
     }
-  auto t0 = Clock::now();
-  for (int i = 0; i < reps; ++i)
-    if (!call(c, steps)) return 1;
-  const double ros_s = seconds(t0) / reps;
-
   auto cfg = mlps_sim::loadSimConfigFile(config);
   cfg.family_config["horizon"] = 1000000;
   auto env = mlps_sim::makeSimEnv(cfg);
@@ -93,18 +91,34 @@ int main(int argc, char** argv) {
   g.z = {0.0, 0.0};
   g.max_steps = steps;
   mlps_skills::runInProcess(*env, skill, g);  // warm-up
-  t0 = Clock::now();
-  for (int i = 0; i < reps; ++i) mlps_skills::runInProcess(*env, skill, g);
-  const double local_s = seconds(t0) / reps;
+  // Interleaved, so that both sides see the same load (the machine is shared); medians (and the
+  // best of each, the least disturbed) rather than means, which one descheduling can dominate.
+  std::vector<double> ros_t, local_t;
+  for (int i = 0; i < reps; ++i) {
+    auto t0 = Clock::now();
+    if (!call(c, steps)) return 1;
+    ros_t.push_back(seconds(t0));
+    t0 = Clock::now();
+    mlps_skills::runInProcess(*env, skill, g);
+    local_t.push_back(seconds(t0));
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double ros_s = median(ros_t), local_s = median(local_t);
+  const double ros_best = *std::min_element(ros_t.begin(), ros_t.end());
+  const double local_best = *std::min_element(local_t.begin(), local_t.end());
 
   const int short_calls = 200;
-  t0 = Clock::now();
+  const auto t0 = Clock::now();
   for (int i = 0; i < short_calls; ++i)
     if (!call(c, 5)) return 1;
   const double cps = short_calls / seconds(t0);
   std::printf("BENCH skills.ros_call_300_steps_ms %.2f ms\n", ros_s * 1e3);
   std::printf("BENCH skills.inprocess_300_steps_ms %.2f ms\n", local_s * 1e3);
   std::printf("BENCH skills.ros_call_overhead_ratio %.2f x\n", ros_s / local_s);
+  std::printf("BENCH skills.ros_call_overhead_ratio_best %.2f x\n", ros_best / local_best);
   std::printf("BENCH skills.calls_per_s %.1f calls/s\n", cps);
   return 0;
 }

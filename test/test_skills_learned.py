@@ -147,6 +147,16 @@ class LearnedSkillsTest(unittest.TestCase):
                                   ExecuteSkillResult.FAILED), r.message)
         self.assertGreater(r.steps, 0)
 
+        # The collector with the trained artifact: one prior episode, then one whose z is drawn
+        # from the posterior that the artifact's encoder infers from it.
+        collector = self.spawn([exe("mlps_skills", "collector"), "__name:=collector2", "_sim:=/sim",
+                                "_tasks:=1", "_steps_prior:=60", "_steps_posterior:=60",
+                                "_steps_extra_posterior:=0", "_rounds:=1",
+                                "_artifact:=" + os.path.join(out, "point_goal")], "collector2")
+        self.assertEqual(collector.wait(STARTUP), 0, self.log("collector2"))
+        self.assertIn("posterior z from its encoder", self.log("collector2"))
+        self.assertIn("2 episodes (1 with posterior z), 120 steps", self.log("collector2"))
+
     def make_artifact(self, d, bias_x):
         subprocess.check_call([exe("mlps_skills", "mlps_make_artifact"), "--sim-config",
                                rospy.get_param("~sim_config"), "--out", d, "--name", "push",
