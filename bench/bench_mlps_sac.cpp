@@ -14,6 +14,7 @@
 #include "mlps_skills/encoder.h"
 #include "mlps_skills/losses.h"
 #include "mlps_skills/sac.h"
+#include "mlps_skills/threads.h"
 
 using mlps_skills::Sac;
 using mlps_skills::SacBatch;
@@ -55,7 +56,7 @@ double mlpFlops(double n, int in, const std::vector<int>& hidden, int out, int p
 }  // namespace
 
 int main() {
-  torch::set_num_threads(1);
+  mlps_skills::useOneComputeThread();
   torch::manual_seed(0);
   const int n = 256, obs = 27, act = 8;
   SacConfig cfg;

@@ -34,7 +34,7 @@ add_library(mlps_skills_core ${CORE_SOURCES})
 target_include_directories(mlps_skills_core PUBLIC include ${catkin_INCLUDE_DIRS})
 # libtorch and Eigen headers warn under -Wextra: include them as system headers.
 target_include_directories(mlps_skills_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(mlps_skills_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp)
+target_link_libraries(mlps_skills_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(mlps_skills_core PRIVATE ${MLPS_WARNINGS})
 if(TARGET mlps_sim_core)  # same-workspace build: make sure it is built first
   add_dependencies(mlps_skills_core mlps_sim_core)

@@ -80,10 +80,12 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
   }
   rng_.seed(m.seed);
   // The encoder buffer is cleared before each task's collection, so it never holds more than
-  // one collection's worth (the initial one or prior + posterior steps).
+  // one collection's worth (the initial one or prior + posterior steps, plus the overshoot of the
+  // last whole episode).
   const int64_t enc_cap = std::max<int64_t>(
       1, std::min<int64_t>(m.replay_capacity,
-                           std::max(m.initial_steps, m.steps_prior + m.steps_posterior)));
+                           std::max(m.initial_steps, m.steps_prior + m.steps_posterior) +
+                               env_->horizon()));
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw_idx_);
   refreshPolicy();
@@ -150,7 +152,9 @@ void MlpsTrainer::fitNormalizers() {
   // vary there (z and vz resting on the floor, y before the door) and span far more later: scaling
   // them by that tiny std would feed the actor and critics values tens to thousands of stds out of
   // range once the robot moves on (past the door, into a wall). Observation stds are floored at 1
-  // (the dims are metres and m/s); context features (reward, action) keep their own scale.
+  // (the dims are metres and m/s). Context features get the same floor: their state dims are the
+  // same positions, and the reward's initial spread (random-walk progress, ~0.1) is far below the
+  // door and goal bonuses that arrive later (10-20), which would otherwise be fed as 100+ stds.
   auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2, double floor,
                    torch::Tensor& mu, torch::Tensor& sd) {
     const int d = static_cast<int>(a.size());
@@ -166,7 +170,7 @@ void MlpsTrainer::fitNormalizers() {
   stats(s, s2, kObsStdFloor, mu, sd);
   sac_->setNormalizer(mu, sd);
   if (encoder_) {
-    stats(c, c2, 0.0, mu, sd);
+    stats(c, c2, kObsStdFloor, mu, sd);
     encoder_->setNormalizer(mu, sd);
     target_encoder_->setNormalizer(mu, sd);
   }
@@ -211,7 +215,10 @@ void MlpsTrainer::collect(int task, int steps, bool prior, bool to_encoder) {
   while (done < steps) {
     std::vector<float> z;
     if (latent) z = prior ? priorSample(gen_) : posteriorSample(task);
-    Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_, steps - done);
+    // Whole episodes, as PEARL's sampler collects them: cutting the last one at the step budget
+    // would hide the end of the task (the goal bonus) whenever the budget is shorter than the
+    // time the exploring policy needs to get there.
+    Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_, env_->horizon());
     for (int t = 0; t < e.steps; ++t) {
       const size_t o = static_cast<size_t>(t) * obs_dim_;
       replay_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,

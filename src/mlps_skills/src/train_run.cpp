@@ -12,6 +12,7 @@
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/mlps_trainer.h"
+#include "mlps_skills/threads.h"
 
 namespace mlps_skills {
 
@@ -67,7 +68,7 @@ std::string gitCommit() {
 }
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
-  torch::set_num_threads(1);
+  mlps_skills::useOneComputeThread();
   fs::create_directories(opt.out_dir);
   const std::string csv = opt.out_dir + "/metrics.csv";
   const std::string ckpt = opt.out_dir + "/checkpoint";

@@ -105,6 +105,12 @@ TEST(MlpsTrainer, ObservationScalingNeverAmplifiesADim) {
     ASSERT_EQ(sd.numel(), t.obsDim());
     for (int k = 0; k < t.obsDim(); ++k) EXPECT_GE(sd[k].item<float>(), 1.0f) << "obs dim " << k;
   }
+  // The context features too: a reward spread of ~0.1 in the initial data made the later door and
+  // goal bonuses hundreds of stds large at the encoder's input.
+  const WeightFile w = t.exportWeights();
+  const WeightTensor& cs = w.get("encoder.in_std");
+  ASSERT_EQ(cs.numel(), t.contextDim());
+  for (int k = 0; k < t.contextDim(); ++k) EXPECT_GE(cs.data[k], 1.0f) << "context dim " << k;
 }
 
 TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {

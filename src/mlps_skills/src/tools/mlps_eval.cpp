@@ -14,12 +14,13 @@
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/meta_test.h"
+#include "mlps_skills/threads.h"
 #include "mlps_skills/torch_weights.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
 int main(int argc, char** argv) {
-  torch::set_num_threads(1);
+  mlps_skills::useOneComputeThread();
   std::string dir, zcsv;
   int tasks = -1, episodes = -1, repeats = -1;
   double percent = -1;

@@ -9,6 +9,7 @@
 #include <exception>
 #include <string>
 
+#include "mlps_skills/threads.h"
 #include "mlps_skills/train_run.h"
 
 namespace {
@@ -20,7 +21,7 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  torch::set_num_threads(1);
+  mlps_skills::useOneComputeThread();
   std::string config, profile;
   mlps_skills::TrainRunOptions opt;
   int iterations = -1;
