@@ -2,7 +2,8 @@
      skill_server (the skills the artifact was trained over: scripted from a YAML list, or
      learned artifacts from skill_dir) and hps_node, which chooses (k, z) each high-level step and
      calls /skills/<name>. Start a solve with the action /hps_node/solve (mlps_msgs/Solve), or
-     solve_on_start:=true to solve once and end the launch. Defaults: the point robot on the
+     solve_on_start:=true to solve once and end the launch; train:=true adds hps_trainer_node,
+     which trains on the transitions hps_node records (e.g. with explore:=true). Defaults: the point robot on the
      2-barrier course with the four scripted skills and the fixture artifact of the hps_solve
      rostest. Example:
        roslaunch launch/solve.launch solve_on_start:=true
@@ -27,6 +28,11 @@
   <arg name="solve_on_start" default="false"/>
   <arg name="skill_timeout" default="60.0"/>
   <arg name="startup_timeout" default="120.0"/>
+  <!-- hps_trainer_node: train on the transitions hps_node records (turns record on) -->
+  <arg name="train" default="false"/>
+  <arg name="experiment" default="$(dirname)/../config/hps/point_course_2b_scripted.yaml"/>
+  <arg name="train_out" default="/tmp/hps_trainer"/>  <!-- writes <train_out>/artifact -->
+  <arg name="artifact_every" default="50"/>
   <!-- graph -->
   <arg name="lockstep" default="true"/>     <!-- false: sim_node steps in real time -->
   <arg name="headless" default="true"/>     <!-- false: rviz -->
@@ -63,10 +69,18 @@
     <param name="max_decisions" value="$(arg max_decisions)"/>
     <param name="explore" value="$(arg explore)"/>
     <param name="record" value="$(arg record)"/>
+    <param if="$(arg train)" name="record" value="true"/>
     <param name="solve_on_start" value="$(arg solve_on_start)"/>
     <param name="skill_timeout" value="$(arg skill_timeout)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="frame_id" value="world"/>
+  </node>
+
+  <node if="$(arg train)" name="hps_trainer_node" pkg="mlps_hps" type="hps_trainer_node" output="$(arg output)">
+    <param name="experiment" value="$(arg experiment)"/>
+    <rosparam param="topics">[/hps_node/transition]</rosparam>
+    <param name="out_dir" value="$(arg train_out)"/>
+    <param name="artifact_every" value="$(arg artifact_every)"/>
   </node>
 
   <node unless="$(arg headless)" name="rviz" pkg="rviz" type="rviz" output="log"/>

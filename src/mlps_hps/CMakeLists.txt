@@ -36,23 +36,20 @@ foreach(dep mlps_sim_core mlps_skills_core)  # same-workspace build: build those
   endif()
 endforeach()
 
-# One CLI per src/tools/<name>.cpp, named <name> (hps_train, hps_eval).
+# One executable per source file, named after it, on the core library: the CLIs
+# (src/tools/<name>.cpp: hps_train, hps_eval) and the benchmarks (top-level bench/bench_hps*.cpp;
+# not tests).
+function(mlps_hps_executables)
+  foreach(src ${ARGN})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} mlps_hps_core)
+    target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
+  endforeach()
+endfunction()
 file(GLOB TOOL_SOURCES src/tools/*.cpp)
-foreach(src ${TOOL_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} mlps_hps_core)
-  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
-endforeach()
-
-# Benchmarks (top-level bench/bench_hps*.cpp -> target of the same name); not tests.
 file(GLOB BENCH_SOURCES ${MLPS_BENCH_DIR}/bench_hps*.cpp)
-foreach(src ${BENCH_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} mlps_hps_core)
-  target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
-endforeach()
+mlps_hps_executables(${TOOL_SOURCES} ${BENCH_SOURCES})
 
 # ---- ROS layer (src/ros/): hps_node and its message conversions; the only code of this package
 # that includes ros/ headers. Interfaces: README.md.
@@ -72,19 +69,18 @@ endforeach()
 
 get_filename_component(MLPS_HPS_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures ABSOLUTE)
 if(CATKIN_ENABLE_TESTING)
-  file(GLOB CORE_TESTS test/test_*.cpp)
-  if(CORE_TESTS)
-    catkin_add_gtest(mlps_hps_core_test ${CORE_TESTS})
-    target_link_libraries(mlps_hps_core_test mlps_hps_core gtest_main)
-    target_compile_options(mlps_hps_core_test PRIVATE ${MLPS_WARNINGS})
-    target_compile_definitions(mlps_hps_core_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
-  endif()
-  # hps_node's conversions, no roscore needed.
-  file(GLOB ROS_UNIT_TESTS test/ros/test_*.cpp)
-  if(ROS_UNIT_TESTS)
-    catkin_add_gtest(mlps_hps_ros_test ${ROS_UNIT_TESTS})
-    target_link_libraries(mlps_hps_ros_test mlps_hps_ros gtest_main)
-    target_compile_options(mlps_hps_ros_test PRIVATE ${MLPS_WARNINGS})
-    target_compile_definitions(mlps_hps_ros_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
-  endif()
+  # mlps_hps_core_test: test/test_*.cpp on the core; mlps_hps_ros_test: test/ros/test_*.cpp,
+  # hps_node's conversions (no roscore needed). Both read the artifacts in test/fixtures/.
+  foreach(suite core:test ros:test/ros)
+    string(REPLACE ":" ";" suite ${suite})
+    list(GET suite 0 lib)
+    list(GET suite 1 dir)
+    file(GLOB tests ${dir}/test_*.cpp)
+    if(tests)
+      catkin_add_gtest(mlps_hps_${lib}_test ${tests})
+      target_link_libraries(mlps_hps_${lib}_test mlps_hps_${lib} gtest_main)
+      target_compile_options(mlps_hps_${lib}_test PRIVATE ${MLPS_WARNINGS})
+      target_compile_definitions(mlps_hps_${lib}_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
+    endif()
+  endforeach()
 endif()

@@ -45,13 +45,14 @@ Batch Replay::sample(int n, at::Generator& gen) const {
           r_.index_select(0, idx), s2_.index_select(0, idx), terminal_.index_select(0, idx)};
 }
 
+std::vector<std::pair<const char*, torch::Tensor*>> Replay::fields() {
+  return {{"replay.s", &s_},   {"replay.k", &k_},   {"replay.z", &z_},
+          {"replay.r", &r_},   {"replay.s2", &s2_}, {"replay.terminal", &terminal_}};
+}
+
 void Replay::save(torch::serialize::OutputArchive& a) const {
-  a.write("replay.s", s_);
-  a.write("replay.k", k_);
-  a.write("replay.z", z_);
-  a.write("replay.r", r_);
-  a.write("replay.s2", s2_);
-  a.write("replay.terminal", terminal_);
+  // fields() only hands out the tensors' addresses; saving reads through them.
+  for (const auto& [name, t] : const_cast<Replay*>(this)->fields()) a.write(name, *t);
   a.write("replay.meta", torch::tensor({static_cast<int64_t>(size_), static_cast<int64_t>(next_),
                                         static_cast<int64_t>(capacity_)}));
 }
@@ -63,12 +64,7 @@ void Replay::load(torch::serialize::InputArchive& a) {
     throw std::runtime_error("checkpoint replay capacity " + std::to_string(meta[2].item<int64_t>()) +
                              " differs from the configured " + std::to_string(capacity_));
   }
-  a.read("replay.s", s_);
-  a.read("replay.k", k_);
-  a.read("replay.z", z_);
-  a.read("replay.r", r_);
-  a.read("replay.s2", s2_);
-  a.read("replay.terminal", terminal_);
+  for (const auto& [name, t] : fields()) a.read(name, *t);
   size_ = static_cast<int>(meta[0].item<int64_t>());
   next_ = static_cast<int>(meta[1].item<int64_t>());
 }

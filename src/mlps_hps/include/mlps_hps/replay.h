@@ -5,6 +5,7 @@
 
 #include <torch/torch.h>
 
+#include <utility>
 #include <vector>
 
 namespace mlps_hps {
@@ -27,6 +28,9 @@ class Replay {
   void load(torch::serialize::InputArchive& a);
 
  private:
+  // The archive name of each tensor (checkpoints).
+  std::vector<std::pair<const char*, torch::Tensor*>> fields();
+
   int capacity_, state_dim_, z_dim_;
   int size_ = 0, next_ = 0;
   torch::Tensor s_, k_, z_, r_, s2_, terminal_;

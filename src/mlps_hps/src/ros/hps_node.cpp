@@ -12,7 +12,7 @@
 
 #include "hps_conversions.h"
 #include "mlps_sim/ros/conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "node_params.h"
 
 namespace mlps_hps {
 
@@ -51,14 +51,7 @@ struct HpsNode::Pending {
 };
 
 HpsNodeConfig HpsNode::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readHpsNodeConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("hps_node parameters under " + pnh.getNamespace() + ": " + e.what());
-  }
+  return loadNodeConfig(pnh, "hps_node", &readHpsNodeConfig);
 }
 
 HpsNode::HpsNode(ros::NodeHandle nh, ros::NodeHandle pnh, HpsNodeConfig cfg)

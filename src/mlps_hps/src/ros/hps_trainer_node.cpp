@@ -3,19 +3,12 @@
 #include <chrono>
 
 #include "hps_conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "node_params.h"
 
 namespace mlps_hps {
 
 HpsTrainerNodeConfig HpsTrainerNode::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readHpsTrainerNodeConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("hps_trainer_node parameters under " + pnh.getNamespace() + ": " + e.what());
-  }
+  return loadNodeConfig(pnh, "hps_trainer_node", &readHpsTrainerNodeConfig);
 }
 
 HpsTrainerNode::HpsTrainerNode(ros::NodeHandle nh, HpsTrainerNodeConfig cfg) : cfg_(std::move(cfg)) {
