@@ -14,6 +14,7 @@ mlps:
   tasks_per_iteration: 1
   hidden: [300, 300]
   lr: 3.0e-4
+  reward_scale: 20        # as point_goal.yaml (same progress-reward scale; not tuned here)
   encoder_dims: []
   batch_size: 256
   meta_test: {tasks: 10}

@@ -17,6 +17,8 @@ mlps:
   encoder_hidden: [400, 400, 400]
   hidden: [300, 300]
   lr: 3.0e-4
+  context_next_obs: true  # as point_goal.yaml: x, y only, progress rewards
+  reward_scale: 20        # as point_goal.yaml (same progress-reward scale; not tuned here)
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y]

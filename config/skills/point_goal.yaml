@@ -26,7 +26,10 @@ mlps:
   # --- ours / PEARL's defaults ---
   encoder: product        # product: product of Gaussians + Algorithm 1 (success trajectories);
                           # sequential: temporal conv + soft attention, Algorithm 2 (any pair)
-  context_next_obs: false # add s'[encoder_dims] to each context transition (PEARL default: off)
+  context_next_obs: true  # add s'[encoder_dims] to each context transition (PEARL default: off).
+                          # On: the encoder sees x, y only (the paper), and the reward is progress
+                          # toward the door, so without s' the displacement that the reward
+                          # measures is hidden (velocity is not in the encoder's state)
   seq_channels: 64        # sequential encoder: channels
   seq_layers: 4           # sequential encoder: causal dilated conv layers (dilation 1, 2, 4, ..)
   seq_length: 64          # sequential encoder: trajectories resampled to this many steps
@@ -36,7 +39,11 @@ mlps:
   encoder_tau: 0.005      # EMA rate of the target encoder
   discount: 0.99          # SAC discount
   tau: 0.005              # EMA rate of the target V
-  reward_scale: 5         # PEARL's fixed reward scale (entropy weight = 1 / reward_scale)
+  reward_scale: 20        # fixed reward scale (entropy weight = 1 / reward_scale). PEARL: 5 for
+                          # its MuJoCo tasks, 100 for its point robot; the paper gives none for
+                          # MLPS. Fast profile, 80 iterations: 5 -> meta-test 0.0-0.3 and an
+                          # actor that stays near-uniform (log pi ~ -1.1), 50 -> z collapses
+                          # (posterior var 0.01), 20 -> 0.3 (docs/mlps_training.md)
   policy_mean_reg: 1.0e-3 # actor pre-tanh mean L2 (rlkit/PEARL)
   policy_std_reg: 1.0e-3  # actor log-std L2 (rlkit/PEARL)
   batch_size: 256         # RL transitions per task in each gradient step
