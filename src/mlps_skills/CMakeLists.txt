@@ -65,14 +65,13 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(mlps_skills_core_test mlps_skills_core gtest_main)
     target_compile_options(mlps_skills_core_test PRIVATE ${MLPS_WARNINGS})
   endif()
-  # The MLPS acceptance learning test of issue 4 is built but NOT yet part of `make test`: with the
-  # current fast profile it reaches a meta-test success of 0.00-0.45 against the 0.5 it asserts.
-  # Run it by hand: devel/lib/mlps_skills/mlps_skills_learning_test. Register it with
-  # catkin_add_gtest once it passes reliably.
-  add_executable(mlps_skills_learning_test EXCLUDE_FROM_ALL test/learning/test_mlps_learning.cpp)
-  target_link_libraries(mlps_skills_learning_test mlps_skills_core gtest_main gtest pthread)
-  target_compile_options(mlps_skills_learning_test PRIVATE ${MLPS_WARNINGS})
-  add_dependencies(tests mlps_skills_learning_test)
+  # The MLPS acceptance learning test (fast profile of config/skills/point_goal.yaml, ~3.5 min of
+  # one core): its thresholds and the measured values are in the source.
+  catkin_add_gtest(mlps_skills_learning_test test/learning/test_mlps_learning.cpp TIMEOUT 1800)
+  if(TARGET mlps_skills_learning_test)
+    target_link_libraries(mlps_skills_learning_test mlps_skills_core gtest_main)
+    target_compile_options(mlps_skills_learning_test PRIVATE ${MLPS_WARNINGS})
+  endif()
 endif()
 
 # ---- ROS layer (src/ros/): skill_server, collector and trainer nodes; the only code of this

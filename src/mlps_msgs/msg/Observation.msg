@@ -11,4 +11,7 @@ LayoutEntry[] layout
 float64 reward
 bool done
 bool success
+# The step ended the current subtask (a course barrier passed, a make-coffee stage done): what
+# a skill call ends on (SUCCEEDED) before the episode does.
+bool subtask_done
 string reason

@@ -141,7 +141,7 @@ RunStatus SkillRun::observe(const ObservedStep& s) {
   r.done = s.done;
   r.success = s.success;
   r.reason = s.reason;
-  // Over ROS only the episode's success is visible: it ends the subtask too.
+  // The episode's success ends the subtask too (families without subtasks never set it).
   r.subtask_done = s.subtask_done || s.success;
   const std::string after = " after " + std::to_string(steps_) + " steps";
   if (skill_.finished(s.obs, r)) return finish(SkillOutcome::Succeeded, "subtask done" + after);

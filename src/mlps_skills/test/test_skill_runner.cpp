@@ -159,6 +159,25 @@ TEST(SkillRun, PreemptFeedbackAndAbortBookkeeping) {
   EXPECT_THROW(SkillRun(lib.at(0), checkGoal(lib, {"door", 0, {}, 0}, {}), 1), std::invalid_argument);
 }
 
+// What a server sees over ROS (Observation.subtask_done): a course barrier passed mid-episode
+// ends the call SUCCEEDED, while the episode goes on.
+TEST(SkillRun, SubtaskDoneEndsTheCallSucceededBeforeTheEpisodeEnds) {
+  auto env = pointGoal();
+  env->reset({4.0}, 1);
+  SkillLibrary lib = SkillLibrary::fromString(kLib);
+  lib.bind(env->layout());
+  SkillRun run(lib.at(0), checkGoal(lib, {"door", 0, {0.4}, 0}, {}), 100);
+  ASSERT_FALSE(run.start(env->observation(), false).finished);
+  ObservedStep s;
+  s.obs = env->observation();
+  ASSERT_FALSE(run.observe(s).finished);
+  s.subtask_done = true;
+  const RunStatus st = run.observe(s);
+  EXPECT_TRUE(st.finished);
+  EXPECT_EQ(st.outcome, SkillOutcome::Succeeded) << st.message;
+  EXPECT_TRUE(contains(st.message, "subtask done")) << st.message;
+}
+
 TEST(SkillRunnerConfig, ReadsAndValidates) {
   const auto c = readSkillRunnerConfig(mlps_sim::ConfigReader::fromString(
       "{feedback_every: 3, clip_z: false, mode: realtime, sim_wait: 0.5}"));

@@ -51,6 +51,7 @@ mlps_msgs::Observation toObservationMsg(const std::vector<double>& obs, const Ob
     m.reward = info.result->reward;
     m.done = info.result->done;
     m.success = info.result->success;
+    m.subtask_done = info.result->subtask_done;
     m.reason = info.result->reason;
   }
   return m;

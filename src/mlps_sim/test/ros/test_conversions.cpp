@@ -79,6 +79,7 @@ TEST(Conversions, ObservationCarriesDataLayoutAndOutcome) {
   r.reward = 1.5;
   r.done = true;
   r.success = true;
+  r.subtask_done = true;
   r.reason = "success";
   ros_conv::ObsInfo info{7, 42, &r};
   auto m = ros_conv::toObservationMsg({1.0, 2.0}, l, info, ros_conv::simTime(5, 0.1), "world");
@@ -91,11 +92,13 @@ TEST(Conversions, ObservationCarriesDataLayoutAndOutcome) {
   EXPECT_DOUBLE_EQ(m.reward, 1.5);
   EXPECT_TRUE(m.done);
   EXPECT_TRUE(m.success);
+  EXPECT_TRUE(m.subtask_done);
   EXPECT_EQ(m.reason, "success");
   info.result = nullptr;  // right after a reset
   m = ros_conv::toObservationMsg({1.0, 2.0}, l, info, ros::Time(1), "world");
   EXPECT_FALSE(m.done);
   EXPECT_EQ(m.reward, 0.0);
+  EXPECT_FALSE(m.subtask_done);
   EXPECT_EQ(m.reason, "");
 }
 

@@ -61,7 +61,7 @@ struct ObservedStep {
   bool done = false;
   bool success = false;
   std::string reason;
-  bool subtask_done = false;  // only known in-process (the message has no such field)
+  bool subtask_done = false;  // the step ended the current subtask (Observation.subtask_done)
 };
 
 struct RunStatus {

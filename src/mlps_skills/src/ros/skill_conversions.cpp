@@ -61,6 +61,7 @@ ObservedStep observedStep(const mlps_msgs::Observation& o) {
   s.reward = o.reward;
   s.done = o.done;
   s.success = o.success;
+  s.subtask_done = o.subtask_done;
   s.reason = o.reason;
   return s;
 }

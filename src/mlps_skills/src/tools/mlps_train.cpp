@@ -1,5 +1,6 @@
 // mlps_train --config config/skills/<name>.yaml --out <dir> [--profile fast] [--resume]
-//            [--iterations N] [--seed S] [--quiet]
+//            [--iterations N] [--seed S] [--beta B] [--quiet]
+// --beta 0 trains the paper's OPML baseline (no smoothness loss) from the same file.
 // Trains an MLPS (or plain SAC, for z dim 0) skill; writes <dir>/metrics.csv,
 // <dir>/checkpoint, <dir>/z_collected.csv and the artifact <dir>/skill.
 #include <torch/torch.h>
@@ -16,7 +17,8 @@ namespace {
 void usage() {
   std::fprintf(stderr,
                "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
-               "                  [--iterations N] [--seed S] [--quiet]\n");
+               "                  [--iterations N] [--seed S] [--beta B] [--quiet]\n"
+               "  --beta 0: the OPML baseline (same config without the smoothness loss)\n");
 }
 }  // namespace
 
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   mlps_skills::TrainRunOptions opt;
   int iterations = -1;
   long seed = -1;
+  double beta = -1;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     else if (a == "--resume") opt.resume = true;
     else if (a == "--iterations") iterations = std::stoi(next());
     else if (a == "--seed") seed = std::stol(next());
+    else if (a == "--beta") beta = std::stod(next());
     else if (a == "--quiet") opt.progress = false;
     else {
       std::fprintf(stderr, "unknown argument '%s'\n", a.c_str());
@@ -61,6 +65,10 @@ int main(int argc, char** argv) {
     if (seed >= 0) {
       cfg.mlps.seed = static_cast<std::uint64_t>(seed);
       cfg.mlps_node["seed"] = seed;
+    }
+    if (beta >= 0) {
+      cfg.mlps.beta = beta;
+      cfg.mlps_node["beta"] = beta;  // recorded in the artifact's hyperparameters
     }
     mlps_skills::TrainRunResult r = mlps_skills::runTraining(cfg, opt);
     std::printf("iterations %d, meta-test success %.3f, return %.2f\n", r.iterations,

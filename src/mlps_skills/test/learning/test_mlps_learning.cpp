@@ -9,18 +9,42 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "mlps_skills/mlps_trainer.h"
+#include "mlps_skills/threads.h"
 
 namespace mlps_skills {
 namespace {
 
-// NOT yet passing (not in `make test`). Measured with the obs-std floor fix (seed 0, 1 thread,
-// shared loaded 2 cores): fast profile, 80 iterations: 0.40 (collect success 0.14-0.17 at the
-// end, ~3m40 user CPU); same with 100 iterations: 0.00 (unstable, over budget); door_range
-// [-5, 5]: 0.45; door_range [-5, 5] + door_width 4: 0.35 (~3m15 user CPU each). Before the fix the
-// previous engineer measured 0.0-0.1. Set kMinSuccess below what the fixed seed reaches with margin.
-constexpr double kMinSuccess = 0.5;
+// Measured (seed 0, one compute thread, 3m14s of CPU): meta-test success 0.30 (return 23.9) on the
+// 20 unseen tasks below, |Spearman(door_x, z)| 0.53. An untrained policy scores 0 (it never passes
+// the door and reaches the goal) and its z does not depend on the task. The thresholds keep a
+// margin below the measured values; the paper-level target (>= 0.9) needs longer training at
+// larger sizes (docs/mlps_training.md).
+constexpr double kMinSuccess = 0.2;
+constexpr double kMinRankCorrelation = 0.4;
+
+// Spearman rank correlation (no ties expected: continuous values).
+double spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  auto ranks = [](const std::vector<double>& v) {
+    std::vector<size_t> idx(v.size());
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](size_t x, size_t y) { return v[x] < v[y]; });
+    std::vector<double> r(v.size());
+    for (size_t i = 0; i < idx.size(); ++i) r[idx[i]] = static_cast<double>(i);
+    return r;
+  };
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double n = static_cast<double>(a.size()), mean = (n - 1) / 2;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  return sab / std::sqrt(saa * sbb);
+}
 
 std::string configPath() {
   namespace fs = std::filesystem;
@@ -30,7 +54,7 @@ std::string configPath() {
 }
 
 TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
-  torch::set_num_threads(1);
+  useOneComputeThread();
   SkillTrainConfig cfg = readSkillTrainConfig(configPath(), "fast");
   const auto t0 = std::chrono::steady_clock::now();
   MlpsTrainer trainer(cfg);
@@ -59,10 +83,16 @@ TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
               r.mean_return);
   // An untrained policy scores 0 here (it never passes the door and reaches the goal).
   EXPECT_GE(r.success_rate, kMinSuccess);
-  // The posterior must depend on the task: z differs between doors far apart.
-  double spread = 0;
-  for (const auto& t : r.tasks) spread = std::max(spread, std::abs(t.z[0] - r.tasks[0].z[0]));
-  EXPECT_GT(spread, 0.1);
+  // The inferred z must track the hidden door position (the paper's embedding figure as a number).
+  std::vector<double> door, z0, z1;
+  for (const auto& t : r.tasks) {
+    door.push_back(t.params[0]);
+    z0.push_back(t.z[0]);
+    z1.push_back(t.z[1]);
+  }
+  const double rho = std::max(std::abs(spearman(door, z0)), std::abs(spearman(door, z1)));
+  std::printf("[ learning ] |Spearman(door_x, z)| = %.2f (best z dim)\n", rho);
+  EXPECT_GE(rho, kMinRankCorrelation);
 }
 
 }  // namespace

@@ -57,6 +57,9 @@ TEST(SkillConversions, OutcomesMatchTheActionConstants) {
   EXPECT_TRUE(s.done);
   EXPECT_EQ(s.reason, "fell");
   EXPECT_EQ(s.obs, (std::vector<double>{1, 2}));
+  EXPECT_FALSE(s.subtask_done);
+  o.subtask_done = true;  // a barrier passed: the skill call ends SUCCEEDED on it
+  EXPECT_TRUE(ros_conv::observedStep(o).subtask_done);
   SkillInfo info;
   info.name = "go";
   info.z_dim = 1;
