@@ -1,6 +1,8 @@
 // skills.ros_call_overhead_ratio and skills.calls_per_s against a running graph (bench/skills_ros.sh
 // starts roscore, a lockstep sim_node and skill_server serving a 2 x 300 synthetic artifact):
-//   skills_ros_client <action server> <sim ns> <sim config> <artifact dir>
+//   skills_ros_client <action server> <sim ns> <sim config> <artifact dir> [name suffix]
+// (the suffix, e.g. _nodelet, is appended to every BENCH name: bench/skills_ros.sh runs the
+// client once per graph).
 // Ratio = wall time of a 300-step call through ROS / the same 300 steps in-process (same
 // artifact, same env, SkillRun), medians of 21 interleaved repetitions (_best: the fastest of
 // each); target <= 2.0. calls_per_s: back-to-back 5-step calls.
@@ -48,10 +50,11 @@ bool call(Client& c, int steps) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "skills_ros_client", ros::init_options::AnonymousName);
   if (argc < 5) {
-    std::fprintf(stderr, "usage: skills_ros_client <action server> <sim ns> <sim config> <artifact>\n");
+    std::fprintf(stderr, "usage: skills_ros_client <action server> <sim ns> <sim config> <artifact> [suffix]\n");
     return 2;
   }
   const std::string server = argv[1], sim = argv[2], config = argv[3], artifact = argv[4];
+  const char* sfx = argc > 5 ? argv[5] : "";
   ros::AsyncSpinner spinner(1);
   spinner.start();
   ros::NodeHandle nh;
@@ -115,10 +118,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < short_calls; ++i)
     if (!call(c, 5)) return 1;
   const double cps = short_calls / seconds(t0);
-  std::printf("BENCH skills.ros_call_300_steps_ms %.2f ms\n", ros_s * 1e3);
-  std::printf("BENCH skills.inprocess_300_steps_ms %.2f ms\n", local_s * 1e3);
-  std::printf("BENCH skills.ros_call_overhead_ratio %.2f x\n", ros_s / local_s);
-  std::printf("BENCH skills.ros_call_overhead_ratio_best %.2f x\n", ros_best / local_best);
-  std::printf("BENCH skills.calls_per_s %.1f calls/s\n", cps);
+  std::printf("BENCH skills.ros_call_300_steps_ms%s %.2f ms\n", sfx, ros_s * 1e3);
+  std::printf("BENCH skills.inprocess_300_steps_ms%s %.2f ms\n", sfx, local_s * 1e3);
+  std::printf("BENCH skills.ros_call_overhead_ratio%s %.2f x\n", sfx, ros_s / local_s);
+  std::printf("BENCH skills.ros_call_overhead_ratio_best%s %.2f x\n", sfx, ros_best / local_best);
+  std::printf("BENCH skills.calls_per_s%s %.1f calls/s\n", sfx, cps);
   return 0;
 }

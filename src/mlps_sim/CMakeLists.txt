@@ -73,6 +73,14 @@ foreach(exe sim_node:sim_node_main doorway_controller:doorway_controller_node)
   endif()
 endforeach()
 
+# sim_node as a nodelet (nodelet_plugins.xml, mlps_sim/SimNodelet): a library of its own, opened
+# by the nodelet manager; the executables do not link it.
+find_package(nodelet REQUIRED)
+add_library(mlps_sim_nodelet src/ros/sim_nodelet.cpp)
+target_include_directories(mlps_sim_nodelet PRIVATE ${nodelet_INCLUDE_DIRS})
+target_link_libraries(mlps_sim_nodelet mlps_sim_ros ${nodelet_LIBRARIES})
+target_compile_options(mlps_sim_nodelet PRIVATE ${MLPS_WARNINGS})
+
 # ros.lockstep_steps_per_s (bench/ros_lockstep.sh runs it against a live sim_node; named so that
 # bench/run_all.sh does not start it on its own).
 add_executable(bench_ros_lockstep ${MLPS_ROOT}/bench/bench_ros_lockstep.cpp)

@@ -81,7 +81,7 @@ find_package(std_srvs REQUIRED)
 find_package(rosbag REQUIRED)
 get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 file(GLOB ROS_LIB_SOURCES src/ros/*.cpp)
-list(FILTER ROS_LIB_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
+list(FILTER ROS_LIB_SOURCES EXCLUDE REGEX ".*_(main|nodelet)\\.cpp$")
 add_library(mlps_skills_ros ${ROS_LIB_SOURCES})
 target_include_directories(mlps_skills_ros PUBLIC src/ros ${catkin_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS}
   ${std_srvs_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
@@ -98,6 +98,13 @@ foreach(src ${ROS_MAINS})
   target_link_libraries(${name} mlps_skills_ros)
   target_compile_options(${name} PRIVATE ${MLPS_WARNINGS})
 endforeach()
+# skill_server as a nodelet (nodelet_plugins.xml, mlps_skills/SkillServerNodelet): a library of
+# its own, opened by the nodelet manager; the executables do not link it.
+find_package(nodelet REQUIRED)
+add_library(mlps_skills_nodelet src/ros/skill_server_nodelet.cpp)
+target_include_directories(mlps_skills_nodelet PRIVATE ${nodelet_INCLUDE_DIRS})
+target_link_libraries(mlps_skills_nodelet mlps_skills_ros ${nodelet_LIBRARIES})
+target_compile_options(mlps_skills_nodelet PRIVATE ${MLPS_WARNINGS})
 # Examples (examples/*.cpp -> <name>_example) and the rostest/benchmark helpers.
 file(GLOB EXAMPLE_SOURCES examples/*.cpp)
 foreach(src ${EXAMPLE_SOURCES})

@@ -9,6 +9,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>nodelet</depend>
   <depend>mlps_sim</depend>
   <depend>mlps_msgs</depend>
   <depend>actionlib</depend>
@@ -16,4 +17,7 @@
   <depend>rosbag</depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -73,8 +73,8 @@ ros::Time SimNode::tick() {
   // Before the first reset the control dt is not known yet; the model is compiled by then.
   stamp_ = ros_conv::simTime(ticks_, env_->controlDt());
   if (cfg_.publish_clock) {
-    rosgraph_msgs::Clock c;
-    c.clock = stamp_;
+    auto c = boost::make_shared<rosgraph_msgs::Clock>();
+    c->clock = stamp_;
     clock_pub_.publish(c);
   }
   return stamp_;
@@ -102,8 +102,10 @@ bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::st
 
 void SimNode::publishState(const StepResult* result) {
   ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), result};
-  obs_pub_.publish(ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
-                                              cfg_.world_frame));
+  // Published by shared pointer (here and below): a peer in the same process (the nodelets)
+  // gets this very message, no serialization.
+  obs_pub_.publish(boost::make_shared<mlps_msgs::Observation>(ros_conv::toObservationMsg(
+      env_->observation(), env_->layout(), info, stamp_, cfg_.world_frame)));
   // After an unstable step MuJoCo's state is garbage; the observation is the last finite one.
   const bool unstable = result && result->reason == "unstable";
   if (tf_ && !unstable) {
@@ -165,7 +167,7 @@ void SimNode::step(const std::vector<double>& action) {
     t.done = r.done;
     t.success = r.success;
     t.reason = r.reason;
-    transition_pub_.publish(t);
+    transition_pub_.publish(boost::make_shared<mlps_msgs::Transition>(std::move(t)));
   }
   if (!r.done) return;
   ROS_INFO("sim_node: episode %lu ended after %d steps: %s", static_cast<unsigned long>(episodes_ - 1),

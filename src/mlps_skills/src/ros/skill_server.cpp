@@ -235,9 +235,10 @@ mlps_msgs::Observation::ConstPtr SkillServer::waitForObservation(
 }
 
 void SkillServer::sendCommand(const std::vector<double>& action) {
-  mlps_msgs::Command c;
-  c.header.stamp = ros::Time::now();
-  c.data = action;
+  // By shared pointer: sim_node in the same process (the nodelets) gets it without serialization.
+  auto c = boost::make_shared<mlps_msgs::Command>();
+  c->header.stamp = ros::Time::now();
+  c->data = action;
   cmd_pub_.publish(c);
 }
 

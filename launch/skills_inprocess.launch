@@ -1,0 +1,51 @@
+<!-- skills.launch in one process: a nodelet manager with sim_node (mlps_sim/SimNodelet) and
+     skill_server (mlps_skills/SkillServerNodelet), the same classes, parameters, topics, actions
+     and services as the executables. Between the two, roscpp passes the lockstep commands and
+     observations as shared pointers (no serialization, no sockets): a 300-step call costs a
+     fraction of the two-process graph's (bench/skills_ros.sh, BENCH *_nodelet lines). Peers in
+     other processes (clients, rosbag, rviz) connect over TCP as before.
+     /clock: in lockstep sim_node publishes it every step and every node on sim time wakes for
+     it (clients and rosout included); use_sim_time:=false publish_clock:=false spares that when
+     nobody needs sim time. -->
+<launch>
+  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
+  <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
+  <arg name="skill_order" default=""/>    <!-- e.g. "[door, bridge]"; default: sorted names -->
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
+  <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>
+  <arg name="robot" default=""/>          <!-- override the sim config's robot/name -->
+  <arg name="family" default=""/>         <!-- override the sim config's family/name -->
+  <arg name="mode" default="lockstep"/>   <!-- lockstep | realtime, for both nodelets -->
+  <arg name="sim" default="sim"/>         <!-- sim_node's name (namespace /<sim>) -->
+  <arg name="use_sim_time" default="true"/>
+  <arg name="publish_clock" default="true"/>
+  <arg name="manager" default="skills_manager"/>
+  <!-- Only the actions and services run on these; sim_node and the server's observation loop
+       have a thread each. -->
+  <arg name="num_worker_threads" default="2"/>
+  <arg name="output" default="screen"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node name="$(arg manager)" pkg="nodelet" type="nodelet" args="manager" output="$(arg output)"
+        required="true">
+    <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
+  </node>
+  <node name="$(arg sim)" pkg="nodelet" type="nodelet" args="load mlps_sim/SimNodelet $(arg manager)"
+        output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg sim_config)"/>
+    <param name="config_dir" value="$(arg sim_config_dir)"/>
+    <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
+    <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="publish_clock" value="$(arg publish_clock)"/>
+  </node>
+  <node name="skill_server" pkg="nodelet" type="nodelet"
+        args="load mlps_skills/SkillServerNodelet $(arg manager)" output="$(arg output)" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="sim" value="/$(arg sim)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="config_dir" value="$(dirname)/../config/skills_server"/>
+    <param if="$(eval skill_dir != '')" name="skill_dir" value="$(arg skill_dir)"/>
+    <rosparam if="$(eval skill_order != '')" param="skill_order" subst_value="true">$(arg skill_order)</rosparam>
+  </node>
+</launch>
