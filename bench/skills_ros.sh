@@ -11,7 +11,9 @@
 # INPROCESS=0 runs only the first, INPROCESS=1 only the second. ROBOT_CONFIG=<sim yaml>
 # switches the env (e.g. config/sim/ant_goal.yaml). USE_SIM_TIME=false runs the graphs on wall
 # time: in lockstep sim_node publishes /clock every step, which wakes every node on sim time
-# (about half of a call's time on a loaded 2-core machine). Needs a sourced devel/setup.bash.
+# (about half of a call's time on a loaded 2-core machine); CLOCK_PERIOD=<sim s> keeps sim time
+# but publishes /clock at most that often (sim_node's ~clock_period). Needs a sourced
+# devel/setup.bash.
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 find_exe() { catkin_find --first-only "$1" "$2" 2>/dev/null; }
@@ -38,6 +40,7 @@ run_graph() {
   rosparam set /sim_bench/config_dir "$(dirname "$config")"
   rosparam set /sim_bench/family/config/horizon 1000000
   rosparam set /sim_bench/marker_rate 0.0
+  rosparam set /sim_bench/clock_period "${CLOCK_PERIOD:-0.0}"
   local server_args=(__name:=skill_bench _sim:=/sim_bench _action_ns:=/skills_bench
                      _skill_dir:="$tmp/skills" _feedback_every:=10 _reload_period:=0)
   if [ "$kind" = tcp ]; then

@@ -5,8 +5,10 @@
      fraction of the two-process graph's (bench/skills_ros.sh, BENCH *_nodelet lines). Peers in
      other processes (clients, rosbag, rviz) connect over TCP as before.
      /clock: in lockstep sim_node publishes it every step and every node on sim time wakes for
-     it (clients and rosout included); use_sim_time:=false publish_clock:=false spares that when
-     nobody needs sim time. -->
+     it (clients and rosout included), which then costs more than everything else of a step:
+     clock_period:=0.5 publishes it at most every 0.5 s of sim time (other nodes' clocks lag the
+     observations' stamps by less than that), use_sim_time:=false publish_clock:=false not at
+     all, when nobody needs sim time. -->
 <launch>
   <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
   <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
@@ -19,6 +21,7 @@
   <arg name="sim" default="sim"/>         <!-- sim_node's name (namespace /<sim>) -->
   <arg name="use_sim_time" default="true"/>
   <arg name="publish_clock" default="true"/>
+  <arg name="clock_period" default="0.0"/>  <!-- sim s between /clock messages; 0: every step -->
   <arg name="manager" default="skills_manager"/>
   <!-- Only the actions and services run on these; sim_node and the server's observation loop
        have a thread each. -->
@@ -38,6 +41,7 @@
     <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="publish_clock" value="$(arg publish_clock)"/>
+    <param name="clock_period" value="$(arg clock_period)"/>
   </node>
   <node name="skill_server" pkg="nodelet" type="nodelet"
         args="load mlps_skills/SkillServerNodelet $(arg manager)" output="$(arg output)" required="true">

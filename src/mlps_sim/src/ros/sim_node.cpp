@@ -16,6 +16,7 @@ SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue params;
   YAML::Node root(YAML::NodeType::Map);
   if (ros::param::get(pnh.getNamespace(), params)) root = ros_conv::xmlRpcToYaml(params);
+  if (root.IsMap()) root.remove(kClockPeriod);  // the node's own (constructor)
   try {
     return readSimConfig(ConfigReader(root, ""));
   } catch (const ConfigError& e) {
@@ -26,6 +27,10 @@ SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
     : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)), env_(makeSimEnv(cfg_)), task_id_(cfg_.task_id) {
   task_ = initialTaskParams(cfg_, env_->family());
+  pnh_.param(kClockPeriod, clock_period_, 0.0);
+  if (!std::isfinite(clock_period_) || clock_period_ < 0)
+    throw ConfigError("sim_node parameter " + pnh_.resolveName(kClockPeriod) + " = " + std::to_string(clock_period_) +
+                      ": must be >= 0 (sim seconds between /clock messages; 0 = every tick)");
   held_.assign(env_->actionDim(), 0.0);
   // The observation and markers are latched so that a late peer gets the current state at once.
   obs_pub_ = pnh_.advertise<mlps_msgs::Observation>("observation", 10, true);
@@ -72,7 +77,11 @@ ros::Time SimNode::tick() {
   ++ticks_;
   // Before the first reset the control dt is not known yet; the model is compiled by then.
   stamp_ = ros_conv::simTime(ticks_, env_->controlDt());
-  if (cfg_.publish_clock) {
+  // Every reset is published, so other nodes' clocks never lag by a whole episode.
+  const bool due = clock_period_ <= 0 || last_clock_.isZero() || env_->episodeStep() == 0 ||
+                   (stamp_ - last_clock_).toSec() >= clock_period_ - 1e-9;
+  if (cfg_.publish_clock && due) {
+    last_clock_ = stamp_;
     auto c = boost::make_shared<rosgraph_msgs::Clock>();
     c->clock = stamp_;
     clock_pub_.publish(c);

@@ -21,9 +21,14 @@ namespace mlps_sim {
 
 class SimNode {
  public:
-  // The private namespace's parameters, converted to YAML and validated by readSimConfig.
-  // Throws ConfigError naming the key, the value and what is allowed.
+  // The private namespace's parameters, converted to YAML and validated by readSimConfig
+  // (except the node-only ones below). Throws ConfigError naming the key, the value and what is
+  // allowed.
   static SimConfig loadConfig(const ros::NodeHandle& pnh);
+  // Node-only parameters (not in the sim config files): ~clock_period, sim seconds between /clock
+  // messages (default 0: every tick). In lockstep every message wakes every node on sim time;
+  // with a period, their clocks lag the observations' stamps by less than it.
+  static constexpr const char* kClockPeriod = "clock_period";
 
   // Starts the first episode and publishes its observation. Throws on a bad config.
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg);
@@ -55,6 +60,8 @@ class SimNode {
   std::uint64_t ticks_ = 0;     // control steps + resets since start: sim time = ticks_ * dt
   double dt_ = 0.0;
   ros::Time stamp_;
+  double clock_period_ = 0.0;
+  ros::Time last_clock_;  // of the last /clock message
   bool paused_ = false;
   bool waiting_reset_ = false;  // the episode ended; commands are rejected until ~reset
   std::vector<double> held_;    // realtime: the last valid command

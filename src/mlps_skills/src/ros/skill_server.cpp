@@ -202,7 +202,9 @@ void SkillServer::workerLoop() {
       if (applyStaged(&report)) ROS_INFO("skill_server: %s", report.c_str());
       obs_queue_.callAvailable();  // whatever arrived meanwhile
       inbox_.clear();
+      inprocess_sim_ = mlps_sim::InProcessSim::find(cmd_pub_.getTopic());
       execute(std::move(p));
+      inprocess_sim_.reset();
     }
     std::lock_guard<std::mutex> lock(mutex_);
     active_.reset();
@@ -239,7 +241,8 @@ void SkillServer::sendCommand(const std::vector<double>& action) {
   auto c = boost::make_shared<mlps_msgs::Command>();
   c->header.stamp = ros::Time::now();
   c->data = action;
-  cmd_pub_.publish(c);
+  if (inprocess_sim_) inprocess_sim_->publishAndRun([&] { cmd_pub_.publish(c); });
+  else cmd_pub_.publish(c);
 }
 
 void SkillServer::execute(Pending p) {

@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "mlps_sim/ros/inprocess_sim.h"
 #include "mlps_skills/skill_runner.h"
 #include "skill_conversions.h"
 
@@ -104,6 +105,9 @@ class SkillServer {
   std::mutex lib_mutex_;  // skill infos vs. swapping in reloaded artifacts
 
   ros::Publisher cmd_pub_;
+  // sim_node as a nodelet in this process, if it is one (looked up per goal): each command's
+  // step then runs on the worker thread, without a thread hand-over (inprocess_sim.h).
+  std::shared_ptr<mlps_sim::InProcessSim> inprocess_sim_;
   ros::Subscriber obs_sub_;
   ros::ServiceClient reset_client_;
   ros::ServiceServer list_srv_, reload_srv_;
