@@ -11,6 +11,7 @@ TpamdpConfig readTpamdpConfig(const mlps_sim::ConfigReader& r) {
   r.get("state", c.state);
   if (c.state.empty()) r.fail("state", "[]", "a non-empty list of observation layout entries");
   r.get("max_decisions", c.max_decisions, 0, 1000000);
+  r.get("decisions_terminal", c.decisions_terminal);
   r.rejectUnknownKeys();
   return c;
 }
@@ -94,9 +95,11 @@ HighLevelStep Tpamdp::step(int k, const std::vector<double>& z_unit) {
   out.success = r.success;
   out.reason = r.reason;
   out.subtasks_completed = r.subtasks_completed;
+  out.terminal = r.done && !r.truncated;
   if (!out.done && cfg_.max_decisions > 0 && decisions_ >= cfg_.max_decisions) {
     out.done = true;
     out.truncated = true;
+    out.terminal = cfg_.decisions_terminal;
     out.reason = "decisions";
   }
   done_ = out.done;

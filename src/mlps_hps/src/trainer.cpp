@@ -119,7 +119,7 @@ EvalResult Trainer::run(int stop_after) {
       Decision d = agent_->act(s, true);
       agent_->onEnvStep();
       h = tp_->step(d.k, d.z);
-      replay_->add(s, d.k, d.stored, h.reward, h.state, h.done && !h.truncated);
+      replay_->add(s, d.k, d.stored, h.reward, h.state, h.terminal);
       ret += h.reward;
       s = h.state;
       ++steps_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "mlps_hps/experiment.h"
@@ -60,6 +61,7 @@ OracleRun runOracle(const std::string& file, std::uint64_t seed) {
 TEST(CourseOracle, RightSkillAndZPerBarrierSolves10b3cInTenDecisions) {
   for (std::uint64_t seed : {0u, 1u}) {
     OracleRun r = runOracle("point_course_10b3c_scripted.yaml", seed);
+    if (std::getenv("MLPS_ORACLE_LOG")) std::printf("%s", r.log.c_str());
     EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.barriers << " barriers\n" << r.log;
     EXPECT_EQ(r.decisions, 10) << r.log;
     EXPECT_DOUBLE_EQ(r.ret, 10 * 5.0 + 100.0) << r.log;

@@ -58,6 +58,7 @@ TEST_F(TwoDoors, RightDoorwayCallsEndAtEachBarrierAndSumTheSparseReward) {
   HighLevelStep h2 = tp->step(0, {-0.4});
   EXPECT_TRUE(h2.done);
   EXPECT_FALSE(h2.truncated);
+  EXPECT_TRUE(h2.terminal);
   EXPECT_TRUE(h2.success);
   EXPECT_DOUBLE_EQ(h2.reward, 5.0 + 100.0);
   EXPECT_EQ(tp->decisions(), 2);
@@ -70,6 +71,7 @@ TEST_F(TwoDoors, AWrongDoorRunsTheFullDurationWithoutReward) {
   EXPECT_EQ(h.low_steps, 120);
   EXPECT_DOUBLE_EQ(h.reward, 0.0);
   EXPECT_FALSE(h.done);
+  EXPECT_FALSE(h.terminal);
   EXPECT_LT(h.state[1], 10.0);  // still below the first wall (y_course of the wall is 10)
 }
 
@@ -84,6 +86,30 @@ TEST_F(TwoDoors, HighLevelHorizonTruncates) {
   EXPECT_TRUE(h.done);
   EXPECT_TRUE(h.truncated);
   EXPECT_EQ(h.reason, "decisions");
+  // The task is "solve it in max_decisions calls": nothing follows the last call, so the critic
+  // must not bootstrap from it (the trainer stores h.terminal).
+  EXPECT_TRUE(h.terminal);
+}
+
+TEST_F(TwoDoors, HighLevelHorizonIsACutWhenConfigured) {
+  e.tpamdp.decisions_terminal = false;
+  tp = makeTpamdp(e);
+  tp->reset(task, 3);
+  HighLevelStep h;
+  for (int i = 0; i < 4; ++i) {
+    h = tp->step(1, {0.0, 0.0});
+    EXPECT_FALSE(h.terminal);
+  }
+  EXPECT_TRUE(h.done);
+  EXPECT_TRUE(h.truncated);
+}
+
+TEST(TpamdpConfig, ReadsDecisionsTerminal) {
+  YAML::Node n = YAML::Load("{state: [x], max_decisions: 3, decisions_terminal: false}");
+  TpamdpConfig c = readTpamdpConfig(mlps_sim::ConfigReader(n, "tpamdp"));
+  EXPECT_EQ(c.max_decisions, 3);
+  EXPECT_FALSE(c.decisions_terminal);
+  EXPECT_TRUE(TpamdpConfig().decisions_terminal);
 }
 
 TEST_F(TwoDoors, SkillEndsOnItsOwnFinishCondition) {

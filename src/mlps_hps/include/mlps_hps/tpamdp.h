@@ -19,6 +19,11 @@ struct TpamdpConfig {
   // barriers; make-coffee adds subtask).
   std::vector<std::string> state{"x", "y_course", "barriers"};
   int max_decisions = 10;  // high-level horizon (paper: 10 / 15 for the courses); 0 = none
+  // Whether reaching max_decisions is a true end of the episode (no value after it: the task is
+  // "solve it in max_decisions calls") or a cut that the critic bootstraps through. As a cut,
+  // V(s') also counts the entropy bonus of ~1/(1 - gamma) calls that never happen (q_mean ~120
+  // on 10b-3c), which made falling (a true end) look ~5 barriers worse than idling.
+  bool decisions_terminal = true;
 };
 TpamdpConfig readTpamdpConfig(const mlps_sim::ConfigReader& r);
 
@@ -27,6 +32,8 @@ struct HighLevelStep {
   double reward = 0.0;
   bool done = false;
   bool truncated = false;   // ended by a horizon (env or decisions), not by a terminal state
+  bool terminal = false;    // no bootstrap from state: an env end that is not a cut, or the
+                            // decisions horizon with decisions_terminal
   bool success = false;
   std::string reason;       // env reason, or "decisions" for the high-level horizon
   int low_steps = 0;        // primitive steps this call took
