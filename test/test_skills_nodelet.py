@@ -19,7 +19,6 @@ from mlps_msgs.srv import ResetEnv
 STARTUP = 120.0  # s: the manager loads both libraries (libtorch) slowly on a loaded machine
 RESULT = 120.0   # s: bound on one skill call (well under a second idle)
 MANAGER = "/skills_manager"
-FEEDBACK_EVERY = 10  # config/skills_server/point_goal.yaml
 
 
 class SkillsNodeletTest(unittest.TestCase):
@@ -36,6 +35,7 @@ class SkillsNodeletTest(unittest.TestCase):
             assert time.monotonic() < deadline and not rospy.is_shutdown(), "no /skills/door"
         rospy.wait_for_service("/sim/reset", STARTUP)
         cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
+        cls.feedback_every = rospy.get_param("/skill_server/feedback_every")
 
     @classmethod
     def on_feedback(cls, msg):
@@ -77,17 +77,18 @@ class SkillsNodeletTest(unittest.TestCase):
         result = self.client.get_result()
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, result.message)
         self.assertEqual(result.outcome, ExecuteSkillResult.SUCCEEDED)
-        self.assertGreater(result.steps, FEEDBACK_EVERY)
+        every = self.feedback_every
+        self.assertGreater(result.steps, every)
         self.assertTrue(result.final_observation.success)
         self.assertEqual(result.final_observation.episode, res.observation.episode)
         self.assertEqual(result.final_observation.step, result.steps)
-        # Feedback after steps 10, 20, ... before the last one (which has the result).
+        # Feedback after steps every, 2 every, ... before the last one (which has the result).
         goal_id = self.client.gh.comm_state_machine.action_goal.goal_id.id
-        expected = (result.steps - 1) // FEEDBACK_EVERY
+        expected = (result.steps - 1) // every
         with self.cond:
             self.cond.wait_for(lambda: len(self.feedback.get(goal_id, [])) >= expected, RESULT)
             feedback = list(self.feedback.get(goal_id, []))
-        self.assertEqual([f.step for f in feedback], [FEEDBACK_EVERY * (i + 1) for i in range(expected)])
+        self.assertEqual([f.step for f in feedback], [every * (i + 1) for i in range(expected)])
         self.assertEqual([f.observation.step for f in feedback], [f.step for f in feedback])
 
 
