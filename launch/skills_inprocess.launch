@@ -1,9 +1,11 @@
 <!-- skills.launch in one process: a nodelet manager with sim_node (mlps_sim/SimNodelet) and
      skill_server (mlps_skills/SkillServerNodelet), the same classes, parameters, topics, actions
      and services as the executables. Between the two, roscpp passes the lockstep commands and
-     observations as shared pointers (no serialization, no sockets): a 300-step call costs a
-     fraction of the two-process graph's (bench/skills_ros.sh, BENCH *_nodelet lines). Peers in
-     other processes (clients, rosbag, rviz) connect over TCP as before.
+     observations as shared pointers (no serialization, no sockets), and skill_server runs the step
+     its command causes on its own thread (no thread hand-over): a 300-step call is 3-7x faster
+     than with two processes (bench/skills_ros.sh, BENCH *_nodelet lines; numbers in
+     src/mlps_skills/README.md). Peers in other processes (clients, rosbag, rviz) connect over TCP
+     as before.
      /clock: in lockstep sim_node publishes it every step and every node on sim time wakes for
      it (clients and rosout included), which then costs more than everything else of a step:
      clock_period:=0.5 publishes it at most every 0.5 s of sim time (other nodes' clocks lag the
