@@ -15,6 +15,7 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillActionFeedback, ExecuteSkillGoal, ExecuteSkillResult
 from mlps_msgs.srv import ResetEnv
+from rosgraph_msgs.msg import Clock
 
 STARTUP = 120.0  # s: the manager loads both libraries (libtorch) slowly on a loaded machine
 RESULT = 120.0   # s: bound on one skill call (well under a second idle)
@@ -90,6 +91,71 @@ class SkillsNodeletTest(unittest.TestCase):
             feedback = list(self.feedback.get(goal_id, []))
         self.assertEqual([f.step for f in feedback], [every * (i + 1) for i in range(expected)])
         self.assertEqual([f.observation.step for f in feedback], [f.step for f in feedback])
+
+    def test_clock_comes_every_clock_period(self):
+        period = rospy.get_param("/sim/clock_period")
+        self.assertGreater(period, 0.0)
+        clocks = []
+        sub = rospy.Subscriber("/clock", Clock, lambda m: self.on_clock(clocks, m), queue_size=None,
+                               tcp_nodelay=True)
+        deadline = time.monotonic() + STARTUP
+        while sub.get_num_connections() == 0:
+            self.assertLess(time.monotonic(), deadline, "no /clock publisher")
+            time.sleep(0.05)  # polls the connection state; bounded by the deadline above
+        start = self.reset_srv().observation.header.stamp.to_sec()  # a reset always publishes
+        done = threading.Event()
+        self.client.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=100), done_cb=lambda s, r: done.set())
+        self.assertTrue(done.wait(RESULT), "no result from /skills/door")
+        result = self.client.get_result()
+        self.assertEqual(result.steps, 100, result.message)
+        final = result.final_observation.header.stamp.to_sec()
+        dt = (final - start) / result.steps
+        # Other nodes' clocks lag the observations by less than the period ...
+        with self.cond:
+            self.assertTrue(self.cond.wait_for(lambda: clocks and clocks[-1] > final - period, RESULT), clocks)
+            seen = [c for c in clocks if c >= start]
+        sub.unregister()
+        self.assertEqual(seen[0], start)
+        # ... and get at most one /clock per period, not one per step. (Not exactly one: roscpp
+        # drops messages for a subscriber that reads slower than lockstep publishes.)
+        gaps = [b - a for a, b in zip(seen, seen[1:])]
+        self.assertTrue(gaps and all(g >= period - 1e-6 for g in gaps), gaps)
+        self.assertLessEqual(len(seen), (final - start) / period + 1)
+        self.assertGreater(period, 2 * dt)  # else the test shows nothing
+
+    def test_cancel_is_preempted_quickly_and_leaves_the_sim_still(self):
+        # The server runs sim_node's steps on its own thread here: a cancel must still stop the
+        # goal between two steps, and no command may follow the result.
+        start = self.reset_srv().observation.header.stamp.to_sec()
+        got_feedback, done = threading.Event(), threading.Event()
+        outcome = []
+        self.client.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=100000),  # a wrong door: runs long
+                              done_cb=lambda s, r: (outcome.append((s, r)), done.set()),
+                              feedback_cb=lambda f: got_feedback.set())
+        self.assertTrue(got_feedback.wait(RESULT))
+        t0 = time.monotonic()
+        self.client.cancel_goal()
+        self.assertTrue(done.wait(RESULT))
+        self.assertLess(time.monotonic() - t0, 1.0, "PREEMPTED must arrive within 1 s of the cancel")
+        state, result = outcome[0]
+        self.assertIsNotNone(result, "done in state %d without a result" % state)
+        self.assertEqual(state, GoalStatus.PREEMPTED, result.message)
+        self.assertEqual(result.outcome, ExecuteSkillResult.PREEMPTED)
+        self.assertLess(result.steps, 100000)
+        # The sim is where the result says: the next reset is the very next tick after the final
+        # step (sim time = ticks x dt), i.e. nothing stepped it after the result.
+        final = result.final_observation
+        self.assertEqual(final.step, result.steps)
+        dt = (final.header.stamp.to_sec() - start) / result.steps
+        obs = self.reset_srv().observation
+        self.assertEqual(obs.episode, final.episode + 1)
+        self.assertAlmostEqual(obs.header.stamp.to_sec(), final.header.stamp.to_sec() + dt, places=6)
+
+    @classmethod
+    def on_clock(cls, clocks, msg):
+        with cls.cond:
+            clocks.append(msg.clock.to_sec())
+            cls.cond.notify_all()
 
 
 if __name__ == "__main__":
