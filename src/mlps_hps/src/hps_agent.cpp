@@ -35,6 +35,10 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   r.getChoice("exploration", c.exploration, {"gumbel_softmax", "epsilon_greedy"});
   readEpsilon(r, c.epsilon_start, c.epsilon_end, c.epsilon_decay_steps);
   r.getChoice("critic", c.critic, {"joint", "two"});
+  r.getChoice("discrete_update", c.discrete_update, {"gumbel_softmax", "expected"});
+  if (c.discrete_update == "expected" && c.critic != "joint") {
+    r.fail("discrete_update", c.discrete_update, "gumbel_softmax with critic: two");
+  }
   readStateNorm(r, state_dim, c.state_mean, c.state_std);
   return c;
 }
@@ -141,7 +145,9 @@ HpsAgent::PolicySample HpsAgent::samplePolicy(const torch::Tensor& sn) {
   torch::Tensor lg = pi_d_->forward(sn);
   p.y = cfg_.exploration == "gumbel_softmax" ? gumbelSoftmax(lg, cfg_.tau_update, true, gen_)
                                              : straightThrough(torch::softmax(lg, -1));
-  p.logp_d = (torch::log_softmax(lg, -1) * p.y).sum(-1, true);
+  torch::Tensor log_pd = torch::log_softmax(lg, -1);
+  p.logp_d = (log_pd * p.y).sum(-1, true);
+  p.neg_entropy_d = (log_pd.exp() * log_pd).sum(-1, true);
   const int64_t n = sn.size(0);
   if (dz_ == 0) {
     p.z = torch::zeros({n, 0});
@@ -160,11 +166,43 @@ torch::Tensor HpsAgent::criticTarget(const Batch& b) {
   return cfg_.reward_scale * b.r + cfg_.gamma * (1.0 - b.terminal) * v(b.s2, true);
 }
 
+HpsAgent::ActorTerms HpsAgent::expectedActorTerms(const torch::Tensor& sn) {
+  ActorTerms a;
+  const int64_t n = sn.size(0);
+  torch::Tensor log_pd = torch::log_softmax(pi_d_->forward(sn), -1);  // [N, K]
+  torch::Tensor pd = log_pd.exp();
+  std::vector<torch::Tensor> soft_q, logp_c;  // per k: Q(s, k, z_k) - alpha log pi_c, log pi_c
+  torch::Tensor loss_c = torch::zeros({n, 1});
+  for (int k = 0; k < K_; ++k) {
+    torch::Tensor y = onehot(torch::full({n}, k, torch::kLong));
+    torch::Tensor z = torch::zeros({n, dz_}), lp = torch::zeros({n, 1});
+    if (dz_ > 0 && skills_[k].z_dim > 0) {
+      mlps_skills::ActorOutput o = pi_c_->forward(sn, y, false, gen_);
+      z = o.action * masks_[k];
+      lp = (perDimLogProb(o) * masks_[k]).sum(-1, true);
+    }
+    torch::Tensor q = q_->forward(sn, z, y);
+    loss_c = loss_c + cfg_.alpha * lp - q;  // each skill's z policy, whatever pi_d prefers
+    soft_q.push_back(q - cfg_.alpha * lp);
+    logp_c.push_back(lp);
+  }
+  torch::Tensor sq = torch::cat(soft_q, 1).detach();  // [N, K]
+  torch::Tensor loss_d = (pd * (cfg_.discrete_entropy * log_pd - sq)).sum(-1, true);
+  a.loss = (loss_c / K_ + loss_d).mean();
+  a.v_target = (pd * (sq - cfg_.discrete_entropy * log_pd)).sum(-1, true).detach();
+  a.p.logp_c = (pd * torch::cat(logp_c, 1)).sum(-1, true).detach();
+  a.q = (pd * sq).sum(-1, true).detach();
+  return a;
+}
+
 HpsAgent::ActorTerms HpsAgent::actorTerms(const torch::Tensor& sn) {
+  if (cfg_.discrete_update == "expected") return expectedActorTerms(sn);
   ActorTerms a;
   a.p = samplePolicy(sn);
   const PolicySample& p = a.p;
-  torch::Tensor loss = cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.logp_d;
+  // The entropy of pi_d in closed form: the gradient of log pi_d(k~) through the straight-through
+  // sample is biased and its score part averages to zero, so pi_d still collapsed with it.
+  torch::Tensor loss = cfg_.alpha * p.logp_c + cfg_.discrete_entropy * p.neg_entropy_d;
   if (qd_) {
     // HHQN: pi_d follows Q(s, k), pi_c follows Q(s, k, z) with k fixed.
     a.q = q_->forward(sn, p.z, p.y.detach());
@@ -173,6 +211,7 @@ HpsAgent::ActorTerms HpsAgent::actorTerms(const torch::Tensor& sn) {
     a.q = q_->forward(sn, p.z, p.y);
   }
   a.loss = (loss - a.q).mean();
+  a.v_target = (a.q - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.neg_entropy_d).detach();
   return a;
 }
 
@@ -201,8 +240,7 @@ Losses HpsAgent::update(const Batch& b) {
   out["loss_actor"] = minimize(a.loss, {opt_d_.get(), opt_c_.get()});
   out["entropy_c"] = -p.logp_c.mean().item<double>();
 
-  torch::Tensor v_target = (a.q - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.logp_d).detach();
-  torch::Tensor lv = 0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), v_target);
+  torch::Tensor lv = 0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), a.v_target);
   out["loss_v"] = minimize(lv, {opt_v_.get()});
   mlps_skills::softUpdate(*v_target_, *v_, cfg_.target_tau);
   ++updates_;

@@ -67,6 +67,34 @@ TEST(HpsAgent, ActorLossGradientReachesTheDiscretePolicyThroughTheOneHot) {
   EXPECT_GT(g, 0.0) << "straight-through gumbel-softmax must pass Q's gradient to pi_d";
 }
 
+TEST(HpsAgent, DiscreteEntropyGradientIsTheExactEntropysGradient) {
+  // Q = 0 everywhere and alpha = 0: the actor loss is -discrete_entropy H(pi_d), and its gradient
+  // on the logits must be the closed form beta pi_j (log pi_j - sum_k pi_k log pi_k) for every
+  // gumbel draw (a one-sample log pi_d(k~) gave a draw-dependent, biased one; pi_d collapsed).
+  for (const std::string mode : {"gumbel_softmax", "expected"}) {
+  HpsConfig cfg = small();
+  cfg.alpha = 0.0;
+  cfg.discrete_entropy = 0.5;
+  cfg.discrete_update = mode;
+  HpsAgent agent(context(), cfg);
+  torch::NoGradGuard ng_init;
+  for (auto& p : agent.qNet()->parameters()) p.zero_();
+  auto params = agent.piD()->parameters();
+  params[params.size() - 2].zero_();  // logits = the last bias, whatever the state
+  params.back().copy_(torch::tensor({1.5f, -0.5f}));
+  torch::Tensor logits = params.back().detach().clone();
+  torch::Tensor pi = torch::softmax(logits, -1), logpi = torch::log_softmax(logits, -1);
+  torch::Tensor expected = 0.5 * pi * (logpi - (pi * logpi).sum());
+  for (int draw = 0; draw < 3; ++draw) {
+    torch::AutoGradMode grad_on(true);
+    for (auto& p : agent.piD()->parameters()) p.mutable_grad() = torch::Tensor();
+    agent.actorLoss(torch::randn({64, 2})).backward();
+    torch::Tensor g = agent.piD()->parameters().back().grad();
+    EXPECT_TRUE(torch::allclose(g, expected, 1e-5, 1e-6)) << mode << "\n" << g << "\nexpected\n" << expected;
+  }
+  }
+}
+
 // A one-state bandit over (k, z): skill b pays 1 - (z0 - 0.5)^2 - z1^2, skill a pays 0. The
 // joint critic learns it and both actors follow: argmax k = b, z near (0.5, 0).
 Batch banditBatch(at::Generator& gen, int n) {
@@ -82,9 +110,10 @@ Batch banditBatch(at::Generator& gen, int n) {
 }
 
 TEST(HpsAgent, LearnsTheBestSkillAndParameterOfABandit) {
-  for (const std::string critic : {"joint", "two"}) {
+  for (const std::string critic : {"joint", "two", "joint/expected"}) {
     HpsConfig cfg = small();
-    cfg.critic = critic;
+    cfg.critic = critic.substr(0, critic.find('/'));
+    if (critic == "joint/expected") cfg.discrete_update = "expected";
     cfg.alpha = 0.05;
     HpsAgent agent(context(), cfg);
     at::Generator gen = at::detail::createCPUGenerator(11);

@@ -47,8 +47,8 @@ OracleRun runOracle(const std::string& file, std::uint64_t seed) {
     out.ret += h.reward;
     s = h.state;
     char line[256];
-    std::snprintf(line, sizeof line, "  %s k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
-                  b.family.c_str(), k, h.reward, h.low_steps, h.subtasks_completed, s[0], s[1],
+    std::snprintf(line, sizeof line, "  %s (%.2f%s) k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
+                  b.family.c_str(), b.params[0], b.params.size() > 1 ? (", " + std::to_string(b.params[1])).c_str() : "", k, h.reward, h.low_steps, h.subtasks_completed, s[0], s[1],
                   h.reason.c_str());
     out.log += line;
   }

@@ -34,6 +34,11 @@ struct HpsConfig {
   double epsilon_end = 0.05;
   int epsilon_decay_steps = 5000;  // linear, in high-level env steps
   std::string critic = "joint";    // or two (HHQN-style ablation)
+  // How the update treats k: gumbel_softmax (paper: one straight-through sample of pi_d per
+  // state) or expected (every k per state: pi_c's loss for each skill, pi_d's as the exact
+  // expectation sum_k pi_d(k) [discrete_entropy log pi_d(k) - Q(s, k, z_k) + alpha log pi_c],
+  // and V towards that expectation; as discrete SAC, with the joint critic).
+  std::string discrete_update = "gumbel_softmax";
   std::vector<double> state_mean;  // optional input normalisation (default 0 / 1)
   std::vector<double> state_std;
 };
@@ -69,13 +74,17 @@ class HpsAgent : public AgentBase {
     torch::Tensor y;       // [N, K] one-hot (straight-through)
     torch::Tensor z;       // [N, dz] masked
     torch::Tensor logp_c;  // [N, 1]
-    torch::Tensor logp_d;  // [N, 1]
+    torch::Tensor logp_d;  // [N, 1] log pi_d of the sampled k
+    torch::Tensor neg_entropy_d;  // [N, 1] sum_k pi_d log pi_d, exact (a one-sample log pi_d(k)
+                                  // through the straight-through one-hot has a biased gradient)
   };
   struct ActorTerms {
     PolicySample p;
     torch::Tensor q;     // Q(s, k~, z~) of the sample
-    torch::Tensor loss;  // E[alpha log pi_c + discrete_entropy log pi_d - Q]
+    torch::Tensor loss;  // E[alpha log pi_c - Q] - discrete_entropy H(pi_d)
+    torch::Tensor v_target;  // [N, 1] detached soft value of the policy at s
   };
+  ActorTerms expectedActorTerms(const torch::Tensor& sn);
   PolicySample samplePolicy(const torch::Tensor& sn);
   ActorTerms actorTerms(const torch::Tensor& sn);
   torch::Tensor onehot(const torch::Tensor& k) const;
