@@ -67,7 +67,7 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   # The MLPS acceptance learning test (fast profile of config/skills/point_goal.yaml, ~3.5 min of
   # one core): its thresholds and the measured values are in the source.
-  catkin_add_gtest(mlps_skills_learning_test test/learning/test_mlps_learning.cpp TIMEOUT 1800)
+  catkin_add_gtest(mlps_skills_learning_test test/learning/test_mlps_learning.cpp)
   if(TARGET mlps_skills_learning_test)
     target_link_libraries(mlps_skills_learning_test mlps_skills_core gtest_main)
     target_compile_options(mlps_skills_learning_test PRIVATE ${MLPS_WARNINGS})

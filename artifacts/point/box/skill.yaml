@@ -1,0 +1,93 @@
+format_version: 1
+name: box
+robot: point
+family: box
+kind: discrete
+z_dim: 0
+action_dim: 2
+duration: 500
+bounds:
+  lower:
+    []
+  upper:
+    []
+observation:
+  - name: x
+    size: 1
+  - name: y
+    size: 1
+  - name: proprio
+    size: 4
+  - name: coins
+    size: 1
+  - name: y_course
+    size: 1
+  - name: barriers
+    size: 1
+policy_inputs:
+  - x
+  - y
+  - proprio
+  - coins
+  - y_course
+  - barriers
+encoder_inputs:
+  []
+hyperparameters:
+  latent_dim: 0
+  train_tasks: 1
+  meta_batch: 1
+  tasks_per_iteration: 1
+  hidden: [64, 64]
+  lr: 3.0e-4
+  reward_scale: 20
+  encoder_dims: []
+  batch_size: 256
+  meta_test: {tasks: 5, every: 10}
+  iterations: 80
+  initial_steps: 1000
+  steps_prior: 500
+  train_steps: 300
+  replay_capacity: 50000
+  env:
+    robot_config:
+      reset_noise: 0.1
+    family_config:
+      horizon: 500
+      midlane: 10.0
+      length: 18.0
+      gap_length: 2.1
+      gap_depth: 1.3
+      passage_width: 2.4
+      chute_start: 4.0
+      box_width: 2.2
+      box_length: 1.3
+      box_height: 1.3
+      box_x: 0.0
+      box_y: 6.0
+      box_mass: 0.5
+      box_friction: 1.0
+      box_bonus: 10.0
+      goal_bonus: 20.0
+provenance:
+  git_commit: 01c19de9471afc1a7c20caf9a68087a14378c35e
+  seed: 0
+  steps: 99083
+  metrics:
+    bounds_success: 0.33333333333333331
+    meta_test_return: 35.212449997594305
+    meta_test_success: 0.59999999999999998
+    train_steps: 24000
+weights:
+  file: weights.bin
+  tensors:
+    actor.log_std.bias: [2]
+    actor.log_std.weight: [2, 64]
+    actor.mean.bias: [2]
+    actor.mean.weight: [2, 64]
+    actor.obs_mean: [9]
+    actor.obs_std: [9]
+    actor.trunk.0.bias: [64]
+    actor.trunk.0.weight: [64, 9]
+    actor.trunk.1.bias: [64]
+    actor.trunk.1.weight: [64, 64]

@@ -1,0 +1,30 @@
+#!/bin/bash
+# Trains the point robot's skills of the paper with the fast profile and ships them:
+#   artifacts/point/<skill>/            the skill artifact (skill.yaml + weights.bin)
+#   docs/results/skills/<skill>/        metrics.csv and z_collected.csv of the run
+# Usage: scripts/train_point_skills.sh [RUN_DIR (default runs/skills)] [skill ...]
+# Skills: goal goal_opml bridge gather box (default: all). One process each after the other
+# (~4 min of one core each); a killed run resumes from its checkpoint when started again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+RUNS=${1:-runs/skills}
+shift || true
+SKILLS=("$@")
+[ ${#SKILLS[@]} -eq 0 ] && SKILLS=(goal goal_opml bridge gather box)
+TRAIN=devel/lib/mlps_skills/mlps_train
+[ -x "$TRAIN" ] || { echo "build first (make build): $TRAIN missing" >&2; exit 1; }
+for s in "${SKILLS[@]}"; do
+  base=${s%_opml}
+  extra=()
+  [ "$s" != "$base" ] && extra=(--beta 0)   # OPML: the same config without the smoothness loss
+  out="$RUNS/$s"
+  resume=()
+  [ -d "$out/checkpoint" ] && resume=(--resume)
+  echo "== $s: $TRAIN --config config/skills/point_$base.yaml --profile fast ${extra[*]} --out $out"
+  "$TRAIN" --config "config/skills/point_$base.yaml" --profile fast "${extra[@]}" --out "$out" \
+    --quiet "${resume[@]}"
+  rm -rf "artifacts/point/$s" && mkdir -p artifacts/point docs/results/skills/"$s"
+  cp -r "$out/skill" "artifacts/point/$s"
+  cp "$out/metrics.csv" "$out/z_collected.csv" docs/results/skills/"$s"/
+done

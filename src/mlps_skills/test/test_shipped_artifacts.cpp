@@ -1,0 +1,88 @@
+// The skill artifacts shipped under artifacts/point/ (see artifacts/README.md): each loads, matches
+// the config it was trained from (robot, family, kind, z dim, encoder inputs, the env's observation
+// layout and action dim), records its provenance, and acts with finite actions on a real
+// observation. Catches an artifact left stale by a config or layout change.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "mlps_sim/env.h"
+#include "mlps_skills/artifact.h"
+#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/mlps_config.h"
+
+namespace fs = std::filesystem;
+
+namespace mlps_skills {
+namespace {
+
+fs::path root() {
+  // test -> src/mlps_skills -> src -> workspace root
+  return (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+}
+
+std::vector<fs::path> shippedArtifacts() {
+  std::vector<fs::path> out;
+  const fs::path dir = root() / "artifacts" / "point";
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (fs::exists(e.path() / "skill.yaml")) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ShippedArtifacts, EveryPointSkillOfThePaperIsShipped) {
+  std::vector<std::string> names;
+  for (const auto& d : shippedArtifacts()) names.push_back(d.filename().string());
+  for (const char* want : {"goal", "goal_opml", "bridge", "gather", "box"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want << " missing";
+}
+
+TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
+  for (const fs::path& dir : shippedArtifacts()) {
+    SCOPED_TRACE(dir.string());
+    const Artifact a = loadArtifact(dir.string());
+    const fs::path cfg_file = root() / "config" / "skills" / ("point_" + a.meta.name + ".yaml");
+    ASSERT_TRUE(fs::exists(cfg_file)) << cfg_file;
+    const SkillTrainConfig cfg = readSkillTrainConfig(cfg_file.string(), "fast");
+    EXPECT_EQ(a.meta.robot, cfg.robot);
+    EXPECT_EQ(a.meta.family, cfg.family);
+    EXPECT_EQ(a.meta.z_dim, cfg.mlps.latent_dim);
+    EXPECT_EQ(a.meta.kind, cfg.mlps.latent_dim > 0 ? "parameterized" : "discrete");
+    if (cfg.mlps.latent_dim > 0) {
+      EXPECT_EQ(a.meta.encoder_inputs, cfg.mlps.encoder_dims);
+      // OPML artifacts are the same config without the smoothness loss.
+      const bool opml = dir.filename().string().find("_opml") != std::string::npos;
+      ASSERT_TRUE(a.meta.hyperparameters["beta"]) << "beta not recorded";
+      EXPECT_EQ(a.meta.hyperparameters["beta"].as<double>() == 0.0, opml || cfg.mlps.beta == 0.0);
+    }
+    EXPECT_FALSE(a.meta.provenance.git_commit.empty());
+    EXPECT_EQ(a.meta.provenance.metrics.count("meta_test_success"), 1u);
+
+    auto env = mlps_sim::makeEnv(cfg.robot, mlps_sim::ConfigReader(cfg.robot_config, "robot"),
+                                 cfg.family, mlps_sim::ConfigReader(cfg.family_config, "family"));
+    mlps_sim::Rng rng(1);
+    const std::vector<double> obs = env->reset(env->family().sample(rng), 1);
+    EXPECT_EQ(a.meta.layout(), env->layout());
+    EXPECT_EQ(a.meta.action_dim, env->actionDim());
+
+    LearnedSkillConfig lc;
+    lc.artifact = dir.string();
+    LearnedSkill skill(lc);
+    skill.bind(env->layout());
+    std::vector<double> z(static_cast<size_t>(a.meta.z_dim));
+    for (int k = 0; k < a.meta.z_dim; ++k) {
+      z[k] = 0.5 * (a.meta.bounds.lower[k] + a.meta.bounds.upper[k]);
+    }
+    skill.begin(z);
+    std::vector<double> action;
+    skill.act(obs, action);
+    ASSERT_EQ(static_cast<int>(action.size()), env->actionDim());
+    for (double v : action) EXPECT_TRUE(std::isfinite(v) && std::abs(v) <= 1.0) << v;
+  }
+}
+
+}  // namespace
+}  // namespace mlps_skills
