@@ -13,7 +13,8 @@ import rosgraph
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillActionFeedback, ExecuteSkillGoal, ExecuteSkillResult
+from mlps_msgs.msg import (ExecuteSkillAction, ExecuteSkillActionFeedback, ExecuteSkillActionResult,
+                           ExecuteSkillGoal, ExecuteSkillResult)
 from mlps_msgs.srv import ResetEnv
 from rosgraph_msgs.msg import Clock
 
@@ -28,6 +29,12 @@ class SkillsNodeletTest(unittest.TestCase):
         rospy.init_node("test_skills_nodelet")
         cls.cond = threading.Condition()
         cls.feedback = {}
+        cls.results = {}
+        # Results straight from the topic too: with lockstep this fast the client's state machine
+        # can mark a goal LOST (a status array from before the goal's acceptance overtaking the
+        # feedback), which is rospy actionlib's bookkeeping, not the server's outcome.
+        rospy.Subscriber("/skills/door/result", ExecuteSkillActionResult, cls.on_result,
+                         queue_size=None, tcp_nodelay=True)
         rospy.Subscriber("/skills/door/feedback", ExecuteSkillActionFeedback, cls.on_feedback,
                          queue_size=None, tcp_nodelay=True)
         cls.client = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
@@ -37,6 +44,12 @@ class SkillsNodeletTest(unittest.TestCase):
         rospy.wait_for_service("/sim/reset", STARTUP)
         cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
         cls.feedback_every = rospy.get_param("/skill_server/feedback_every")
+
+    @classmethod
+    def on_result(cls, msg):
+        with cls.cond:
+            cls.results[msg.status.goal_id.id] = msg
+            cls.cond.notify_all()
 
     @classmethod
     def on_feedback(cls, msg):
@@ -127,19 +140,19 @@ class SkillsNodeletTest(unittest.TestCase):
         # The server runs sim_node's steps on its own thread here: a cancel must still stop the
         # goal between two steps, and no command may follow the result.
         start = self.reset_srv().observation.header.stamp.to_sec()
-        got_feedback, done = threading.Event(), threading.Event()
-        outcome = []
+        got_feedback = threading.Event()
         self.client.send_goal(ExecuteSkillGoal(z=[-0.9], max_steps=100000),  # a wrong door: runs long
-                              done_cb=lambda s, r: (outcome.append((s, r)), done.set()),
                               feedback_cb=lambda f: got_feedback.set())
+        goal_id = self.client.gh.comm_state_machine.action_goal.goal_id.id
         self.assertTrue(got_feedback.wait(RESULT))
         t0 = time.monotonic()
         self.client.cancel_goal()
-        self.assertTrue(done.wait(RESULT))
+        with self.cond:
+            self.assertTrue(self.cond.wait_for(lambda: goal_id in self.results, RESULT), "no result")
+            msg = self.results[goal_id]
         self.assertLess(time.monotonic() - t0, 1.0, "PREEMPTED must arrive within 1 s of the cancel")
-        state, result = outcome[0]
-        self.assertIsNotNone(result, "done in state %d without a result" % state)
-        self.assertEqual(state, GoalStatus.PREEMPTED, result.message)
+        result = msg.result
+        self.assertEqual(msg.status.status, GoalStatus.PREEMPTED, result.message)
         self.assertEqual(result.outcome, ExecuteSkillResult.PREEMPTED)
         self.assertLess(result.steps, 100000)
         # The sim is where the result says: the next reset is the very next tick after the final
