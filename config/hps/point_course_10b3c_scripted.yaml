@@ -1,5 +1,7 @@
 # Paper-scale experiment on the point tier: the 10-barrier, 3-family course
-# (config/families/course_10b3c.yaml) with the scripted skills; high-level horizon 10.
+# (config/families/course_10b3c.yaml) with the scripted skills; high-level horizon 10 (a terminal
+# state: tpamdp.decisions_terminal defaults to true). Measured curve and command:
+# docs/results/hps_10b3c_scripted/.
 # Swap the skill entries for `kind: learned` artifacts (MLPS / OPML) for MLPS+HPS / OPML+HPS.
 # Every key is documented in config/hps/README.md.
 seed: 0
@@ -29,8 +31,13 @@ agent:
   algorithm: hps
   state_mean: [0.0, 100.0, 5.0]
   state_std: [5.0, 100.0, 5.0]
+  # With the paper's one gumbel-softmax sample of k per state in the update, pi_d collapsed onto
+  # one skill within ~1000 steps and never left barrier 0 (docs/results/hps_10b3c_scripted/).
+  # The exact expectation over k, with an entropy bonus on pi_d, solves the course.
+  discrete_update: expected
+  discrete_entropy: 1.0
 train:
-  steps: 30000
+  steps: 20000
   start_steps: 256
   eval_every: 1000
   eval_episodes: 5

@@ -47,8 +47,10 @@ OracleRun runOracle(const std::string& file, std::uint64_t seed) {
     out.ret += h.reward;
     s = h.state;
     char line[256];
-    std::snprintf(line, sizeof line, "  %s (%.2f%s) k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
-                  b.family.c_str(), b.params[0], b.params.size() > 1 ? (", " + std::to_string(b.params[1])).c_str() : "", k, h.reward, h.low_steps, h.subtasks_completed, s[0], s[1],
+    std::string params;
+    for (double p : b.params) params += (params.empty() ? "" : ", ") + std::to_string(p);
+    std::snprintf(line, sizeof line, "  %s (%s) k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
+                  b.family.c_str(), params.c_str(), k, h.reward, h.low_steps, h.subtasks_completed, s[0], s[1],
                   h.reason.c_str());
     out.log += line;
   }
@@ -66,6 +68,14 @@ TEST(CourseOracle, RightSkillAndZPerBarrierSolves10b3cInTenDecisions) {
     EXPECT_EQ(r.decisions, 10) << r.log;
     EXPECT_DOUBLE_EQ(r.ret, 10 * 5.0 + 100.0) << r.log;
   }
+}
+
+TEST(CourseOracle, RightSkillAndZPerBarrierSolves15b4cInFifteenDecisions) {
+  OracleRun r = runOracle("point_course_15b4c_scripted.yaml", 0);
+  if (std::getenv("MLPS_ORACLE_LOG")) std::printf("%s", r.log.c_str());
+  EXPECT_TRUE(r.success) << r.barriers << " barriers\n" << r.log;
+  EXPECT_EQ(r.decisions, 15) << r.log;
+  EXPECT_DOUBLE_EQ(r.ret, 15 * 5.0 + 100.0) << r.log;
 }
 
 }  // namespace
