@@ -6,6 +6,10 @@
 
 namespace mlps_hps {
 
+namespace {
+const char* const kDecisionsEntry = "decisions";  // calls so far (TpamdpConfig::state)
+}  // namespace
+
 TpamdpConfig readTpamdpConfig(const mlps_sim::ConfigReader& r) {
   TpamdpConfig c;
   r.get("state", c.state);
@@ -42,7 +46,13 @@ Tpamdp::Tpamdp(std::unique_ptr<mlps_sim::Env> env, mlps_skills::SkillLibrary ski
   // The layout is known only after a reset; any task of the family has the same one.
   mlps_sim::Rng rng(0);
   env_->reset(env_->family().sample(rng), 0);
-  state_idx_ = env_->layout().indices(cfg_.state);
+  for (const auto& name : cfg_.state) {
+    if (name == kDecisionsEntry) {
+      state_idx_.push_back(-1);
+    } else {
+      for (int i : env_->layout().indices({name})) state_idx_.push_back(i);
+    }
+  }
   state_dim_ = static_cast<int>(state_idx_.size());
   skills_.bind(env_->layout());
   done_ = true;
@@ -51,7 +61,9 @@ Tpamdp::Tpamdp(std::unique_ptr<mlps_sim::Env> env, mlps_skills::SkillLibrary ski
 void Tpamdp::project() {
   const auto& obs = env_->observation();
   state_.resize(state_idx_.size());
-  for (std::size_t i = 0; i < state_idx_.size(); ++i) state_[i] = obs[state_idx_[i]];
+  for (std::size_t i = 0; i < state_idx_.size(); ++i) {
+    state_[i] = state_idx_[i] < 0 ? static_cast<double>(decisions_) : obs[state_idx_[i]];
+  }
 }
 
 const std::vector<double>& Tpamdp::reset(const mlps_sim::TaskParams& params, std::uint64_t seed) {

@@ -104,6 +104,20 @@ TEST_F(TwoDoors, HighLevelHorizonIsACutWhenConfigured) {
   EXPECT_TRUE(h.truncated);
 }
 
+TEST_F(TwoDoors, DecisionsStateEntryCountsTheCallsMade) {
+  e.tpamdp.state = {"x", "decisions", "barriers"};
+  tp = makeTpamdp(e);
+  EXPECT_EQ(tp->stateDim(), 3);
+  auto s = tp->reset(task, 3);
+  EXPECT_DOUBLE_EQ(s[1], 0.0);
+  HighLevelStep h = tp->step(1, {0.0, 0.0});
+  EXPECT_DOUBLE_EQ(h.state[1], 1.0);
+  h = tp->step(0, {0.6});
+  EXPECT_DOUBLE_EQ(h.state[1], 2.0);
+  EXPECT_DOUBLE_EQ(h.state[2], 1.0);  // the observation entries are unchanged around it
+  EXPECT_DOUBLE_EQ(tp->reset(task, 4)[1], 0.0);
+}
+
 TEST(TpamdpConfig, ReadsDecisionsTerminal) {
   YAML::Node n = YAML::Load("{state: [x], max_decisions: 3, decisions_terminal: false}");
   TpamdpConfig c = readTpamdpConfig(mlps_sim::ConfigReader(n, "tpamdp"));

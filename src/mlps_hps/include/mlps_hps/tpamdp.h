@@ -16,7 +16,9 @@ namespace mlps_hps {
 
 struct TpamdpConfig {
   // Observation layout entries forming the high-level state, in order (course: x, y_course,
-  // barriers; make-coffee adds subtask).
+  // barriers; make-coffee adds subtask). The entry `decisions` (not an observation) is the number
+  // of calls made so far in the episode: with a terminal horizon it makes the state Markov (a
+  // wasted call then shows in V(s')).
   std::vector<std::string> state{"x", "y_course", "barriers"};
   int max_decisions = 10;  // high-level horizon (paper: 10 / 15 for the courses); 0 = none
   // Whether reaching max_decisions is a true end of the episode (no value after it: the task is
