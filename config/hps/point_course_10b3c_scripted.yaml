@@ -37,7 +37,7 @@ agent:
   discrete_update: expected
   discrete_entropy: 1.0
 train:
-  steps: 20000
+  steps: 10000             # eval success 1.0 from 7k on; longer runs oscillate (20k: 0 at 11k, 15k, 20k)
   start_steps: 256
   eval_every: 1000
   eval_episodes: 5
