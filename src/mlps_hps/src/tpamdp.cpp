@@ -99,6 +99,7 @@ HighLevelStep Tpamdp::step(int k, const std::vector<double>& z_unit) {
     r = env_->step(action_);
     out.reward += r.reward;
     ++out.low_steps;
+    if (observer_) observer_(k, out.z, r);
     if (r.done || skill.finished(env_->observation(), r)) break;
   }
   ++decisions_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,13 @@ class Tpamdp {
   int decisions() const { return decisions_; }
   bool done() const { return done_; }
 
+  // Called after every low-level step inside step() with the call's k, its skill-space z and the
+  // env's result (env() then holds the new observation); for traces and plots. Null by default;
+  // it observes only, the call runs the same with or without it.
+  using StepObserver =
+      std::function<void(int k, const std::vector<double>& z, const mlps_sim::StepResult& r)>;
+  void setStepObserver(StepObserver f) { observer_ = std::move(f); }
+
  private:
   void project();
 
@@ -82,6 +90,7 @@ class Tpamdp {
   std::vector<double> action_;
   int decisions_ = 0;
   bool done_ = true;
+  StepObserver observer_;
 };
 
 }  // namespace mlps_hps
