@@ -56,7 +56,7 @@ double mlpFlops(double n, int in, const std::vector<int>& hidden, int out, int p
 }  // namespace
 
 int main() {
-  mlps_skills::useOneComputeThread();
+  mlps_skills::configureComputeProcess();
   torch::manual_seed(0);
   const int n = 256, obs = 27, act = 8;
   SacConfig cfg;

@@ -1,6 +1,7 @@
 #include "mlps_skills/threads.h"
 
 #include <dlfcn.h>
+#include <malloc.h>
 #include <torch/torch.h>
 
 namespace mlps_skills {
@@ -12,6 +13,19 @@ void useOneComputeThread() {
   if (void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
     reinterpret_cast<SetThreads>(f)(1);
   }
+}
+
+void keepFreedMemoryInHeap() {
+  // 32 MiB is glibc's largest mmap threshold on 64-bit; no tensor of the paper's sizes is larger.
+  constexpr int kMmapThreshold = 32 << 20;
+  constexpr int kTrimThreshold = 1 << 30;
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+  mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
+}
+
+void configureComputeProcess() {
+  useOneComputeThread();
+  keepFreedMemoryInHeap();
 }
 
 }  // namespace mlps_skills

@@ -68,7 +68,7 @@ std::string gitCommit() {
 }
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
-  mlps_skills::useOneComputeThread();
+  mlps_skills::configureComputeProcess();
   fs::create_directories(opt.out_dir);
   const std::string csv = opt.out_dir + "/metrics.csv";
   const std::string ckpt = opt.out_dir + "/checkpoint";

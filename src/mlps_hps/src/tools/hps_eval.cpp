@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mlps_hps/artifact.h"
+#include "mlps_skills/threads.h"
 #include "mlps_hps/trainer.h"
 
 int main(int argc, char** argv) {
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
                  "[--seed S] [--explore]\n";
     return 2;
   }
-  torch::set_num_threads(1);
+  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
     auto tp = mlps_hps::makeTpamdp(e);

@@ -1,5 +1,6 @@
 #pragma once
-// One compute thread per process (parallelism comes from processes on these machines).
+// Process-wide compute settings for training and inference processes. Parallelism comes from
+// processes on these machines (DESIGN.md), so each process computes on one thread.
 namespace mlps_skills {
 
 // torch::set_num_threads(1) plus OpenBLAS's own pool: libopenblas0-pthread starts one thread per
@@ -7,5 +8,15 @@ namespace mlps_skills {
 // other processes (measured: bench_mlps_sac 8.0 -> 17.2 updates/s with one BLAS thread, same run).
 // Safe to call more than once; a BLAS without openblas_set_num_threads is left alone.
 void useOneComputeThread();
+
+// Keeps freed tensor memory in the heap instead of returning it to the kernel. glibc serves
+// blocks above its mmap threshold (activations of a 256 x 256 layer are 256 kB) with a fresh
+// mmap and trims the heap top on free, so every update paid page faults for the same buffers
+// (measured idle, bench_mlps_sac back to back: 67-72 -> 95-110 updates/s, sys time 2.0 -> 0.1 s).
+// The cost is that a process's resident size stays at its peak.
+void keepFreedMemoryInHeap();
+
+// Both of the above: what every training tool, trainer node and benchmark calls first.
+void configureComputeProcess();
 
 }  // namespace mlps_skills

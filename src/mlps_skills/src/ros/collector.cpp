@@ -1,4 +1,5 @@
 #include "collector.h"
+#include "mlps_skills/threads.h"
 
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>
@@ -48,7 +49,7 @@ CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
 
 Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
     : nh_(nh), cfg_(std::move(cfg)), gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)), rng_(cfg_.seed) {
-  torch::set_num_threads(1);
+  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &Collector::onObservation, this,
                            ros::TransportHints().tcpNoDelay());

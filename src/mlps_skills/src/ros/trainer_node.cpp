@@ -1,4 +1,5 @@
 #include "trainer_node.h"
+#include "mlps_skills/threads.h"
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -124,7 +125,7 @@ std::string TrainerNode::writeArtifact() {
 }
 
 int TrainerNode::run() {
-  torch::set_num_threads(1);
+  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   readBags();
   const bool live = !cfg_.topics.empty();
   ros::WallTime last_wait_log;

@@ -23,7 +23,7 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mlps_skills::useOneComputeThread();
+  mlps_skills::configureComputeProcess();
   std::string config, profile;
   mlps_skills::TrainRunOptions opt;
   int iterations = -1;

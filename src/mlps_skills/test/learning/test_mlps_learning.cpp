@@ -54,7 +54,7 @@ std::string configPath() {
 }
 
 TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
-  useOneComputeThread();
+  configureComputeProcess();
   SkillTrainConfig cfg = readSkillTrainConfig(configPath(), "fast");
   const auto t0 = std::chrono::steady_clock::now();
   MlpsTrainer trainer(cfg);
