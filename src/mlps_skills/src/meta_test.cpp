@@ -19,13 +19,38 @@ void rowsImpl(const ContextSpec& s, int n, const float* obs, const float* act, c
     for (int k : s.enc_idx) *o++ = ob[k];
     for (int k = 0; k < s.act_dim; ++k) *o++ = act[static_cast<size_t>(i) * s.act_dim + k];
     *o++ = rew[i];
-    if (s.next_obs) {
-      const float* nb = next + static_cast<size_t>(i) * s.obs_dim;
+    const float* nb = next + static_cast<size_t>(i) * s.obs_dim;
+    if (s.next_obs)
       for (int k : s.enc_idx) *o++ = nb[k];
-    }
+    if (s.obs_delta)
+      for (int k : s.enc_idx) *o++ = nb[k] - ob[k];
   }
 }
 }  // namespace
+
+ContextSpec makeContextSpec(const MlpsConfig& m, const mlps_sim::ObsLayout& layout,
+                            const std::vector<std::string>& encoder_dims, int act_dim) {
+  ContextSpec s;
+  s.enc_idx = layout.indices(encoder_dims);
+  s.obs_dim = layout.size();
+  s.act_dim = act_dim;
+  s.next_obs = m.context_next_obs;
+  s.obs_delta = m.context_obs_delta;
+  s.encoder = m.encoder;
+  s.seq_length = m.seq_length;
+  return s;
+}
+
+EncoderSpec makeEncoderSpec(const MlpsConfig& m, const ContextSpec& spec, int z_dim) {
+  EncoderSpec es;
+  es.type = m.encoder;
+  es.in_dim = spec.dim();
+  es.z_dim = z_dim;
+  es.hidden = m.encoder_hidden;
+  es.channels = m.seq_channels;
+  es.layers = m.seq_layers;
+  return es;
+}
 
 void contextRows(const ContextSpec& s, const TransitionBatch& b, float* out) {
   rowsImpl(s, b.rows, b.obs.data(), b.action.data(), b.reward.data(), b.next_obs.data(), out);

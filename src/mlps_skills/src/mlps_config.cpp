@@ -75,6 +75,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.get("encoder_dims", c.encoder_dims);
   r.getChoice("encoder", c.encoder, {"product", "sequential"});
   r.get("context_next_obs", c.context_next_obs);
+  r.get("context_obs_delta", c.context_obs_delta);
   r.get("seq_channels", c.seq_channels, 1, 4096);
   r.get("seq_layers", c.seq_layers, 1, 12);
   r.get("seq_length", c.seq_length, 2, 10000);

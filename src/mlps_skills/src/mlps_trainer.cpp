@@ -51,25 +51,14 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
   if (m.latent_dim > 0) {
     enc_idx_ = layout_.indices(m.encoder_dims);
     dtw_idx_ = layout_.indices(m.dtw_dims);
-    spec_.enc_idx = enc_idx_;
-    spec_.obs_dim = obs_dim_;
-    spec_.act_dim = act_dim_;
-    spec_.next_obs = m.context_next_obs;
-    spec_.encoder = m.encoder;
-    spec_.seq_length = m.seq_length;
+    spec_ = makeContextSpec(m, layout_, m.encoder_dims, act_dim_);
     ctx_dim_ = spec_.dim();
   }
   torch::manual_seed(m.seed);
   sac_ = std::make_unique<Sac>(obs_dim_, act_dim_, m.latent_dim, m.sac);
   sac_->generator().set_current_seed(m.seed + 2);
   if (m.latent_dim > 0) {
-    EncoderSpec es;
-    es.type = m.encoder;
-    es.in_dim = ctx_dim_;
-    es.z_dim = m.latent_dim;
-    es.hidden = m.encoder_hidden;
-    es.channels = m.seq_channels;
-    es.layers = m.seq_layers;
+    const EncoderSpec es = makeEncoderSpec(m, spec_, m.latent_dim);
     encoder_ = makeEncoder(es);
     target_encoder_ = makeEncoder(es);
     hardUpdate(*target_encoder_, *encoder_);

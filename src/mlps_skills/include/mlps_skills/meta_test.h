@@ -16,15 +16,26 @@
 
 namespace mlps_skills {
 
-// What one context row is: [obs[enc_idx], action, reward, (next_obs[enc_idx])].
+// What one context row is:
+// [obs[enc_idx], action, reward, (next_obs[enc_idx]), (next_obs[enc_idx] - obs[enc_idx])].
 struct ContextSpec {
   std::vector<int> enc_idx;
   int obs_dim = 0, act_dim = 0;
   bool next_obs = false;
+  bool obs_delta = false;
   std::string encoder = "product";  // product | sequential
   int seq_length = 64;
-  int dim() const { return static_cast<int>(enc_idx.size()) * (next_obs ? 2 : 1) + act_dim + 1; }
+  int dim() const {
+    return static_cast<int>(enc_idx.size()) * (1 + (next_obs ? 1 : 0) + (obs_delta ? 1 : 0)) +
+           act_dim + 1;
+  }
 };
+
+// The context rows and the encoder a config describes: one definition for the trainer, the
+// artifact loader and mlps_eval, so a trained encoder always meets the rows it was trained on.
+ContextSpec makeContextSpec(const MlpsConfig& m, const mlps_sim::ObsLayout& layout,
+                            const std::vector<std::string>& encoder_dims, int act_dim);
+EncoderSpec makeEncoderSpec(const MlpsConfig& m, const ContextSpec& spec, int z_dim);
 
 void contextRows(const ContextSpec& s, const TransitionBatch& b, float* out);
 void contextRows(const ContextSpec& s, const Episode& e, float* out);

@@ -49,6 +49,7 @@ struct MlpsConfig {
   // Ours / PEARL's.
   std::string encoder = "product";  // product (Algorithm 1) | sequential (Algorithm 2)
   bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
+  bool context_obs_delta = false;   // add s'[encoder_dims] - s[encoder_dims] to each transition
   int seq_channels = 64, seq_layers = 4, seq_length = 64;  // sequential encoder
   std::vector<std::string> dtw_dims;  // default: encoder_dims
   int dtw_length = 50;                // resample trajectories to this many steps first (0: raw)

@@ -39,20 +39,8 @@ ArtifactEncoder loadArtifactEncoder(const Artifact& a) {
   ArtifactEncoder out;
   if (meta.z_dim == 0) return out;
   const MlpsConfig m = artifactMlpsConfig(meta);
-  const mlps_sim::ObsLayout layout = meta.layout();
-  out.spec.enc_idx = layout.indices(meta.encoder_inputs);
-  out.spec.obs_dim = layout.size();
-  out.spec.act_dim = meta.action_dim;
-  out.spec.next_obs = m.context_next_obs;
-  out.spec.encoder = m.encoder;
-  out.spec.seq_length = m.seq_length;
-  EncoderSpec es;
-  es.type = m.encoder;
-  es.in_dim = out.spec.dim();
-  es.z_dim = meta.z_dim;
-  es.hidden = m.encoder_hidden;
-  es.channels = m.seq_channels;
-  es.layers = m.seq_layers;
+  out.spec = makeContextSpec(m, meta.layout(), meta.encoder_inputs, meta.action_dim);
+  const EncoderSpec es = makeEncoderSpec(m, out.spec, meta.z_dim);
   out.net = makeEncoder(es);
   importModule(*out.net, "encoder.", a.weights);  // throws naming a missing / misshaped tensor
   out.net->eval();

@@ -1,28 +1,32 @@
 // mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] [--bounds] [--repeats R]
-//           [--percent T] [--z-csv FILE] [--write-bounds]
+//           [--percent T] [--z-csv FILE] [--write-bounds] [--sweep G]
 // Meta-test of a skill artifact on tasks from its training distribution (per task and overall
 // return and success), and optionally the parameter bounds: R meta-tests over the run's training
 // tasks (re-drawn from the artifact's seed exactly as mlps_train drew them), the T% central range
-// of the collected z, written into the artifact with --write-bounds.
+// of the collected z, written into the artifact with --write-bounds. --sweep G also runs every z
+// of a G-per-dim grid over the artifact's bounds on each meta-test task (z-sweep coverage: the
+// tasks some z solves, what a high-level policy choosing z can reach; mlps_skills/z_sweep.h).
 #include <torch/torch.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/threads.h"
 #include "mlps_skills/torch_weights.h"
+#include "mlps_skills/z_sweep.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
 int main(int argc, char** argv) {
-  mlps_skills::useOneComputeThread();
+  mlps_skills::configureComputeProcess();
   std::string dir, zcsv;
-  int tasks = -1, episodes = -1, repeats = -1;
+  int tasks = -1, episodes = -1, repeats = -1, sweep = 0;
   double percent = -1;
   long seed = 12345;
   bool bounds = false, write_bounds = false;
@@ -44,10 +48,12 @@ int main(int argc, char** argv) {
     else if (a == "--percent") percent = std::stod(next());
     else if (a == "--z-csv") zcsv = next();
     else if (a == "--write-bounds") bounds = write_bounds = true;
+    else if (a == "--sweep") sweep = std::stoi(next());
     else {
       std::fprintf(stderr,
                    "usage: mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] "
-                   "[--bounds] [--repeats R] [--percent T] [--z-csv FILE] [--write-bounds]\n");
+                   "[--bounds] [--repeats R] [--percent T] [--z-csv FILE] [--write-bounds] "
+                   "[--sweep G]\n");
       return 2;
     }
   }
@@ -78,19 +84,8 @@ int main(int argc, char** argv) {
     ContextSpec spec;
     std::shared_ptr<ContextEncoderImpl> encoder;
     if (meta.z_dim > 0) {
-      spec.enc_idx = env->layout().indices(meta.encoder_inputs);
-      spec.obs_dim = env->layout().size();
-      spec.act_dim = env->actionDim();
-      spec.next_obs = m.context_next_obs;
-      spec.encoder = m.encoder;
-      spec.seq_length = m.seq_length;
-      EncoderSpec es;
-      es.type = m.encoder;
-      es.in_dim = spec.dim();
-      es.z_dim = meta.z_dim;
-      es.hidden = m.encoder_hidden;
-      es.channels = m.seq_channels;
-      es.layers = m.seq_layers;
+      spec = makeContextSpec(m, env->layout(), meta.encoder_inputs, env->actionDim());
+      const EncoderSpec es = makeEncoderSpec(m, spec, meta.z_dim);
       encoder = makeEncoder(es);
       importModule(*encoder, "encoder.", art.weights);
       encoder->eval();
@@ -102,8 +97,9 @@ int main(int argc, char** argv) {
       return out;
     };
     const int n = m.meta_test.tasks > 0 ? m.meta_test.tasks : m.train_tasks;
-    MetaTestResult r = metaTest(*env, policy, encoder.get(), spec, m.meta_test,
-                                sample(n, static_cast<std::uint64_t>(seed)), static_cast<std::uint64_t>(seed));
+    const auto test_tasks = sample(n, static_cast<std::uint64_t>(seed));
+    MetaTestResult r = metaTest(*env, policy, encoder.get(), spec, m.meta_test, test_tasks,
+                                static_cast<std::uint64_t>(seed));
     const auto& names = env->family().paramSpec().names;
     for (size_t i = 0; i < r.tasks.size(); ++i) {
       const auto& t = r.tasks[i];
@@ -115,6 +111,24 @@ int main(int argc, char** argv) {
     }
     std::printf("meta-test: %zu tasks, success rate %.3f, mean return %.2f\n", r.tasks.size(),
                 r.success_rate, r.mean_return);
+    if (sweep > 0) {
+      if (meta.z_dim == 0 || meta.bounds.dim() != meta.z_dim)
+        throw std::runtime_error("--sweep needs a parameterized skill with bounds (z dim " +
+                                 std::to_string(meta.z_dim) + ", bounds dim " +
+                                 std::to_string(meta.bounds.dim()) + ")");
+      ZSweepResult zs = sweepZ(*env, policy, meta.bounds, sweep, test_tasks, static_cast<std::uint64_t>(seed));
+      for (size_t i = 0; i < zs.tasks.size(); ++i) {
+        const auto& t = zs.tasks[i];
+        std::printf("sweep task %zu", i);
+        for (size_t k = 0; k < t.params.size(); ++k) std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
+        std::printf(" best z=[");
+        for (size_t k = 0; k < t.best_z.size(); ++k) std::printf("%s%.3f", k ? ", " : "", t.best_z[k]);
+        std::printf("] return %.2f solved %d by %d of %d z\n", t.best_return, t.solved ? 1 : 0,
+                    t.solving_points, zs.grid_points);
+      }
+      std::printf("z-sweep: %zu tasks, %d z each, coverage %.3f, mean best return %.2f\n",
+                  zs.tasks.size(), zs.grid_points, zs.coverage, zs.mean_best_return);
+    }
     if (bounds) {
       // The training tasks exactly as the trainer drew them: first draw of mt19937_64(seed).
       std::mt19937_64 rng(meta.provenance.seed);
