@@ -10,7 +10,7 @@ CATKIN := catkin_make -j$(JOBS) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
 	-DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DCATKIN_ENABLE_TESTING=ON
 SETUP := source devel/setup.bash
 
-.PHONY: deps build test demo bench clean format
+.PHONY: deps build test demo bench report clean format
 
 deps:
 	@bash scripts/ensure_deps.sh
@@ -35,6 +35,11 @@ demo: build
 
 bench: build
 	@$(SETUP) && bash bench/run_all.sh
+
+# The figures and numbers of docs/RESULTS.md from the committed CSVs under docs/results/ (no
+# training; the runs' commands are in docs/RESULTS.md).
+report: deps
+	@/usr/bin/python3 scripts/make_report.py --results docs/results --figures docs/figures
 
 format:
 	@find src bench -name '*.cpp' -o -name '*.h' | xargs clang-format -i

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The demo of `make demo`: launches launch/solve.launch headless on a private roscore port:
-# sim_node (point robot, 2-barrier obstacle course), skill_server (the scripted course skills)
-# and hps_node (the committed HPS artifact src/mlps_hps/test/fixtures/point_course_2b_small) as
+# sim_node (point robot, the paper's obstacle course 10b-3c), skill_server (the scripted course
+# skills) and hps_node (the shipped HPS artifact artifacts/hps/point_course_10b3c_scripted) as
 # separate ROS nodes. Prints each high-level decision (skill, z, Q, outcome) and the result, and
 # exits 0 only if the course was solved. Needs a sourced devel/setup.bash. Extra arguments go to
-# roslaunch (e.g. headless:=false for rviz, artifact:=DIR).
+# roslaunch (e.g. headless:=false for rviz). DEMO=2b runs the 2-barrier course with the rostest's
+# fixture artifact instead (solve.launch's defaults).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
@@ -14,9 +15,14 @@ export ROS_MASTER_URI=http://127.0.0.1:$port
 export OPENBLAS_NUM_THREADS=1
 log=$(mktemp /tmp/mlps_demo.XXXXXX.log)
 trap 'rm -f "$log"' EXIT
-echo "demo: roslaunch launch/solve.launch solve_on_start:=true (roscore on port $port)"
+course=()
+if [ "${DEMO:-10b3c}" = "10b3c" ]; then
+  course=("artifact:=$here/artifacts/hps/point_course_10b3c_scripted"
+          "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10")
+fi
+echo "demo: roslaunch launch/solve.launch solve_on_start:=true ${course[*]#$here/} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.
-timeout -s INT 300 roslaunch -p "$port" "$here/launch/solve.launch" solve_on_start:=true "$@" 2>&1 |
+timeout -s INT 300 roslaunch -p "$port" "$here/launch/solve.launch" solve_on_start:=true "${course[@]}" "$@" 2>&1 |
   tee "$log" | grep --line-buffered -E "hps_node: (step|solve|RESULT)|ERROR|FATAL|Error"
 result=$(grep -E "hps_node: RESULT" "$log" | tail -n 1)
 if [ -z "$result" ]; then

@@ -4,7 +4,7 @@ seeds, one curve per method.
 
   scripts/hps_plot.py RUN_DIR... [--metric success_rate] [--out curves.png] [--title T]
 
-Each RUN_DIR is an `hps_train --out` directory (its eval.csv is read). Runs are grouped into
+Each RUN_DIR is an `hps_train --out` directory (its eval.csv is read) or an eval.csv file. Runs are grouped into
 methods by their parent directory name (runs/hps/seed0, runs/hps/seed1 -> "hps"), or give
 explicit groups as LABEL=DIR1,DIR2,... . Curves are interpolated onto a common step grid and
 drawn only where every seed of the method has data. Also prints one summary line per method.
@@ -28,7 +28,8 @@ METRICS = ("success_rate", "mean_return", "mean_barriers", "mean_decisions")
 
 
 def read_eval(run_dir):
-    path = os.path.join(run_dir, "eval.csv")
+    # A run dir (its eval.csv) or an eval.csv copied elsewhere (docs/results/...).
+    path = run_dir if run_dir.endswith(".csv") else os.path.join(run_dir, "eval.csv")
     if not os.path.exists(path):
         sys.exit("hps_plot: %s has no eval.csv (not an hps_train output dir?)" % run_dir)
     rows = list(csv.DictReader(open(path)))

@@ -2,7 +2,9 @@
 # Trains the point robot's skills of the paper with the fast profile and ships them:
 #   artifacts/point/<skill>/            the skill artifact (skill.yaml + weights.bin)
 #   docs/results/skills/<skill>/        metrics.csv and z_collected.csv of the run
-# Usage: scripts/train_point_skills.sh [RUN_DIR (default runs/skills)] [skill ...]
+# Usage: [ITERATIONS=N] scripts/train_point_skills.sh [RUN_DIR (default runs/skills)] [skill ...]
+# ITERATIONS overrides the profile's outer iterations (mlps_train --iterations; recorded in the
+# artifact's provenance and config_effective.yaml).
 # Skills: goal goal_opml bridge gather box (default: all). One process each after the other
 # (~4 min of one core each); a killed run resumes from its checkpoint when started again.
 set -euo pipefail
@@ -18,6 +20,7 @@ for s in "${SKILLS[@]}"; do
   base=${s%_opml}
   extra=()
   [ "$s" != "$base" ] && extra=(--beta 0)   # OPML: the same config without the smoothness loss
+  [ -n "${ITERATIONS:-}" ] && extra+=(--iterations "$ITERATIONS")
   out="$RUNS/$s"
   resume=()
   [ -d "$out/checkpoint" ] && resume=(--resume)

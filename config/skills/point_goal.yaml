@@ -30,6 +30,9 @@ mlps:
                           # On: the encoder sees x, y only (the paper), and the reward is progress
                           # toward the door, so without s' the displacement that the reward
                           # measures is hidden (velocity is not in the encoder's state)
+  context_obs_delta: false # add s'[encoder_dims] - s[encoder_dims] instead of leaving the
+                          # difference to the encoder. Fast profile, 200 iterations, s' - s in
+                          # place of s': meta-test 0.0-0.3 (0.3 at the end), no better than s'
   seq_channels: 64        # sequential encoder: channels
   seq_layers: 4           # sequential encoder: causal dilated conv layers (dilation 1, 2, 4, ..)
   seq_length: 64          # sequential encoder: trajectories resampled to this many steps

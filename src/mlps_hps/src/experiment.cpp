@@ -1,5 +1,7 @@
 #include "mlps_hps/experiment.h"
 
+#include <filesystem>
+
 #include "mlps_hps/doors_course.h"
 
 namespace mlps_hps {
@@ -73,7 +75,17 @@ Experiment loadExperiment(const std::string& file) {
   } catch (const YAML::Exception& ex) {
     throw mlps_sim::ConfigError("experiment file '" + file + "': " + ex.what());
   }
-  return parseExperiment(root, file);
+  Experiment e = parseExperiment(root, file);
+  // A learned skill's relative `artifact` path is relative to the experiment file, like the other
+  // file references in config/, so an experiment runs from any working directory.
+  const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+  if (e.skills && e.skills.IsSequence())
+    for (YAML::Node s : e.skills)
+      if (s.IsMap() && s["artifact"] && s["artifact"].IsScalar()) {
+        const std::filesystem::path a = s["artifact"].as<std::string>();
+        if (a.is_relative()) s["artifact"] = (base / a).lexically_normal().string();
+      }
+  return e;
 }
 
 std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e) {

@@ -1,6 +1,8 @@
-// hps_train --config config/hps/<experiment>.yaml --out <dir> [--resume] [--steps N]
+// hps_train --config config/hps/<experiment>.yaml --out <dir> [--resume] [--steps N] [--seed S]
 // Trains HPS or a baseline (agent.algorithm) on the experiment's TPAMDP; writes progress.csv,
 // eval.csv, checkpoint/ and artifact/ under --out. --resume continues from the checkpoint.
+// --seed overrides the experiment's `seed` (the learner's: initialisation, exploration, episode
+// resets; the task stays the file's) and is recorded in <out>/config.yaml.
 #include <torch/torch.h>
 
 #include <cstdlib>
@@ -8,30 +10,38 @@
 #include <string>
 
 #include "mlps_hps/trainer.h"
+#include "mlps_skills/threads.h"
 
 int main(int argc, char** argv) {
   std::string config, out;
   bool resume = false;
   int steps = -1;
+  long long seed = -1;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) config = argv[++i];
     else if (a == "--out" && i + 1 < argc) out = argv[++i];
     else if (a == "--resume") resume = true;
     else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc) seed = std::atoll(argv[++i]);
     else {
-      std::cerr << "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] [--steps N]\n";
-      return 2;
+      config.clear();
+      break;
     }
   }
-  if (config.empty() || out.empty()) {
-    std::cerr << "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] [--steps N]\n";
+  if (config.empty() || out.empty() || (seed < -1)) {
+    std::cerr << "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] [--steps N] "
+                 "[--seed S]\n";
     return 2;
   }
-  torch::set_num_threads(1);
+  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
     if (steps > 0) e.train.steps = steps;
+    if (seed >= 0) {
+      e.seed = static_cast<std::uint64_t>(seed);
+      e.raw["seed"] = seed;
+    }
     mlps_hps::Trainer trainer(e, out, resume);
     mlps_hps::EvalResult r = trainer.run();
     std::cout << "algorithm " << e.algorithm << "  high-level steps " << trainer.steps()

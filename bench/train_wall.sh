@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# How long the shipped results took on this machine, read from the runs' own logs, and the demo:
+#   train.<skill>.wall_s  sum of the `seconds` column of docs/results/skills/<skill>/metrics.csv
+#                         (mlps_train's per-iteration wall time; the shipped fast-profile runs)
+#   train.hps.wall_s      mean wall time of the HPS 10b-3c runs (docs/results/
+#                         hps_10b3c_comparisons/hps_s*_wall.txt, written by
+#                         scripts/run_hps_comparisons.sh); train.<method>.wall_s for the others
+#   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
+#                         solving 10b-3c through ROS), timed here
+# The training figures come from runs on a shared, loaded machine: compare them with each other,
+# not across machines. Needs a sourced devel/setup.bash for the demo.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+for m in docs/results/skills/*/metrics.csv; do
+  [ -f "$m" ] || continue
+  s=$(basename "$(dirname "$m")")
+  awk -F, -v s="$s" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "seconds") c = i; next }
+       c { t += $c } END { if (c) printf "BENCH train.%s.wall_s %.0f s\n", s, t }' "$m"
+done
+for method in $(ls docs/results/hps_10b3c_comparisons/*_wall.txt 2>/dev/null | sed -E 's|.*/(.+)_s[0-9]+_wall.txt|\1|' | sort -u); do
+  cat docs/results/hps_10b3c_comparisons/"$method"_s*_wall.txt |
+    awk -v m="$method" '{ t += $2; n++ } END { printf "BENCH train.%s.wall_s %.0f s\n", m, t / n }'
+done
+start=$(date +%s.%N)
+if bash scripts/demo.sh > /dev/null 2>&1; then
+  awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'
+else
+  echo "bench: scripts/demo.sh failed" >&2
+  exit 1
+fi

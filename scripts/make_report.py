@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""The figures and numbers of docs/RESULTS.md, from the CSVs the runs committed under
+docs/results/ (run with /usr/bin/python3: Debian's python3-matplotlib). `make report` runs it.
+
+  scripts/make_report.py [--results docs/results] [--figures docs/figures]
+
+Prints one line per number the report quotes (`REPORT <name> <value>`), and writes:
+  hps_10b3c_comparisons_success.png / _barriers.png  learning curves, mean +- 1 std over seeds
+  skills_meta_test.png      meta-test success per skill against iterations (MLPS, OPML)
+  embedding_goal.png        collected z of the MLPS and OPML goal skills coloured by door x
+"""
+import argparse
+import csv
+import glob
+import os
+import re
+import subprocess
+import sys
+
+try:
+    import matplotlib
+except ImportError:
+    sys.exit("make_report: no matplotlib in %s; run it with /usr/bin/python3" % sys.executable)
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
+          "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)"}
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def report(name, value):
+    print("REPORT %s %s" % (name, value))
+
+
+def comparisons(results, figures):
+    d = os.path.join(results, "hps_10b3c_comparisons")
+    runs = {}
+    for p in sorted(glob.glob(os.path.join(d, "*_s*_eval.csv"))):
+        m = re.match(r"(.+)_s(\d+)_eval\.csv$", os.path.basename(p))
+        runs.setdefault(m.group(1), []).append(p)
+    if not runs:
+        print("make_report: no runs in %s (scripts/run_hps_comparisons.sh writes them)" % d)
+        return
+    order = [m for m in LABELS if m in runs] + [m for m in runs if m not in LABELS]
+    for metric in ("success_rate", "mean_barriers"):
+        groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order]
+        out = os.path.join(figures, "hps_10b3c_comparisons_%s.png" %
+                           ("success" if metric == "success_rate" else "barriers"))
+        subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), *groups, "--metric", metric,
+                        "--out", out, "--title", "point course 10b-3c, scripted skills"],
+                       check=True, stdout=subprocess.DEVNULL)
+    for m in order:
+        finals = {"success_rate": [], "mean_barriers": [], "mean_decisions": []}
+        for p in runs[m]:
+            with open(p.replace("_eval.csv", "_eval20.txt")) as f:
+                kv = dict(line.split() for line in f if line.strip())
+            for k in finals:
+                finals[k].append(float(kv[k]))
+        n = len(runs[m])
+        report("hps10.%s.seeds" % m, n)
+        for k, v in finals.items():
+            report("hps10.%s.eval20_%s" % (m, k), "%.2f +- %.2f" % (np.mean(v), np.std(v)))
+        # first high-level step at which the 5-episode evaluation solved the course, per seed
+        first = []
+        for p in runs[m]:
+            hit = [int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0]
+            first.append(str(hit[0]) if hit else "never")
+        report("hps10.%s.first_solved_step" % m, ",".join(first))
+
+
+def meta_test(results, figures):
+    skills = sorted(os.path.basename(os.path.dirname(p))
+                    for p in glob.glob(os.path.join(results, "skills", "*", "metrics.csv")))
+    if not skills:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in skills:
+        r = [x for x in rows(os.path.join(results, "skills", s, "metrics.csv")) if x["meta_success"] != "nan"]
+        it = [int(x["iteration"]) for x in r]
+        ok = [float(x["meta_success"]) for x in r]
+        ax.plot(it, ok, marker="o", ms=3, label=s)
+        report("skill.%s.meta_success_last" % s, "%.2f" % ok[-1])
+        report("skill.%s.meta_success_best" % s, "%.2f" % max(ok))
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("meta-test success (10 tasks)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "skills_meta_test.png"), dpi=120)
+    plt.close(fig)
+
+
+def spearman(a, b):
+    ra = np.argsort(np.argsort(a)).astype(float)
+    rb = np.argsort(np.argsort(b)).astype(float)
+    return float(np.corrcoef(ra, rb)[0, 1])
+
+
+def embedding(results, figures):
+    pairs = [s for s in ("goal", "goal_opml") if os.path.exists(os.path.join(results, "skills", s, "z_collected.csv"))]
+    if not pairs:
+        return
+    fig, axes = plt.subplots(1, len(pairs), figsize=(5 * len(pairs), 4), squeeze=False)
+    for ax, s in zip(axes[0], pairs):
+        r = rows(os.path.join(results, "skills", s, "z_collected.csv"))
+        door = np.array([float(x["door_x"]) for x in r])
+        z = np.array([[float(x["z0"]), float(x["z1"])] for x in r])
+        sc = ax.scatter(z[:, 0], z[:, 1], c=door, cmap="viridis", s=25)
+        fig.colorbar(sc, ax=ax, label="door x (hidden)")
+        # How well latent distance tracks hidden-parameter distance, over all pairs of samples.
+        i, j = np.triu_indices(len(door), 1)
+        rho = spearman(np.abs(door[i] - door[j]), np.linalg.norm(z[i] - z[j], axis=1))
+        best = max(abs(spearman(door, z[:, 0])), abs(spearman(door, z[:, 1])))
+        ax.set_title("%s: rank corr. of distances %.2f" % (s, rho))
+        ax.set_xlabel("z0")
+        ax.set_ylabel("z1")
+        report("embedding.%s.distance_spearman" % s, "%.2f" % rho)
+        report("embedding.%s.best_dim_abs_spearman" % s, "%.2f" % best)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "embedding_goal.png"), dpi=120)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", default="docs/results")
+    ap.add_argument("--figures", default="docs/figures")
+    a = ap.parse_args()
+    os.makedirs(a.figures, exist_ok=True)
+    comparisons(a.results, a.figures)
+    meta_test(a.results, a.figures)
+    embedding(a.results, a.figures)
+    print("figures in %s" % a.figures)
+
+
+if __name__ == "__main__":
+    main()

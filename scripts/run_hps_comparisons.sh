@@ -1,0 +1,48 @@
+#!/bin/bash
+# The paper's high-level comparison on the point course 10b-3c (issue 7, item 3) with the scripted
+# skills: HPS, P-DQN, HyAR, the HHQN two-critic ablation, the epsilon-greedy ablation (same task,
+# skills and 10k-call budget) and flat SAC on the dense reward (primitive actions, 100k steps).
+# Each (method, seed) is one hps_train run in RUN_DIR/<method>_s<seed>; its eval.csv is copied to
+# docs/results/hps_10b3c_comparisons/. A killed run resumes from its checkpoint when the script is
+# started again; finished runs are skipped.
+# Usage: scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c)] [SEEDS (default "0 1 2")]
+#        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+RUNS=${1:-runs/hps_10b3c}
+SEEDS=${2:-0 1 2}
+METHODS=${3:-hps pdqn hyar hhqn epsgreedy}
+TRAIN=devel/lib/mlps_hps/hps_train
+EVAL=devel/lib/mlps_hps/hps_eval
+[ -x "$TRAIN" ] || { echo "build first (make build): $TRAIN missing" >&2; exit 1; }
+RESULTS=docs/results/hps_10b3c_comparisons
+mkdir -p "$RUNS" "$RESULTS"
+config_of() {
+  case "$1" in
+    hps) echo config/hps/point_course_10b3c_scripted.yaml ;;
+    flat_sac) echo config/hps/point_course_10b3c_flat_sac.yaml ;;
+    *) echo "config/hps/point_course_10b3c_scripted_$1.yaml" ;;
+  esac
+}
+# Seeds outermost: every method gets its first seed before any gets its second.
+for s in $SEEDS; do
+  for m in $METHODS; do
+    cfg=$(config_of "$m")
+    [ -f "$cfg" ] || { echo "unknown method '$m': no $cfg" >&2; exit 2; }
+    out="$RUNS/${m}_s$s"
+    if [ ! -f "$out/done" ]; then
+      resume=()
+      [ -d "$out/checkpoint" ] && resume=(--resume)
+      echo "== $m seed $s: $TRAIN --config $cfg --seed $s --out $out ${resume[*]}"
+      start=$(date +%s)
+      "$TRAIN" --config "$cfg" --seed "$s" --out "$out" "${resume[@]}" 2>&1 | tr '\r' '\n' | tail -2
+      echo "wall_s $(( $(date +%s) - start ))" > "$out/done"
+      "$EVAL" --config "$cfg" --artifact "$out/artifact" --episodes 20 > "$out/eval20.txt"
+    fi
+    cp "$out/eval.csv" "$RESULTS/${m}_s${s}_eval.csv"
+    cp "$out/eval20.txt" "$RESULTS/${m}_s${s}_eval20.txt"
+    cp "$out/done" "$RESULTS/${m}_s${s}_wall.txt"
+    echo "$m seed $s: $(tr '\n' ' ' < "$out/eval20.txt")"
+  done
+done

@@ -1,0 +1,50 @@
+// Experiment files: a learned skill's relative artifact path is relative to the file (like the
+// other file references in config/), so hps_train / hps_eval work from any directory.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "mlps_hps/experiment.h"
+#include "mlps_hps/tpamdp.h"
+
+namespace fs = std::filesystem;
+
+namespace mlps_hps {
+namespace {
+
+const fs::path kRoot = (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+
+TEST(ExperimentFile, RelativeArtifactPathsResolveAgainstTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "mlps_hps_test_experiment" / "configs";
+  fs::create_directories(dir);
+  const fs::path file = dir / "exp.yaml";
+  std::ofstream(file) << "skills:\n"
+                         "  - {name: a, kind: learned, artifact: ../arts/goal}\n"
+                         "  - {name: b, kind: learned, artifact: /abs/bridge}\n"
+                         "  - {name: c, kind: scripted, controller: box}\n";
+  const Experiment e = loadExperiment(file.string());
+  EXPECT_EQ(e.skills[0]["artifact"].as<std::string>(),
+            (fs::absolute(dir).parent_path() / "arts" / "goal").string());
+  EXPECT_EQ(e.skills[1]["artifact"].as<std::string>(), "/abs/bridge");
+  EXPECT_FALSE(e.skills[2]["artifact"]);
+  fs::remove_all(dir.parent_path());
+}
+
+TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirectory) {
+  const fs::path cwd = fs::current_path();
+  fs::current_path(fs::temp_directory_path());
+  for (const char* name : {"point_course_2b_learned.yaml", "point_course_10b3c_learned.yaml",
+                           "point_course_10b3c_learned_opml.yaml"}) {
+    SCOPED_TRACE(name);
+    const Experiment e = loadExperiment((kRoot / "config" / "hps" / name).string());
+    auto tp = makeTpamdp(e);
+    ASSERT_EQ(tp->numSkills(), 4);
+    EXPECT_EQ(tp->skills().infos()[0].z_dim, 2);  // goal(z in R^2), as the paper's skill set
+    EXPECT_EQ(tp->skills().infos()[3].z_dim, 0);  // box()
+  }
+  fs::current_path(cwd);
+}
+
+}  // namespace
+}  // namespace mlps_hps
