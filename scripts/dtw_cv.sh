@@ -1,0 +1,31 @@
+#!/bin/bash
+# DTW vs pointwise Euclidean distance (the paper's appendix figure) for the shipped point skills:
+# dtw_cv on each skill for several seeds (each seed = another meta-test posterior z and other
+# rollouts), the pairs in OUT_DIR/<skill>_s<seed>.csv, then the mean CV over the seeds.
+# Usage: [SEEDS="0 1 2"] [EPISODES=10] [TASKS=5] [DTW_CV=path] scripts/dtw_cv.sh [OUT_DIR] [skill ...]
+# Skills: goal bridge gather (default: goal); artifacts/point/<skill>, config/skills/point_<skill>.yaml.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH OPENBLAS_NUM_THREADS=1
+OUT=${1:-runs/dtw_cv}
+shift || true
+SKILLS=("$@")
+[ ${#SKILLS[@]} -eq 0 ] && SKILLS=(goal)
+DTW_CV=${DTW_CV:-devel/lib/mlps_skills/dtw_cv}
+[ -x "$DTW_CV" ] || { echo "build first (make build) or set DTW_CV: $DTW_CV missing" >&2; exit 1; }
+mkdir -p "$OUT"
+for s in "${SKILLS[@]}"; do
+  log="$OUT/$s.log"
+  : > "$log"
+  for seed in ${SEEDS:-0 1 2 3 4}; do
+    echo "== $s seed $seed" | tee -a "$log"
+    "$DTW_CV" --config "config/skills/point_$s.yaml" --artifact "artifacts/point/$s" \
+      --tasks "${TASKS:-5}" --episodes "${EPISODES:-10}" --seed "$seed" \
+      --out "$OUT/${s}_s$seed.csv" | tee -a "$log"
+  done
+  # Mean (and range) of each CV line over the seeds; nan (no pairs) is left out.
+  awk -v skill="$s" '$1 == "CV" && $4 !~ /nan/ { k = $2 " " $3; n[k]++; sum[k] += $4;
+        if (!(k in lo) || $4 < lo[k]) lo[k] = $4; if (!(k in hi) || $4 > hi[k]) hi[k] = $4 }
+      END { for (k in n) printf "CV_MEAN %s %s %.4f (min %.4f max %.4f, %d seeds)\n",
+            skill, k, sum[k] / n[k], lo[k], hi[k], n[k] }' "$log" | sort
+done
