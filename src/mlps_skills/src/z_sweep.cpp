@@ -22,7 +22,9 @@ std::vector<std::vector<double>> zGrid(const ParamBounds& bounds, int per_dim) {
     std::vector<double> z(static_cast<size_t>(d));
     for (int k = 0; k < d; ++k) {
       const double f = per_dim == 1 ? 0.5 : static_cast<double>(idx[k]) / (per_dim - 1);
-      z[k] = bounds.lower[k] + f * (bounds.upper[k] - bounds.lower[k]);
+      // The last point is the upper bound itself: lower + 1 * (upper - lower) can round past it.
+      z[k] = per_dim > 1 && idx[k] == per_dim - 1 ? bounds.upper[k]
+                                                  : bounds.lower[k] + f * (bounds.upper[k] - bounds.lower[k]);
     }
     out.push_back(z);
     for (int k = 0; k < d && ++idx[k] == per_dim; ++k) idx[k] = 0;  // odometer
