@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -3.5658698618412017
-    - -3.3611052453517916
+    - -1.4484480947256089
+    - -0.86020188219845295
   upper:
-    - 3.9019313514232632
-    - 2.1128689616918548
+    - 1.9504086077213287
+    - 2.3884069502353666
 observation:
   - name: x
     size: 1
@@ -52,7 +52,7 @@ hyperparameters:
   latent_dim: 2
   encoder_dims: [x, y]
   batch_size: 128
-  iterations: 80
+  iterations: 300
   initial_steps: 300
   tasks_per_iteration: 2
   steps_prior: 150
@@ -75,14 +75,14 @@ hyperparameters:
       coin_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 76810b71f744291dac9032f2842f7977937f67ba
+  git_commit: 3b63913620bebfcb9863953f9d8c127b5fa1fe59
   seed: 0
-  steps: 123004
+  steps: 455744
   metrics:
-    bounds_success: 0.15625
-    meta_test_return: 23.458755037738204
-    meta_test_success: 0.29999999999999999
-    train_steps: 24000
+    bounds_success: 0.21875
+    meta_test_return: 6.3011279562103013
+    meta_test_success: 0
+    train_steps: 90000
 weights:
   file: weights.bin
   tensors:

@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -1.5462029129266739
-    - -0.021401611622422934
+    - -1.837450733780861
+    - -2.3913469374179841
   upper:
-    - 4.5563275933265661
-    - 2.1796288311481473
+    - 2.0849657237529753
+    - 0.93528082966804493
 observation:
   - name: x
     size: 1
@@ -64,7 +64,7 @@ hyperparameters:
   policy_mean_reg: 1.0e-3
   policy_std_reg: 1.0e-3
   batch_size: 128
-  iterations: 80
+  iterations: 300
   initial_steps: 300
   tasks_per_iteration: 2
   steps_prior: 150
@@ -94,14 +94,14 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 9e24a04e4de7844c4118634b18e7778162ac2a4f
+  git_commit: e41c074e620f43e14ea9970b8b4dd4eabfde594a
   seed: 0
-  steps: 133415
+  steps: 457537
   metrics:
-    bounds_success: 0.4375
-    meta_test_return: 19.837400138558728
-    meta_test_success: 0.20000000000000001
-    train_steps: 24000
+    bounds_success: 0.3125
+    meta_test_return: 8.4178412155214506
+    meta_test_success: 0.10000000000000001
+    train_steps: 90000
 weights:
   file: weights.bin
   tensors:
