@@ -8,11 +8,11 @@ action_dim: 2
 duration: 300
 bounds:
   lower:
-    - 0.85492715388536455
-    - -3.1300817072391509
+    - 1.4978607416152954
+    - -2.4420901119709013
   upper:
-    - 2.2510092318058006
-    - 0.57046642601490005
+    - 2.6485780358314512
+    - -1.2199634432792665
 observation:
   - name: x
     size: 1
@@ -52,7 +52,7 @@ hyperparameters:
   latent_dim: 2
   encoder_dims: [x, y, proprio]
   batch_size: 128
-  iterations: 80
+  iterations: 300
   initial_steps: 300
   tasks_per_iteration: 2
   steps_prior: 150
@@ -75,14 +75,14 @@ hyperparameters:
       drift_scale: 0.5
       goal_bonus: 20.0
 provenance:
-  git_commit: 01c19de9471afc1a7c20caf9a68087a14378c35e
+  git_commit: 3b63913620bebfcb9863953f9d8c127b5fa1fe59
   seed: 0
-  steps: 82469
+  steps: 292152
   metrics:
-    bounds_success: 0.34375
-    meta_test_return: 33.515515262380184
-    meta_test_success: 0.5
-    train_steps: 24000
+    bounds_success: 1
+    meta_test_return: 45.206449905410565
+    meta_test_success: 1
+    train_steps: 90000
 weights:
   file: weights.bin
   tensors:
