@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -1.8436420530080795
-    - 0.70160407572984695
+    - 0.19027656596153975
+    - -2.7466233134269715
   upper:
-    - 1.9781767725944515
-    - 2.7365283012390127
+    - 4.6978479146957399
+    - 3.743754005432129
 observation:
   - name: x
     size: 1
@@ -51,6 +51,7 @@ hyperparameters:
   encoder_dims: [x, y]
   encoder: product
   context_next_obs: true
+  context_obs_delta: false
   seq_channels: 64
   seq_layers: 4
   seq_length: 64
@@ -64,7 +65,7 @@ hyperparameters:
   policy_mean_reg: 1.0e-3
   policy_std_reg: 1.0e-3
   batch_size: 128
-  iterations: 80
+  iterations: 300
   initial_steps: 300
   tasks_per_iteration: 2
   steps_prior: 150
@@ -94,14 +95,14 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: adbd80a5c6357dff9d10d77df04c860f95599e1c
+  git_commit: a73d8bfaaaab4f08cdaf5792ec5f4eab1b71d349
   seed: 0
-  steps: 133590
+  steps: 458662
   metrics:
-    bounds_success: 0.4375
-    meta_test_return: 15.783032676167727
+    bounds_success: 0.375
+    meta_test_return: 21.880523989292531
     meta_test_success: 0.20000000000000001
-    train_steps: 24000
+    train_steps: 90000
 weights:
   file: weights.bin
   tensors:
