@@ -6,6 +6,7 @@ docs/results/ (run with /usr/bin/python3: Debian's python3-matplotlib). `make re
 
 Prints one line per number the report quotes (`REPORT <name> <value>`), and writes:
   hps_10b3c_comparisons_success.png / _barriers.png  learning curves, mean +- 1 std over seeds
+                            (scripted skills; hps_10b3c_learned_comparisons_*: the MLPS skills)
   skills_meta_test.png      meta-test success per skill against iterations (MLPS, OPML)
   embedding_goal.png        collected z of the MLPS and OPML goal skills coloured by door x
 """
@@ -39,8 +40,8 @@ def report(name, value):
     print("REPORT %s %s" % (name, value))
 
 
-def comparisons(results, figures):
-    d = os.path.join(results, "hps_10b3c_comparisons")
+def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills"):
+    d = os.path.join(results, name)
     runs = {}
     for p in sorted(glob.glob(os.path.join(d, "*_s*_eval.csv"))):
         m = re.match(r"(.+)_s(\d+)_eval\.csv$", os.path.basename(p))
@@ -51,10 +52,9 @@ def comparisons(results, figures):
     order = [m for m in LABELS if m in runs] + [m for m in runs if m not in LABELS]
     for metric in ("success_rate", "mean_barriers"):
         groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order]
-        out = os.path.join(figures, "hps_10b3c_comparisons_%s.png" %
-                           ("success" if metric == "success_rate" else "barriers"))
+        out = os.path.join(figures, "%s_%s.png" % (name, "success" if metric == "success_rate" else "barriers"))
         subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), *groups, "--metric", metric,
-                        "--out", out, "--title", "point course 10b-3c, scripted skills"],
+                        "--out", out, "--title", "point course 10b-3c, " + skills],
                        check=True, stdout=subprocess.DEVNULL)
     for m in order:
         finals = {"success_rate": [], "mean_barriers": [], "mean_decisions": []}
@@ -64,15 +64,16 @@ def comparisons(results, figures):
             for k in finals:
                 finals[k].append(float(kv[k]))
         n = len(runs[m])
-        report("hps10.%s.seeds" % m, n)
+        report("%s.%s.seeds" % (prefix, m), n)
         for k, v in finals.items():
-            report("hps10.%s.eval20_%s" % (m, k), "%.2f +- %.2f" % (np.mean(v), np.std(v)))
+            report("%s.%s.eval20_%s" % (prefix, m, k), "%.2f +- %.2f" % (np.mean(v), np.std(v)))
+            report("%s.%s.eval20_%s_per_seed" % (prefix, m, k), ",".join("%g" % x for x in v))
         # first high-level step at which the 5-episode evaluation solved the course, per seed
         first = []
         for p in runs[m]:
             hit = [int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0]
             first.append(str(hit[0]) if hit else "never")
-        report("hps10.%s.first_solved_step" % m, ",".join(first))
+        report("%s.%s.first_solved_step" % (prefix, m), ",".join(first))
 
 
 def meta_test(results, figures):
@@ -135,6 +136,7 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
     comparisons(a.results, a.figures)
+    comparisons(a.results, a.figures, "hps_10b3c_learned_comparisons", "hps10learned", "MLPS skills")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     print("figures in %s" % a.figures)

@@ -1,28 +1,37 @@
 #!/bin/bash
-# The paper's high-level comparison on the point course 10b-3c (issue 7, item 3) with the scripted
-# skills: HPS, P-DQN, HyAR, the HHQN two-critic ablation, the epsilon-greedy ablation (same task,
-# skills and 10k-call budget) and flat SAC on the dense reward (primitive actions, 100k steps).
+# The paper's high-level comparison on the point course 10b-3c (issue 7, item 3): HPS, P-DQN, HyAR,
+# the HHQN two-critic ablation, the epsilon-greedy ablation (same task, skills and 10k-call
+# budget) and flat SAC on the dense reward (primitive actions, 100k steps). SKILLS=scripted (the
+# default: the scripted course skills, config/hps/point_course_10b3c_scripted*.yaml) or
+# SKILLS=learned (the shipped MLPS skills, config/hps/point_course_10b3c_learned*.yaml).
 # Each (method, seed) is one hps_train run in RUN_DIR/<method>_s<seed>; its eval.csv is copied to
-# docs/results/hps_10b3c_comparisons/. A killed run resumes from its checkpoint when the script is
-# started again; finished runs are skipped.
-# Usage: scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c)] [SEEDS (default "0 1 2")]
+# docs/results/hps_10b3c_comparisons/ (scripted) or docs/results/hps_10b3c_learned_comparisons/.
+# A killed run resumes from its checkpoint when the script is started again; finished runs are
+# skipped.
+# Usage: [SKILLS=learned] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+#        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
-RUNS=${1:-runs/hps_10b3c}
+SKILLS=${SKILLS:-scripted}
+case "$SKILLS" in
+  scripted) RESULTS=docs/results/hps_10b3c_comparisons; default_runs=runs/hps_10b3c ;;
+  learned) RESULTS=docs/results/hps_10b3c_learned_comparisons; default_runs=runs/hps_10b3c_learned_cmp ;;
+  *) echo "SKILLS must be scripted or learned, not '$SKILLS'" >&2; exit 2 ;;
+esac
+RUNS=${1:-$default_runs}
 SEEDS=${2:-0 1 2}
 METHODS=${3:-hps pdqn hyar hhqn epsgreedy}
 TRAIN=devel/lib/mlps_hps/hps_train
 EVAL=devel/lib/mlps_hps/hps_eval
 [ -x "$TRAIN" ] || { echo "build first (make build): $TRAIN missing" >&2; exit 1; }
-RESULTS=docs/results/hps_10b3c_comparisons
 mkdir -p "$RUNS" "$RESULTS"
 config_of() {
   case "$1" in
-    hps) echo config/hps/point_course_10b3c_scripted.yaml ;;
+    hps) echo "config/hps/point_course_10b3c_$SKILLS.yaml" ;;
     flat_sac) echo config/hps/point_course_10b3c_flat_sac.yaml ;;
-    *) echo "config/hps/point_course_10b3c_scripted_$1.yaml" ;;
+    *) echo "config/hps/point_course_10b3c_${SKILLS}_$1.yaml" ;;
   esac
 }
 # Seeds outermost: every method gets its first seed before any gets its second.

@@ -64,6 +64,19 @@ class Inbox:
                 self.cond.wait(left)
 
 
+def connect_solve():
+    """The /hps_node/solve client, once its server is up. hps_node offers ~solve only after
+    sim_node and skill_server are up and the artifact checked out against their skill list and
+    observation layout; its status is latched."""
+    client = actionlib.SimpleActionClient("/hps_node/solve", SolveAction)
+    rospy.wait_for_message("/hps_node/solve/status", GoalStatusArray, timeout=240)  # wall clock
+    deadline = time.monotonic() + 60
+    while not client.action_client.last_status_msg or not client.action_client.pub_goal.get_num_connections():
+        assert time.monotonic() < deadline, "no /hps_node/solve action server"
+        time.sleep(0.05)
+    return client
+
+
 class HpsSolveTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -71,14 +84,7 @@ class HpsSolveTest(unittest.TestCase):
         cls.decisions = Inbox("/hps_node/decision", HpsDecision)
         cls.transitions = Inbox("/hps_node/transition", HpsTransition)
         cls.markers = Inbox("/hps_node/markers", MarkerArray)
-        cls.solve = actionlib.SimpleActionClient("/hps_node/solve", SolveAction)
-        # hps_node offers ~solve only after sim_node and skill_server are up and the artifact
-        # checked out against their skill list and observation layout; its status is latched.
-        rospy.wait_for_message("/hps_node/solve/status", GoalStatusArray, timeout=240)  # wall clock
-        deadline = time.monotonic() + 60
-        while not cls.solve.action_client.last_status_msg or not cls.solve.action_client.pub_goal.get_num_connections():
-            assert time.monotonic() < deadline, "no /hps_node/solve action server"
-            time.sleep(0.05)
+        cls.solve = connect_solve()
         rospy.wait_for_service("/sim/pause", timeout=60)
         cls.pause = rospy.ServiceProxy("/sim/pause", Pause)
         deadline = time.monotonic() + 30  # connection set-up of the recorded topics

@@ -28,6 +28,8 @@ agent:
   algorithm: hps
   state_mean: [0.0, 25.0, 1.0]
   state_std: [5.0, 25.0, 1.0]
+  discrete_update: expected  # as point_course_10b3c_scripted.yaml (config/hps/README.md says why)
+  discrete_entropy: 1.0
 train:
   steps: 3000
   start_steps: 128

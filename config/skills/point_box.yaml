@@ -16,6 +16,7 @@ mlps:
   lr: 3.0e-4
   reward_scale: 20        # as point_goal.yaml (same progress-reward scale; not tuned here)
   encoder_dims: []
+  policy_dims: [x, y, proprio, coins]  # barrier-local entries only (point_goal.yaml)
   batch_size: 256
   meta_test: {tasks: 10}
 

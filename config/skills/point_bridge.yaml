@@ -21,6 +21,7 @@ mlps:
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y, proprio]
+  policy_dims: [x, y, proprio, coins]  # barrier-local entries only (point_goal.yaml)
 profiles:
   fast:
     train_tasks: 16

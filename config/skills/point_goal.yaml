@@ -23,6 +23,10 @@ mlps:
   kl_weight: 0.1          # weight of KL(posterior || N(0, I)) in the encoder loss
   latent_dim: 2           # z dimension; 0 = discrete skill (plain SAC, no encoder)
   encoder_dims: [x, y]    # observation-layout entries the encoder sees (state part of context)
+  policy_dims: [x, y, proprio, coins]  # entries the actor and critics see (default: all).
+                          # Barrier-local only: y_course and barriers count along a course, so
+                          # a skill that read them would see unseen values from barrier 2 on
+                          # (the first MLPS+HPS runs stalled at barrier 2 for this reason)
   # --- ours / PEARL's defaults ---
   encoder: product        # product: product of Gaussians + Algorithm 1 (success trajectories);
                           # sequential: temporal conv + soft attention, Algorithm 2 (any pair)

@@ -29,8 +29,6 @@ policy_inputs:
   - y
   - proprio
   - coins
-  - y_course
-  - barriers
 encoder_inputs:
   []
 hyperparameters:
@@ -42,6 +40,7 @@ hyperparameters:
   lr: 3.0e-4
   reward_scale: 20
   encoder_dims: []
+  policy_dims: [x, y, proprio, coins]
   batch_size: 256
   meta_test: {tasks: 5, every: 10}
   iterations: 80
@@ -70,13 +69,13 @@ hyperparameters:
       box_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 01c19de9471afc1a7c20caf9a68087a14378c35e
+  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
   seed: 0
-  steps: 99083
+  steps: 99716
   metrics:
-    bounds_success: 0.33333333333333331
-    meta_test_return: 35.212449997594305
-    meta_test_success: 0.59999999999999998
+    bounds_success: 1
+    meta_test_return: 38.012193686121748
+    meta_test_success: 0.80000000000000004
     train_steps: 24000
 weights:
   file: weights.bin
@@ -85,9 +84,9 @@ weights:
     actor.log_std.weight: [2, 64]
     actor.mean.bias: [2]
     actor.mean.weight: [2, 64]
-    actor.obs_mean: [9]
-    actor.obs_std: [9]
+    actor.obs_mean: [7]
+    actor.obs_std: [7]
     actor.trunk.0.bias: [64]
-    actor.trunk.0.weight: [64, 9]
+    actor.trunk.0.weight: [64, 7]
     actor.trunk.1.bias: [64]
     actor.trunk.1.weight: [64, 64]

@@ -8,11 +8,11 @@ action_dim: 2
 duration: 300
 bounds:
   lower:
-    - 1.4978607416152954
-    - -2.4420901119709013
+    - -1.962360355257988
+    - -1.2569359868764878
   upper:
-    - 2.6485780358314512
-    - -1.2199634432792665
+    - -1.8293478995561601
+    - 0.83628644645214045
 observation:
   - name: x
     size: 1
@@ -31,8 +31,6 @@ policy_inputs:
   - y
   - proprio
   - coins
-  - y_course
-  - barriers
 encoder_inputs:
   - x
   - y
@@ -51,6 +49,7 @@ hyperparameters:
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y, proprio]
+  policy_dims: [x, y, proprio, coins]
   batch_size: 128
   iterations: 300
   initial_steps: 300
@@ -75,12 +74,12 @@ hyperparameters:
       drift_scale: 0.5
       goal_bonus: 20.0
 provenance:
-  git_commit: 3b63913620bebfcb9863953f9d8c127b5fa1fe59
+  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
   seed: 0
-  steps: 292152
+  steps: 298188
   metrics:
     bounds_success: 1
-    meta_test_return: 45.206449905410565
+    meta_test_return: 45.199441283990659
     meta_test_success: 1
     train_steps: 90000
 weights:
@@ -90,10 +89,10 @@ weights:
     actor.log_std.weight: [2, 64]
     actor.mean.bias: [2]
     actor.mean.weight: [2, 64]
-    actor.obs_mean: [9]
-    actor.obs_std: [9]
+    actor.obs_mean: [7]
+    actor.obs_std: [7]
     actor.trunk.0.bias: [64]
-    actor.trunk.0.weight: [64, 11]
+    actor.trunk.0.weight: [64, 9]
     actor.trunk.1.bias: [64]
     actor.trunk.1.weight: [64, 64]
     encoder.in_mean: [9]

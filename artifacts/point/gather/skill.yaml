@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -1.4484480947256089
-    - -0.86020188219845295
+    - -4.2234867811203003
+    - -0.1886563718318939
   upper:
-    - 1.9504086077213287
-    - 2.3884069502353666
+    - 1.5465714186429975
+    - 2.6201072752475723
 observation:
   - name: x
     size: 1
@@ -31,8 +31,6 @@ policy_inputs:
   - y
   - proprio
   - coins
-  - y_course
-  - barriers
 encoder_inputs:
   - x
   - y
@@ -51,6 +49,7 @@ hyperparameters:
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y]
+  policy_dims: [x, y, proprio, coins]
   batch_size: 128
   iterations: 300
   initial_steps: 300
@@ -75,13 +74,13 @@ hyperparameters:
       coin_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 3b63913620bebfcb9863953f9d8c127b5fa1fe59
+  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
   seed: 0
-  steps: 455744
+  steps: 462355
   metrics:
-    bounds_success: 0.21875
-    meta_test_return: 6.3011279562103013
-    meta_test_success: 0
+    bounds_success: 0.09375
+    meta_test_return: 20.419189314731028
+    meta_test_success: 0.10000000000000001
     train_steps: 90000
 weights:
   file: weights.bin
@@ -90,10 +89,10 @@ weights:
     actor.log_std.weight: [2, 64]
     actor.mean.bias: [2]
     actor.mean.weight: [2, 64]
-    actor.obs_mean: [9]
-    actor.obs_std: [9]
+    actor.obs_mean: [7]
+    actor.obs_std: [7]
     actor.trunk.0.bias: [64]
-    actor.trunk.0.weight: [64, 11]
+    actor.trunk.0.weight: [64, 9]
     actor.trunk.1.bias: [64]
     actor.trunk.1.weight: [64, 64]
     encoder.in_mean: [7]

@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -1.837450733780861
-    - -2.3913469374179841
+    - -1.1526736617088318
+    - -1.8797125309705733
   upper:
-    - 2.0849657237529753
-    - 0.93528082966804493
+    - 2.4364973604679103
+    - 1.82636994421482
 observation:
   - name: x
     size: 1
@@ -31,8 +31,6 @@ policy_inputs:
   - y
   - proprio
   - coins
-  - y_course
-  - barriers
 encoder_inputs:
   - x
   - y
@@ -49,8 +47,10 @@ hyperparameters:
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y]
+  policy_dims: [x, y, proprio, coins]
   encoder: product
   context_next_obs: true
+  context_obs_delta: false
   seq_channels: 64
   seq_layers: 4
   seq_length: 64
@@ -94,13 +94,13 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: e41c074e620f43e14ea9970b8b4dd4eabfde594a
+  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
   seed: 0
-  steps: 457537
+  steps: 457983
   metrics:
-    bounds_success: 0.3125
-    meta_test_return: 8.4178412155214506
-    meta_test_success: 0.10000000000000001
+    bounds_success: 0.1875
+    meta_test_return: 10.557733959128885
+    meta_test_success: 0
     train_steps: 90000
 weights:
   file: weights.bin
@@ -109,10 +109,10 @@ weights:
     actor.log_std.weight: [2, 64]
     actor.mean.bias: [2]
     actor.mean.weight: [2, 64]
-    actor.obs_mean: [9]
-    actor.obs_std: [9]
+    actor.obs_mean: [7]
+    actor.obs_std: [7]
     actor.trunk.0.bias: [64]
-    actor.trunk.0.weight: [64, 11]
+    actor.trunk.0.weight: [64, 9]
     actor.trunk.1.bias: [64]
     actor.trunk.1.weight: [64, 64]
     encoder.in_mean: [7]

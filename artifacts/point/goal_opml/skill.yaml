@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - 0.19027656596153975
-    - -2.7466233134269715
+    - -3.0749773144721986
+    - -1.1127424985170364
   upper:
-    - 4.6978479146957399
-    - 3.743754005432129
+    - -0.027734587155283194
+    - 3.1256833851337431
 observation:
   - name: x
     size: 1
@@ -31,8 +31,6 @@ policy_inputs:
   - y
   - proprio
   - coins
-  - y_course
-  - barriers
 encoder_inputs:
   - x
   - y
@@ -49,6 +47,7 @@ hyperparameters:
   kl_weight: 0.1
   latent_dim: 2
   encoder_dims: [x, y]
+  policy_dims: [x, y, proprio, coins]
   encoder: product
   context_next_obs: true
   context_obs_delta: false
@@ -95,12 +94,12 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: a73d8bfaaaab4f08cdaf5792ec5f4eab1b71d349
+  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
   seed: 0
-  steps: 458662
+  steps: 459224
   metrics:
-    bounds_success: 0.375
-    meta_test_return: 21.880523989292531
+    bounds_success: 0.34375
+    meta_test_return: 15.65473749676843
     meta_test_success: 0.20000000000000001
     train_steps: 90000
 weights:
@@ -110,10 +109,10 @@ weights:
     actor.log_std.weight: [2, 64]
     actor.mean.bias: [2]
     actor.mean.weight: [2, 64]
-    actor.obs_mean: [9]
-    actor.obs_std: [9]
+    actor.obs_mean: [7]
+    actor.obs_std: [7]
     actor.trunk.0.bias: [64]
-    actor.trunk.0.weight: [64, 11]
+    actor.trunk.0.weight: [64, 9]
     actor.trunk.1.bias: [64]
     actor.trunk.1.weight: [64, 64]
     encoder.in_mean: [7]

@@ -4,6 +4,7 @@
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/rollout.h"
 
 namespace mlps_skills {
 namespace {
@@ -27,6 +28,14 @@ mlps_sim::ObsLayout SkillMeta::layout() const {
   return l;
 }
 
+mlps_sim::ObsLayout SkillMeta::policyLayout() const {
+  try {
+    return selectLayout(layout(), policy_inputs);
+  } catch (const std::exception& e) {
+    fail(std::string("policy_inputs: ") + e.what());
+  }
+}
+
 std::vector<int> SkillMeta::policyIndices() const {
   return indicesOf(*this, policy_inputs, "policy_inputs");
 }
@@ -43,12 +52,14 @@ std::vector<ObsEntry> SkillMeta::entriesOf(const mlps_sim::ObsLayout& layout) {
 
 void validateMeta(const SkillMeta& m) {
   for (const auto& [key, value] : {std::pair<const char*, const std::string*>{"name", &m.name},
-                                   {"robot", &m.robot}, {"family", &m.family}})
+                                   {"robot", &m.robot},
+                                   {"family", &m.family}})
     if (value->empty()) fail(std::string("field '") + key + "' is empty");
   if (m.kind != "parameterized" && m.kind != "discrete")
     fail("field 'kind': value '" + m.kind + "' is invalid; valid choices: parameterized, discrete");
   if (m.kind == "discrete" && m.z_dim != 0)
-    fail("field 'z_dim': value " + std::to_string(m.z_dim) + " is invalid for a discrete skill "
+    fail("field 'z_dim': value " + std::to_string(m.z_dim) +
+         " is invalid for a discrete skill "
          "(must be 0)");
   if (m.kind == "parameterized" && m.z_dim < 1)
     fail("field 'z_dim': value " + std::to_string(m.z_dim) +
@@ -66,15 +77,18 @@ void validateMeta(const SkillMeta& m) {
       fail(ss.str());
     }
   }
-  if (m.action_dim < 1) fail("field 'action_dim': value " + std::to_string(m.action_dim) + " must be >= 1");
-  if (m.duration < 1) fail("field 'duration': value " + std::to_string(m.duration) + " must be >= 1");
+  if (m.action_dim < 1)
+    fail("field 'action_dim': value " + std::to_string(m.action_dim) + " must be >= 1");
+  if (m.duration < 1)
+    fail("field 'duration': value " + std::to_string(m.duration) + " must be >= 1");
   if (m.observation.empty()) fail("field 'observation': the layout is empty");
   std::set<std::string> names;
   for (const auto& e : m.observation) {
     if (e.name.empty() || e.size < 1)
       fail("field 'observation': entry '" + e.name + "' of size " + std::to_string(e.size) +
            " (need a name and size >= 1)");
-    if (!names.insert(e.name).second) fail("field 'observation': entry '" + e.name + "' appears twice");
+    if (!names.insert(e.name).second)
+      fail("field 'observation': entry '" + e.name + "' appears twice");
   }
   if (m.policy_inputs.empty()) fail("field 'policy_inputs' is empty");
   m.policyIndices();
@@ -90,10 +104,9 @@ void validateWeights(const SkillMeta& m, const WeightFile& w) {
         policy.actionDim() != m.action_dim)
       fail("weights do not match skill.yaml: the actor takes obs " +
            std::to_string(policy.obsDim()) + " + z " + std::to_string(policy.zDim()) +
-           " and outputs " + std::to_string(policy.actionDim()) +
-           " actions; skill.yaml says obs " + std::to_string(m.policyInputDim()) +
-           " (policy_inputs) + z " + std::to_string(m.z_dim) + " and action_dim " +
-           std::to_string(m.action_dim));
+           " and outputs " + std::to_string(policy.actionDim()) + " actions; skill.yaml says obs " +
+           std::to_string(m.policyInputDim()) + " (policy_inputs) + z " + std::to_string(m.z_dim) +
+           " and action_dim " + std::to_string(m.action_dim));
   } catch (const WeightFileError& e) {
     fail(std::string("weights: ") + e.what());
   }

@@ -97,7 +97,7 @@ Posterior inferPosterior(ContextEncoderImpl& encoder, const ContextSpec& s,
 MetaTestResult metaTest(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
                         ContextEncoderImpl* encoder, const ContextSpec& spec,
                         const MetaTestConfig& cfg, const std::vector<mlps_sim::TaskParams>& tasks,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, const std::vector<int>& obs_select) {
   std::mt19937_64 rng(seed);
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(seed);
   const bool det = cfg.deterministic;
@@ -111,14 +111,17 @@ MetaTestResult metaTest(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
       torch::Tensor zs = torch::randn({encoder->zDim()}, gen, torch::kFloat);
       z.assign(zs.data_ptr<float>(), zs.data_ptr<float>() + zs.numel());
       for (int k = 0; k < cfg.context_episodes; ++k) {
-        context.push_back(rollout(env, params, rng(), policy, z, det, rng, env.horizon()));
+        context.push_back(
+            rollout(env, params, rng(), policy, z, det, rng, env.horizon(), obs_select));
         Posterior p = inferPosterior(*encoder, spec, context);
-        zs = (k + 1 < cfg.context_episodes ? samplePosterior(p, gen) : p.mu).reshape({-1}).contiguous();
+        zs = (k + 1 < cfg.context_episodes ? samplePosterior(p, gen) : p.mu)
+                 .reshape({-1})
+                 .contiguous();
         z.assign(zs.data_ptr<float>(), zs.data_ptr<float>() + zs.numel());
       }
       mt.z.assign(z.begin(), z.end());
     }
-    Episode e = rollout(env, params, rng(), policy, z, det, rng, env.horizon());
+    Episode e = rollout(env, params, rng(), policy, z, det, rng, env.horizon(), obs_select);
     mt.ret = e.ret;
     mt.success = e.success;
     mt.steps = e.steps;
@@ -136,11 +139,13 @@ MetaTestResult metaTest(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
 BoundsResult collectBounds(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
                            ContextEncoderImpl* encoder, const ContextSpec& spec,
                            const MetaTestConfig& mt, const BoundsConfig& bc, int z_dim,
-                           const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed) {
+                           const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed,
+                           const std::vector<int>& obs_select) {
   BoundsResult b;
   std::vector<std::vector<double>> zs;
   for (int r = 0; r < bc.repeats; ++r) {
-    MetaTestResult res = metaTest(env, policy, encoder, spec, mt, tasks, seed + 7919 * (r + 1));
+    MetaTestResult res =
+        metaTest(env, policy, encoder, spec, mt, tasks, seed + 7919 * (r + 1), obs_select);
     for (size_t i = 0; i < res.tasks.size(); ++i) {
       b.repeat.push_back(r);
       b.task.push_back(static_cast<int>(i));

@@ -1,5 +1,6 @@
 #include "mlps_skills/mlps_config.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -73,6 +74,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.get("kl_weight", c.kl_weight, 0.0, 1e6);
   r.get("latent_dim", c.latent_dim, 0, 256);
   r.get("encoder_dims", c.encoder_dims);
+  r.get("policy_dims", c.policy_dims);
   r.getChoice("encoder", c.encoder, {"product", "sequential"});
   r.get("context_next_obs", c.context_next_obs);
   r.get("context_obs_delta", c.context_obs_delta);
@@ -117,6 +119,17 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   c.sac.lr = c.lr;
   if (c.latent_dim > 0 && c.encoder_dims.empty())
     r.fail("encoder_dims", "[]", "a parameterized skill (latent_dim > 0) needs encoder dims");
+  if (!c.policy_dims.empty() && c.latent_dim > 0) {
+    auto requireInPolicy = [&](const char* key, const std::vector<std::string>& dims) {
+      for (const auto& d : dims)
+        if (std::find(c.policy_dims.begin(), c.policy_dims.end(), d) == c.policy_dims.end())
+          r.fail(
+              key, d,
+              "allowed: entries of policy_dims = [" + mlps_sim::joinStrings(c.policy_dims) + "]");
+    };
+    requireInPolicy("encoder_dims", c.encoder_dims);
+    requireInPolicy("dtw_dims", c.dtw_dims);
+  }
   if (c.meta_batch > c.train_tasks)
     r.fail("meta_batch", std::to_string(c.meta_batch),
            "allowed: at most train_tasks = " + std::to_string(c.train_tasks));

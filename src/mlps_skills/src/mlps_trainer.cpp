@@ -41,11 +41,14 @@ std::vector<int> sampleDistinct(int n, int c, std::mt19937_64& rng) {
 MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
     : cfg_(cfg), gen_(at::make_generator<at::CPUGeneratorImpl>(cfg.mlps.seed + 1)) {
   const MlpsConfig& m = cfg_.mlps;
-  env_ = mlps_sim::makeEnv(cfg_.robot, mlps_sim::ConfigReader(cfg_.robot_config, "robot_config"),
-                           cfg_.family, mlps_sim::ConfigReader(cfg_.family_config, "family_config"));
+  env_ =
+      mlps_sim::makeEnv(cfg_.robot, mlps_sim::ConfigReader(cfg_.robot_config, "robot_config"),
+                        cfg_.family, mlps_sim::ConfigReader(cfg_.family_config, "family_config"));
   mlps_sim::Rng probe(m.seed);
   env_->reset(env_->family().sample(probe), m.seed);
-  layout_ = env_->layout();
+  env_layout_ = env_->layout();
+  layout_ = selectLayout(env_layout_, m.policy_dims);  // throws naming an unknown entry
+  if (!m.policy_dims.empty()) policy_idx_ = env_layout_.indices(m.policy_dims);
   obs_dim_ = layout_.size();
   act_dim_ = env_->actionDim();
   if (m.latent_dim > 0) {
@@ -72,9 +75,9 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
   // one collection's worth (the initial one or prior + posterior steps, plus the overshoot of the
   // last whole episode).
   const int64_t enc_cap = std::max<int64_t>(
-      1, std::min<int64_t>(m.replay_capacity,
-                           std::max(m.initial_steps, m.steps_prior + m.steps_posterior) +
-                               env_->horizon()));
+      1, std::min<int64_t>(
+             m.replay_capacity,
+             std::max(m.initial_steps, m.steps_prior + m.steps_posterior) + env_->horizon()));
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw_idx_);
   refreshPolicy();
@@ -165,7 +168,8 @@ void MlpsTrainer::fitNormalizers() {
   }
 }
 
-torch::Tensor MlpsTrainer::trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const {
+torch::Tensor MlpsTrainer::trajectoryContext(const TaskReplay& buf,
+                                             const TrajectoryRecord& t) const {
   TransitionBatch b;
   buf.trajectoryTransitions(t, b);
   std::vector<float> r(static_cast<size_t>(b.rows) * ctx_dim_);
@@ -207,7 +211,8 @@ void MlpsTrainer::collect(int task, int steps, bool prior, bool to_encoder) {
     // Whole episodes, as PEARL's sampler collects them: cutting the last one at the step budget
     // would hide the end of the task (the goal bonus) whenever the budget is shorter than the
     // time the exploring policy needs to get there.
-    Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_, env_->horizon());
+    Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_,
+                        env_->horizon(), policy_idx_);
     for (int t = 0; t < e.steps; ++t) {
       const size_t o = static_cast<size_t>(t) * obs_dim_;
       replay_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,

@@ -16,7 +16,15 @@ namespace fs = std::filesystem;
 MetaTestResult MlpsTrainer::metaTest(const std::vector<mlps_sim::TaskParams>& tasks,
                                      std::uint64_t seed) {
   return mlps_skills::metaTest(*env_, *policy_, encoder_.get(), spec_, cfg_.mlps.meta_test, tasks,
-                               seed);
+                               seed, policy_idx_);
+}
+
+void MlpsTrainer::describeInputs(SkillMeta& meta) const {
+  meta.observation = SkillMeta::entriesOf(env_layout_);
+  meta.policy_inputs.clear();
+  for (const auto& e : layout_.entries()) meta.policy_inputs.push_back(e.name);
+  meta.encoder_inputs.clear();
+  if (cfg_.mlps.latent_dim > 0) meta.encoder_inputs = cfg_.mlps.encoder_dims;
 }
 
 WeightFile MlpsTrainer::exportWeights() const {
@@ -103,14 +111,16 @@ void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
 
 long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
   fs::path dir(dir_in);
-  if (!fs::exists(dir / "state.yaml") && fs::exists(dir_in + ".old/state.yaml")) dir = dir_in + ".old";
+  if (!fs::exists(dir / "state.yaml") && fs::exists(dir_in + ".old/state.yaml"))
+    dir = dir_in + ".old";
   if (!fs::exists(dir / "state.yaml"))
     throw std::runtime_error("no checkpoint in '" + dir_in + "' (missing state.yaml)");
   YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
   if (YAML::Dump(comparable(st["mlps"])) != YAML::Dump(comparable(cfg_.mlps_node)))
-    throw std::runtime_error("checkpoint '" + dir.string() +
-                             "' was written with different mlps settings; resume needs the same "
-                             "config (only iterations, checkpoint_every, meta_test, bounds may change)");
+    throw std::runtime_error(
+        "checkpoint '" + dir.string() +
+        "' was written with different mlps settings; resume needs the same "
+        "config (only iterations, checkpoint_every, meta_test, bounds may change)");
   iteration_ = st["iteration"].as<int>();
   env_steps_ = st["env_steps"].as<long>();
   train_steps_ = st["train_steps"].as<long>();
@@ -120,7 +130,8 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
   for (const auto& t : st["train_tasks"]) train_tasks_.push_back(t.as<std::vector<double>>());
   if (static_cast<int>(train_tasks_.size()) != cfg_.mlps.train_tasks)
     throw std::runtime_error("checkpoint has " + std::to_string(train_tasks_.size()) +
-                             " training tasks, config says " + std::to_string(cfg_.mlps.train_tasks));
+                             " training tasks, config says " +
+                             std::to_string(cfg_.mlps.train_tasks));
 
   torch::serialize::InputArchive ar;
   ar.load_from((dir / "nets.pt").string());

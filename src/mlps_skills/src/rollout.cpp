@@ -15,15 +15,17 @@ Eigen::MatrixXd Episode::states(const std::vector<int>& dims) const {
 
 Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uint64_t seed,
                 EigenTanhGaussianPolicy& policy, const std::vector<float>& z, bool deterministic,
-                std::mt19937_64& rng, int max_steps) {
+                std::mt19937_64& rng, int max_steps, const std::vector<int>& obs_select) {
   Episode e;
   const std::vector<double>& o0 = env.reset(params, seed);
-  e.obs_dim = static_cast<int>(o0.size());
+  e.obs_dim =
+      obs_select.empty() ? static_cast<int>(o0.size()) : static_cast<int>(obs_select.size());
+  std::vector<float> cur;
+  selectObservation(o0, obs_select, cur);
   e.act_dim = env.actionDim();
   const int limit = std::min(max_steps, env.horizon());
   e.obs.reserve(static_cast<size_t>(limit) * e.obs_dim);
   e.next_obs.reserve(static_cast<size_t>(limit) * e.obs_dim);
-  std::vector<float> cur(o0.begin(), o0.end());
   std::vector<double> act(e.act_dim);
   Eigen::VectorXf zv = Eigen::Map<const Eigen::VectorXf>(z.data(), static_cast<int>(z.size()));
   for (int t = 0; t < limit; ++t) {
@@ -35,7 +37,7 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
     e.obs.insert(e.obs.end(), cur.begin(), cur.end());
     e.action.insert(e.action.end(), a.data(), a.data() + e.act_dim);
     e.reward.push_back(static_cast<float>(r.reward));
-    cur.assign(o.begin(), o.end());
+    selectObservation(o, obs_select, cur);
     e.next_obs.insert(e.next_obs.end(), cur.begin(), cur.end());
     e.terminal.push_back(r.done && !r.truncated ? 1.0f : 0.0f);
     e.ret += r.reward;
@@ -48,6 +50,24 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
   }
   if (e.reason.empty()) e.reason = "cut";
   return e;
+}
+
+void selectObservation(const std::vector<double>& o, const std::vector<int>& idx,
+                       std::vector<float>& out) {
+  if (idx.empty()) {
+    out.assign(o.begin(), o.end());
+    return;
+  }
+  out.resize(idx.size());
+  for (size_t i = 0; i < idx.size(); ++i) out[i] = static_cast<float>(o.at(idx[i]));
+}
+
+mlps_sim::ObsLayout selectLayout(const mlps_sim::ObsLayout& full,
+                                 const std::vector<std::string>& names) {
+  if (names.empty()) return full;
+  mlps_sim::ObsLayout out;
+  for (const auto& n : names) out.add(n, full.entry(n).size);
+  return out;
 }
 
 }  // namespace mlps_skills

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "mlps_skills/artifact.h"
+#include "mlps_skills/rollout.h"
 #include "mlps_skills/train_run.h"
 
 namespace fs = std::filesystem;
@@ -39,7 +40,8 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
   obs_dim_ = trainer_->obsDim();
   act_dim_ = trainer_->actDim();
   std::vector<int> dtw;
-  if (m.latent_dim > 0) dtw = trainer_->layout().indices(m.dtw_dims.empty() ? m.encoder_dims : m.dtw_dims);
+  if (m.latent_dim > 0)
+    dtw = trainer_->layout().indices(m.dtw_dims.empty() ? m.encoder_dims : m.dtw_dims);
   const int64_t enc_cap = std::max<int64_t>(
       1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior)));
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
@@ -49,21 +51,23 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
 
 bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
   if (t.task < 0 || t.task >= replay_.numTasks()) {
-    error = "task id " + std::to_string(t.task) + " is outside [0, " + std::to_string(replay_.numTasks()) +
-            ") (mlps.train_tasks)";
+    error = "task id " + std::to_string(t.task) + " is outside [0, " +
+            std::to_string(replay_.numTasks()) + ") (mlps.train_tasks)";
     return false;
   }
-  if (static_cast<int>(t.obs.size()) != obs_dim_ || static_cast<int>(t.next_obs.size()) != obs_dim_ ||
+  const int env_obs = trainer_->envLayout().size();
+  if (static_cast<int>(t.obs.size()) != env_obs || static_cast<int>(t.next_obs.size()) != env_obs ||
       static_cast<int>(t.action.size()) != act_dim_) {
     error = "transition has obs " + std::to_string(t.obs.size()) + ", next_obs " +
             std::to_string(t.next_obs.size()) + ", action " + std::to_string(t.action.size()) +
             " entries; the skill's env (" + cfg_.robot + " x " + cfg_.family + ") has obs " +
-            std::to_string(obs_dim_) + " and action " + std::to_string(act_dim_);
+            std::to_string(env_obs) + " and action " + std::to_string(act_dim_);
     return false;
   }
-  o_.assign(t.obs.begin(), t.obs.end());
+  // Only the policy's inputs are stored (mlps.policy_dims), as the in-process trainer does.
+  selectObservation(t.obs, trainer_->policyIndices(), o_);
+  selectObservation(t.next_obs, trainer_->policyIndices(), n_);
   a_.assign(t.action.begin(), t.action.end());
-  n_.assign(t.next_obs.begin(), t.next_obs.end());
   const bool terminal = t.done && t.reason != "timeout";
   replay_.add(t.task, o_.data(), a_.data(), static_cast<float>(t.reward), n_.data(), terminal,
               cfg_.mlps.latent_dim > 0);
@@ -125,9 +129,7 @@ void StreamTrainer::writeArtifact(const std::string& dir) const {
   meta.duration = cfg_.duration > 0 ? cfg_.duration : trainer_->horizon();
   meta.bounds.lower.assign(m.latent_dim, -s_.bounds_sigma);
   meta.bounds.upper.assign(m.latent_dim, s_.bounds_sigma);
-  meta.observation = SkillMeta::entriesOf(trainer_->layout());
-  for (const auto& e : trainer_->layout().entries()) meta.policy_inputs.push_back(e.name);
-  if (m.latent_dim > 0) meta.encoder_inputs = m.encoder_dims;
+  trainer_->describeInputs(meta);
   meta.hyperparameters = YAML::Clone(cfg_.mlps_node);
   meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg_.robot_config);
   meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg_.family_config);

@@ -49,8 +49,8 @@ void progress(int it, int total, double elapsed, int done_here, double success) 
   const double eta = done_here > 0 ? elapsed / done_here * (total - it) : 0.0;
   std::string bar(static_cast<size_t>(f * width), '#');
   bar.resize(width, '.');
-  std::fprintf(stderr, "\r[%s] %d/%d  elapsed %s  eta %s  meta-test success %.2f ", bar.c_str(),
-               it, total, fmtTime(elapsed).c_str(), fmtTime(eta).c_str(), success);
+  std::fprintf(stderr, "\r[%s] %d/%d  elapsed %s  eta %s  meta-test success %.2f ", bar.c_str(), it,
+               total, fmtTime(elapsed).c_str(), fmtTime(eta).c_str(), success);
   std::fflush(stderr);
 }
 
@@ -85,14 +85,15 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   }
   {
     YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << cfg.robot << YAML::Key
-      << "family" << YAML::Value << cfg.family << YAML::Key << "robot_config" << YAML::Value
-      << cfg.robot_config << YAML::Key << "family_config" << YAML::Value << cfg.family_config
-      << YAML::Key << "mlps" << YAML::Value << cfg.mlps_node << YAML::EndMap;
+    e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << cfg.robot << YAML::Key << "family"
+      << YAML::Value << cfg.family << YAML::Key << "robot_config" << YAML::Value << cfg.robot_config
+      << YAML::Key << "family_config" << YAML::Value << cfg.family_config << YAML::Key << "mlps"
+      << YAML::Value << cfg.mlps_node << YAML::EndMap;
     std::ofstream(opt.out_dir + "/config_effective.yaml") << e.c_str() << "\n";
   }
-  const auto test_tasks = m.meta_test.tasks > 0 ? trainer.sampleTasks(m.meta_test.tasks, m.seed + 1000003)
-                                                : trainer.trainTasks();
+  const auto test_tasks = m.meta_test.tasks > 0
+                              ? trainer.sampleTasks(m.meta_test.tasks, m.seed + 1000003)
+                              : trainer.trainTasks();
   TrainRunResult res;
   const auto t0 = std::chrono::steady_clock::now();
   int done_here = 0;
@@ -136,7 +137,7 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   // Bounds: repeated meta-tests over every training task.
   BoundsResult b = collectBounds(trainer.env(), trainer.policy(), trainer.encoder(),
                                  trainer.contextSpec(), m.meta_test, m.bounds, trainer.zDim(),
-                                 trainer.trainTasks(), m.seed + 31337);
+                                 trainer.trainTasks(), m.seed + 31337, trainer.policyIndices());
   writeZCsv(opt.out_dir + "/z_collected.csv", b, trainer.env().family().paramSpec().names);
   if (opt.progress)
     std::fprintf(stderr, "final meta-test: success %.3f, return %.2f; bounds over %zu z\n",
@@ -151,9 +152,7 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   meta.action_dim = trainer.actDim();
   meta.duration = cfg.duration > 0 ? cfg.duration : trainer.horizon();
   meta.bounds = b.bounds;
-  meta.observation = SkillMeta::entriesOf(trainer.layout());
-  for (const auto& e : trainer.layout().entries()) meta.policy_inputs.push_back(e.name);
-  if (m.latent_dim > 0) meta.encoder_inputs = m.encoder_dims;
+  trainer.describeInputs(meta);
   meta.hyperparameters = YAML::Clone(cfg.mlps_node);
   // The env sections too, so mlps_eval rebuilds the same environment from the artifact alone.
   meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg.robot_config);

@@ -9,7 +9,8 @@
 namespace mlps_skills {
 
 std::vector<std::vector<double>> zGrid(const ParamBounds& bounds, int per_dim) {
-  if (per_dim < 1) throw std::invalid_argument("z grid: per_dim " + std::to_string(per_dim) + " < 1");
+  if (per_dim < 1)
+    throw std::invalid_argument("z grid: per_dim " + std::to_string(per_dim) + " < 1");
   const int d = bounds.dim();
   double total = 1;
   for (int k = 0; k < d; ++k) total *= per_dim;
@@ -23,8 +24,9 @@ std::vector<std::vector<double>> zGrid(const ParamBounds& bounds, int per_dim) {
     for (int k = 0; k < d; ++k) {
       const double f = per_dim == 1 ? 0.5 : static_cast<double>(idx[k]) / (per_dim - 1);
       // The last point is the upper bound itself: lower + 1 * (upper - lower) can round past it.
-      z[k] = per_dim > 1 && idx[k] == per_dim - 1 ? bounds.upper[k]
-                                                  : bounds.lower[k] + f * (bounds.upper[k] - bounds.lower[k]);
+      z[k] = per_dim > 1 && idx[k] == per_dim - 1
+                 ? bounds.upper[k]
+                 : bounds.lower[k] + f * (bounds.upper[k] - bounds.lower[k]);
     }
     out.push_back(z);
     for (int k = 0; k < d && ++idx[k] == per_dim; ++k) idx[k] = 0;  // odometer
@@ -33,7 +35,8 @@ std::vector<std::vector<double>> zGrid(const ParamBounds& bounds, int per_dim) {
 }
 
 ZSweepResult sweepZ(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy, const ParamBounds& bounds,
-                    int per_dim, const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed) {
+                    int per_dim, const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed,
+                    const std::vector<int>& obs_select) {
   const auto grid = zGrid(bounds, per_dim);
   ZSweepResult r;
   r.grid_points = static_cast<int>(grid.size());
@@ -44,7 +47,8 @@ ZSweepResult sweepZ(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy, const P
     bool first = true;
     for (const auto& z : grid) {
       const std::vector<float> zf(z.begin(), z.end());
-      Episode e = rollout(env, tasks[i], seed + i, policy, zf, true, rng, env.horizon());
+      Episode e =
+          rollout(env, tasks[i], seed + i, policy, zf, true, rng, env.horizon(), obs_select);
       if (e.success) ++t.solving_points;
       if (first || e.ret > t.best_return) {
         t.best_return = e.ret;

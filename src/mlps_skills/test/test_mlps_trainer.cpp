@@ -113,6 +113,46 @@ TEST(MlpsTrainer, ObservationScalingNeverAmplifiesADim) {
   for (int k = 0; k < t.contextDim(); ++k) EXPECT_GE(cs.data[k], 1.0f) << "context dim " << k;
 }
 
+// A skill trained on one family runs in courses, whose course-wide entries (y_course, barriers)
+// take values the family never shows: with policy_dims the actor, critics and replay see only
+// the listed entries, and the artifact says so, so LearnedSkill feeds the same inputs.
+TEST(MlpsTrainer, PolicyDimsRestrictWhatTheActorAndTheArtifactRead) {
+  torch::set_num_threads(1);
+  MlpsTrainer t(readSkillTrainConfigString(tinyConfig("{policy_dims: [x, y, proprio, coins]}")));
+  const int proprio = t.envLayout().entry("proprio").size;
+  EXPECT_EQ(t.obsDim(), 3 + proprio);
+  EXPECT_LT(t.obsDim(), t.envLayout().size());
+  EXPECT_EQ(t.policyIndices(), t.envLayout().indices({"x", "y", "proprio", "coins"}));
+  EXPECT_EQ(t.contextSpec().enc_idx, t.layout().indices({"x", "y"}));
+  t.initialize();
+  t.iterate();
+  EXPECT_EQ(t.sac().actor->obs_std.numel(), t.obsDim());
+  SkillMeta meta;
+  t.describeInputs(meta);
+  EXPECT_EQ(meta.layout(), t.envLayout());
+  EXPECT_EQ(meta.policy_inputs, (std::vector<std::string>{"x", "y", "proprio", "coins"}));
+  EXPECT_EQ(meta.policyLayout(), t.layout());
+  EXPECT_EQ(meta.encoder_inputs, (std::vector<std::string>{"x", "y"}));
+}
+
+TEST(MlpsConfig, PolicyDimsMustHoldTheEncoderAndDtwDims) {
+  try {
+    readSkillTrainConfigString(tinyConfig("{policy_dims: [y, proprio]}"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("encoder_dims"), std::string::npos) << what;
+    EXPECT_NE(what.find("x"), std::string::npos) << what;
+    EXPECT_NE(what.find("[y, proprio]"), std::string::npos) << what;
+  }
+  EXPECT_THROW(
+      readSkillTrainConfigString(tinyConfig("{policy_dims: [x, y], dtw_dims: [x, proprio]}")),
+      mlps_sim::ConfigError);
+  // An unknown entry is named when the trainer meets the env's layout.
+  EXPECT_THROW(MlpsTrainer(readSkillTrainConfigString(tinyConfig("{policy_dims: [x, y, lidar]}"))),
+               std::invalid_argument);
+}
+
 TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {
   try {
     readSkillTrainConfigString(tinyConfig("{alpah: 3}"));

@@ -51,6 +51,16 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
     EXPECT_EQ(a.meta.family, cfg.family);
     EXPECT_EQ(a.meta.z_dim, cfg.mlps.latent_dim);
     EXPECT_EQ(a.meta.kind, cfg.mlps.latent_dim > 0 ? "parameterized" : "discrete");
+    if (!cfg.mlps.policy_dims.empty()) {
+      EXPECT_EQ(a.meta.policy_inputs, cfg.mlps.policy_dims);
+    }
+    // The course's HPS calls these skills at every barrier: none may read the course-wide
+    // entries, whose values grow along a course and are never seen in single-family training.
+    for (const char* course_wide : {"y_course", "barriers"}) {
+      EXPECT_EQ(std::count(a.meta.policy_inputs.begin(), a.meta.policy_inputs.end(), course_wide),
+                0)
+          << course_wide;
+    }
     if (cfg.mlps.latent_dim > 0) {
       EXPECT_EQ(a.meta.encoder_inputs, cfg.mlps.encoder_dims);
       // OPML artifacts are the same config without the smoothness loss.

@@ -57,8 +57,10 @@ TEST(ZSweep, IsAMaximumOverTheGridOfTheShippedGoalSkill) {
                                cfg.family, mlps_sim::ConfigReader(cfg.family_config, "family"));
   EigenTanhGaussianPolicy policy(a.weights);
   const std::vector<mlps_sim::TaskParams> tasks = {{-5.0}, {4.0}};
-  const ZSweepResult centre = sweepZ(*env, policy, a.meta.bounds, 1, tasks, 3);
-  const ZSweepResult fine = sweepZ(*env, policy, a.meta.bounds, 3, tasks, 3);
+  const ZSweepResult centre =
+      sweepZ(*env, policy, a.meta.bounds, 1, tasks, 3, a.meta.policyIndices());
+  const ZSweepResult fine =
+      sweepZ(*env, policy, a.meta.bounds, 3, tasks, 3, a.meta.policyIndices());
   EXPECT_EQ(centre.grid_points, 1);
   EXPECT_EQ(fine.grid_points, 9);
   ASSERT_EQ(fine.tasks.size(), 2u);
@@ -71,7 +73,8 @@ TEST(ZSweep, IsAMaximumOverTheGridOfTheShippedGoalSkill) {
   }
   EXPECT_DOUBLE_EQ(fine.coverage, solved / 2.0);
   // Deterministic episodes: the same sweep gives the same numbers.
-  const ZSweepResult again = sweepZ(*env, policy, a.meta.bounds, 3, tasks, 3);
+  const ZSweepResult again =
+      sweepZ(*env, policy, a.meta.bounds, 3, tasks, 3, a.meta.policyIndices());
   EXPECT_DOUBLE_EQ(again.mean_best_return, fine.mean_best_return);
 }
 

@@ -61,6 +61,9 @@ struct SkillMeta {
   Provenance provenance;
 
   mlps_sim::ObsLayout layout() const;
+  // What the actor reads: the policy_inputs entries in order. The context encoder's rows index
+  // into this (the trainer stores only the policy's inputs).
+  mlps_sim::ObsLayout policyLayout() const;
   // Observation indices of the actor's / encoder's inputs (layout order of the names given).
   std::vector<int> policyIndices() const;
   std::vector<int> encoderIndices() const;

@@ -62,22 +62,25 @@ struct MetaTestResult {
 // Per task: `context_episodes` episodes (the first with z from the prior, the later ones with
 // a posterior sample), then the evaluated episode with the posterior mean. encoder may be null
 // for a discrete skill (z dim 0): one evaluated episode per task. Own rng from `seed`.
+// obs_select: the observation indices the policy reads (rollout(); empty = all); `spec`
+// indexes into that selection.
 MetaTestResult metaTest(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
                         ContextEncoderImpl* encoder, const ContextSpec& spec,
                         const MetaTestConfig& cfg, const std::vector<mlps_sim::TaskParams>& tasks,
-                        std::uint64_t seed);
+                        std::uint64_t seed, const std::vector<int>& obs_select);
 
 // Bounds: cfg.repeats meta-tests over all `tasks`, z collected, t% central range per dim.
 struct BoundsResult {
   ParamBounds bounds;
-  std::vector<int> repeat, task;   // per collected z
+  std::vector<int> repeat, task;  // per collected z
   std::vector<MetaTestTask> samples;
   double success_rate = 0, mean_return = 0;  // over every repeat
 };
 BoundsResult collectBounds(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy,
                            ContextEncoderImpl* encoder, const ContextSpec& spec,
                            const MetaTestConfig& mt, const BoundsConfig& bc, int z_dim,
-                           const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed);
+                           const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed,
+                           const std::vector<int>& obs_select);
 
 // CSV: repeat,task,<param names>,z0..,return,success (the embedding figure's input).
 void writeZCsv(const std::string& path, const BoundsResult& b,

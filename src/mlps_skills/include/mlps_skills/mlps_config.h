@@ -24,7 +24,7 @@ struct MetaTestConfig {
   int tasks = 20;            // test tasks drawn from the training distribution (0: the train tasks)
   int context_episodes = 2;  // episodes per task: the first from the prior, then the posterior
   int every = 10;            // iterations between periodic meta-tests (0: never)
-  bool deterministic = true; // mean action in the evaluated episodes
+  bool deterministic = true;  // mean action in the evaluated episodes
 };
 
 struct BoundsConfig {
@@ -44,24 +44,27 @@ struct MlpsConfig {
   std::vector<int> hidden{300, 300};
   double lr = 3e-4;
   double kl_weight = 0.1;
-  int latent_dim = 2;  // 0 = discrete skill: plain SAC, no encoder
+  int latent_dim = 2;                               // 0 = discrete skill: plain SAC, no encoder
   std::vector<std::string> encoder_dims{"x", "y"};  // observation-layout entries (state part)
+  // Layout entries the actor and critics see; empty = every entry. encoder_dims and dtw_dims
+  // must be among them (the context is built from the same stored observations).
+  std::vector<std::string> policy_dims;
   // Ours / PEARL's.
   std::string encoder = "product";  // product (Algorithm 1) | sequential (Algorithm 2)
   bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
   bool context_obs_delta = false;   // add s'[encoder_dims] - s[encoder_dims] to each transition
   int seq_channels = 64, seq_layers = 4, seq_length = 64;  // sequential encoder
-  std::vector<std::string> dtw_dims;  // default: encoder_dims
-  int dtw_length = 50;                // resample trajectories to this many steps first (0: raw)
+  std::vector<std::string> dtw_dims;                       // default: encoder_dims
+  int dtw_length = 50;  // resample trajectories to this many steps first (0: raw)
   std::string dtw_normalization = "mean";  // mean (divide by n + m) | sum
   double encoder_tau = 0.005;              // EMA rate of the target encoder
   SacConfig sac;                           // hidden and lr mirror the keys above
   int batch_size = 256;                    // RL transitions per task in the meta-batch
   int iterations = 200;
-  int initial_steps = 2000;     // per training task, z from the prior
-  int tasks_per_iteration = 5;  // tasks collected per iteration
-  int steps_prior = 400;        // per sampled task: z from the prior (enc + RL buffers)
-  int steps_posterior = 0;      // z from the posterior (enc + RL buffers)
+  int initial_steps = 2000;         // per training task, z from the prior
+  int tasks_per_iteration = 5;      // tasks collected per iteration
+  int steps_prior = 400;            // per sampled task: z from the prior (enc + RL buffers)
+  int steps_posterior = 0;          // z from the posterior (enc + RL buffers)
   int steps_extra_posterior = 600;  // z from the posterior (RL buffer only)
   int train_steps = 1000;           // gradient steps per iteration
   int replay_capacity = 50000;      // RL transitions per task (ring; memory ~ 90 B each)
@@ -84,7 +87,8 @@ struct SkillTrainConfig {
 MlpsConfig readMlpsConfig(const mlps_sim::ConfigReader& r);
 // `profile` overrides the file's `profile:` key when not empty; "none" disables profiles.
 SkillTrainConfig readSkillTrainConfig(const std::string& file, const std::string& profile = "");
-SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::string& profile = "",
+SkillTrainConfig readSkillTrainConfigString(const std::string& yaml,
+                                            const std::string& profile = "",
                                             const std::string& base_dir = ".");
 
 }  // namespace mlps_skills

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
+#include "mlps_skills/artifact.h"
 #include "mlps_skills/encoder.h"
 #include "mlps_skills/losses.h"
 #include "mlps_skills/meta_test.h"
@@ -31,8 +32,8 @@ struct IterationMetrics {
   int iteration = 0;
   long env_steps = 0, train_steps = 0;
   double collect_return = 0, collect_success = 0;  // episodes collected this iteration
-  SacStats sac;                                     // averaged over this iteration's steps
-  double kl = 0, nce = 0, smooth = 0;               // encoder terms (unweighted), averaged
+  SacStats sac;                                    // averaged over this iteration's steps
+  double kl = 0, nce = 0, smooth = 0;              // encoder terms (unweighted), averaged
   bool dtw_active = false;
   double z_norm = 0, z_var = 0;  // mean ||mu|| and mean posterior variance of the meta-batch
   double seconds = 0;            // wall time of this iteration
@@ -67,8 +68,14 @@ class MlpsTrainer {
   long loadCheckpoint(const std::string& dir);
 
   const SkillTrainConfig& config() const { return cfg_; }
+  // What the actor, critics and replay see: the env's observation restricted to policy_dims.
   const mlps_sim::ObsLayout& layout() const { return layout_; }
   int obsDim() const { return obs_dim_; }
+  // The env's whole observation, and where each policy input sits in it (empty: all of it).
+  const mlps_sim::ObsLayout& envLayout() const { return env_layout_; }
+  const std::vector<int>& policyIndices() const { return policy_idx_; }
+  // The artifact fields that say what the skill reads: observation, policy_inputs, encoder_inputs.
+  void describeInputs(SkillMeta& meta) const;
   int actDim() const { return act_dim_; }
   int zDim() const { return cfg_.mlps.latent_dim; }
   int contextDim() const { return ctx_dim_; }
@@ -95,7 +102,8 @@ class MlpsTrainer {
 
   SkillTrainConfig cfg_;
   std::unique_ptr<mlps_sim::Env> env_;
-  mlps_sim::ObsLayout layout_;
+  mlps_sim::ObsLayout env_layout_, layout_;
+  std::vector<int> policy_idx_;
   int obs_dim_ = 0, act_dim_ = 0, ctx_dim_ = 0;
   std::vector<int> enc_idx_, dtw_idx_;
   ContextSpec spec_;

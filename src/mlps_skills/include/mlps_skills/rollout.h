@@ -23,9 +23,20 @@ struct Episode {
 };
 
 // Runs from env.reset(params, seed) for at most max_steps (the episode is cut there, not
-// terminal). z may be empty (discrete skills).
+// terminal). z may be empty (discrete skills). The policy reads, and the episode records, only
+// the observation indices `obs_select` (empty: the whole observation): a skill trained on one
+// family sees the same inputs in a course, whose course-wide entries it must not read.
 Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uint64_t seed,
                 EigenTanhGaussianPolicy& policy, const std::vector<float>& z, bool deterministic,
-                std::mt19937_64& rng, int max_steps);
+                std::mt19937_64& rng, int max_steps, const std::vector<int>& obs_select);
+
+// out = o[idx] as floats (idx empty: all of o).
+void selectObservation(const std::vector<double>& o, const std::vector<int>& idx,
+                       std::vector<float>& out);
+
+// The layout of the named entries of `full` in the given order (empty names: `full`): what a
+// policy reading only those entries sees. Throws std::invalid_argument naming an unknown entry.
+mlps_sim::ObsLayout selectLayout(const mlps_sim::ObsLayout& full,
+                                 const std::vector<std::string>& names);
 
 }  // namespace mlps_skills

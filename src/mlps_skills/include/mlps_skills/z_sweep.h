@@ -16,14 +16,14 @@ struct ZSweepTask {
   mlps_sim::TaskParams params;
   std::vector<double> best_z;  // the grid z with the highest return (the first of equals)
   double best_return = 0;
-  bool solved = false;         // some grid z succeeded
-  int solving_points = 0;      // how many grid z succeeded
+  bool solved = false;     // some grid z succeeded
+  int solving_points = 0;  // how many grid z succeeded
 };
 
 struct ZSweepResult {
   std::vector<ZSweepTask> tasks;
-  int grid_points = 0;       // z evaluated per task
-  double coverage = 0;       // fraction of tasks solved by some grid z
+  int grid_points = 0;  // z evaluated per task
+  double coverage = 0;  // fraction of tasks solved by some grid z
   double mean_best_return = 0;
 };
 
@@ -32,8 +32,10 @@ struct ZSweepResult {
 std::vector<std::vector<double>> zGrid(const ParamBounds& bounds, int per_dim);
 
 // Deterministic episodes (mean actions) of every grid z on every task, each from
-// env.reset(task, seed + task index), up to the env's horizon.
+// env.reset(task, seed + task index), up to the env's horizon; the policy reads the observation
+// indices obs_select (rollout(); empty = all).
 ZSweepResult sweepZ(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy, const ParamBounds& bounds,
-                    int per_dim, const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed);
+                    int per_dim, const std::vector<mlps_sim::TaskParams>& tasks, std::uint64_t seed,
+                    const std::vector<int>& obs_select);
 
 }  // namespace mlps_skills

@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "artifact_tools.h"
+#include "mlps_skills/artifact_tools.h"
 #include "mlps_skills/rollout.h"
 
 namespace mlps_skills {

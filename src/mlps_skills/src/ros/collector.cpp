@@ -1,4 +1,5 @@
 #include "collector.h"
+#include "mlps_skills/rollout.h"
 #include "mlps_skills/threads.h"
 
 #include <mlps_msgs/Command.h>
@@ -43,12 +44,16 @@ CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
   try {
     return readCollectorConfig(mlps_sim::ConfigReader(root, ""));
   } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("collector parameters under " + pnh.getNamespace() + ": " + e.what());
+    throw mlps_sim::ConfigError("collector parameters under " + pnh.getNamespace() + ": " +
+                                e.what());
   }
 }
 
 Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
-    : nh_(nh), cfg_(std::move(cfg)), gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)), rng_(cfg_.seed) {
+    : nh_(nh),
+      cfg_(std::move(cfg)),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)),
+      rng_(cfg_.seed) {
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &Collector::onObservation, this,
@@ -84,8 +89,9 @@ void Collector::refreshPolicy() {
     encoder_ = std::move(enc);
     loaded_ = before;
     bound_ = false;
-    ROS_INFO("collector: %s %s (z dim %d, %s)", first ? "acting with" : "reloaded", cfg_.artifact.c_str(),
-             policy_->info().z_dim, encoder_.net ? "posterior z from its encoder" : "no encoder");
+    ROS_INFO("collector: %s %s (z dim %d, %s)", first ? "acting with" : "reloaded",
+             cfg_.artifact.c_str(), policy_->info().z_dim,
+             encoder_.net ? "posterior z from its encoder" : "no encoder");
   } catch (const std::exception& e) {
     loaded_ = before;  // not retried until it changes again
     ROS_WARN("collector: keeping the current policy: %s", e.what());
@@ -105,14 +111,18 @@ void Collector::action(const mlps_msgs::Observation& o, std::vector<double>& a) 
   for (auto& v : a) v = u(rng_);
 }
 
-bool Collector::episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z, Episode& e) {
+bool Collector::episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z,
+                        Episode& e) {
   if (policy_) policy_->begin(z);
   // The robot's action dim is not in the observation: the policy's, else the first command's
   // length that sim_node accepts is the point robot's 2 (set `artifact` for other robots).
   std::vector<double> a(policy_ ? policy_->meta().action_dim : 2, 0.0);
-  const int od = static_cast<int>(first.data.size());
+  // The encoder's context holds the policy's inputs only, as the trainer stores them.
+  const std::vector<int> select = policy_ ? policy_->meta().policyIndices() : std::vector<int>{};
   e = Episode();
-  e.obs_dim = od;
+  e.obs_dim =
+      select.empty() ? static_cast<int>(first.data.size()) : static_cast<int>(select.size());
+  std::vector<float> row;
   e.act_dim = static_cast<int>(a.size());
   mlps_msgs::Observation::ConstPtr obs = boost::make_shared<mlps_msgs::Observation>(first);
   while (ros::ok() && !obs->done) {
@@ -135,10 +145,12 @@ bool Collector::episode(int task, const mlps_msgs::Observation& first, const std
       next = latest_;
     }
     // The episode as the encoder's context sees it (sim_node publishes the same Transition).
-    e.obs.insert(e.obs.end(), obs->data.begin(), obs->data.end());
+    selectObservation(obs->data, select, row);
+    e.obs.insert(e.obs.end(), row.begin(), row.end());
     e.action.insert(e.action.end(), a.begin(), a.end());
     e.reward.push_back(static_cast<float>(next->reward));
-    e.next_obs.insert(e.next_obs.end(), next->data.begin(), next->data.end());
+    selectObservation(next->data, select, row);
+    e.next_obs.insert(e.next_obs.end(), row.begin(), row.end());
     e.terminal.push_back(next->done && next->reason != "timeout" ? 1.0f : 0.0f);
     e.ret += next->reward;
     ++e.steps;
@@ -174,7 +186,8 @@ bool Collector::visit(int task) {
     std::vector<double> z;
     if (policy_) {
       z = v.nextZ(encoder_.net ? &encoder_ : nullptr, policy_->info().z_dim, gen_);
-      const bool posterior = v.phase() != CollectionPhase::Prior && encoder_.net && !v.context().empty();
+      const bool posterior =
+          v.phase() != CollectionPhase::Prior && encoder_.net && !v.context().empty();
       if (posterior) ++posterior_episodes_;
     }
     Episode e;
@@ -199,8 +212,8 @@ int Collector::run() {
   for (int round = 0; ros::ok() && (cfg_.rounds == 0 || round < cfg_.rounds); ++round) {
     for (int i = 0; i < cfg_.tasks && ros::ok(); ++i)
       if (!visit(cfg_.first_task + i)) return 1;
-    ROS_INFO("collector: round %d done: %ld episodes (%ld with posterior z), %ld steps", round + 1, episodes_,
-             posterior_episodes_, steps_);
+    ROS_INFO("collector: round %d done: %ld episodes (%ld with posterior z), %ld steps", round + 1,
+             episodes_, posterior_episodes_, steps_);
   }
   return 0;
 }

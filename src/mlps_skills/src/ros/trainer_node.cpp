@@ -9,15 +9,16 @@
 
 #include <filesystem>
 
-#include "artifact_tools.h"
 #include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_skills/artifact_tools.h"
 
 namespace mlps_skills {
 
 TrainerNodeConfig readTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   TrainerNodeConfig c;
   r.get("skill_config", c.skill_config);
-  if (c.skill_config.empty()) r.fail("skill_config", "", "a skill training config file (config/skills/*.yaml)");
+  if (c.skill_config.empty())
+    r.fail("skill_config", "", "a skill training config file (config/skills/*.yaml)");
   r.get("profile", c.profile);
   r.get("topics", c.topics);
   r.get("bags", c.bags);
@@ -40,18 +41,22 @@ TrainerNodeConfig TrainerNode::loadConfig(const ros::NodeHandle& pnh) {
   try {
     return readTrainerNodeConfig(mlps_sim::ConfigReader(root, ""));
   } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("trainer_node parameters under " + pnh.getNamespace() + ": " + e.what());
+    throw mlps_sim::ConfigError("trainer_node parameters under " + pnh.getNamespace() + ": " +
+                                e.what());
   }
 }
 
 TrainerNode::TrainerNode(ros::NodeHandle nh, TrainerNodeConfig cfg)
-    : nh_(nh), cfg_(std::move(cfg)), train_cfg_(readSkillTrainConfig(cfg_.skill_config, cfg_.profile)) {
+    : nh_(nh),
+      cfg_(std::move(cfg)),
+      train_cfg_(readSkillTrainConfig(cfg_.skill_config, cfg_.profile)) {
   trainer_ = std::make_unique<StreamTrainer>(train_cfg_, cfg_.stream);
   for (const auto& t : cfg_.topics)
     subs_.push_back(nh_.subscribe(t, 10000, &TrainerNode::onTransition, this));
   ROS_INFO("trainer_node: skill '%s' (%s x %s), %d tasks, %zu topics, %zu bags -> %s",
            train_cfg_.name.c_str(), train_cfg_.robot.c_str(), train_cfg_.family.c_str(),
-           train_cfg_.mlps.train_tasks, cfg_.topics.size(), cfg_.bags.size(), artifactDir().c_str());
+           train_cfg_.mlps.train_tasks, cfg_.topics.size(), cfg_.bags.size(),
+           artifactDir().c_str());
 }
 
 std::string TrainerNode::artifactDir() const { return cfg_.out_dir + "/" + train_cfg_.name; }
@@ -80,8 +85,10 @@ void TrainerNode::readBags() {
   for (const auto& file : cfg_.bags) {
     rosbag::Bag bag(file, rosbag::bagmode::Read);
     std::unique_ptr<rosbag::View> view;
-    if (cfg_.bag_topic.empty()) view = std::make_unique<rosbag::View>(bag, rosbag::TypeQuery("mlps_msgs/Transition"));
-    else view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(cfg_.bag_topic));
+    if (cfg_.bag_topic.empty())
+      view = std::make_unique<rosbag::View>(bag, rosbag::TypeQuery("mlps_msgs/Transition"));
+    else
+      view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(cfg_.bag_topic));
     long n = 0;
     for (const rosbag::MessageInstance& mi : *view) {
       if (auto m = mi.instantiate<mlps_msgs::Transition>()) {
@@ -89,7 +96,8 @@ void TrainerNode::readBags() {
         ++n;
       }
     }
-    ROS_INFO("trainer_node: %s: %ld transitions (%s)", file.c_str(), n, trainer_->readiness().c_str());
+    ROS_INFO("trainer_node: %s: %ld transitions (%s)", file.c_str(), n,
+             trainer_->readiness().c_str());
   }
 }
 
@@ -110,7 +118,8 @@ std::string TrainerNode::writeArtifact() {
     metrics["bounds_meta_test"] = 1.0;
     metrics["bounds_success"] = b.success_rate;
     metrics["bounds_samples"] = static_cast<double>(b.samples.size());
-    what = "bounds from " + std::to_string(b.samples.size()) + " meta-test z, success " + std::to_string(b.success_rate);
+    what = "bounds from " + std::to_string(b.samples.size()) + " meta-test z, success " +
+           std::to_string(b.success_rate);
     for (int k = 0; k < b.bounds.dim(); ++k)
       what += ", z" + std::to_string(k) + " in [" + std::to_string(b.bounds.lower[k]) + ", " +
               std::to_string(b.bounds.upper[k]) + "]";
@@ -118,7 +127,8 @@ std::string TrainerNode::writeArtifact() {
     // Not the paper's bounds: +-bounds_sigma of the N(0, I) prior, and the artifact says so.
     metrics["bounds_meta_test"] = 0.0;
     metrics["bounds_prior_sigma"] = cfg_.stream.bounds_sigma;
-    what = a.meta.z_dim > 0 ? "prior bounds +-" + std::to_string(cfg_.stream.bounds_sigma) : "discrete skill";
+    what = a.meta.z_dim > 0 ? "prior bounds +-" + std::to_string(cfg_.stream.bounds_sigma)
+                            : "discrete skill";
   }
   saveArtifact(artifactDir(), a.meta, a.weights);
   return what;
@@ -140,7 +150,8 @@ int TrainerNode::run() {
     }
     if (!trainer_->ready()) {
       if (!live) {
-        ROS_ERROR("trainer_node: the bags do not hold enough data: %s", trainer_->readiness().c_str());
+        ROS_ERROR("trainer_node: the bags do not hold enough data: %s",
+                  trainer_->readiness().c_str());
         return 1;
       }
       if ((ros::WallTime::now() - last_wait_log).toSec() > 5.0) {
@@ -151,8 +162,11 @@ int TrainerNode::run() {
       continue;
     }
     const IterationMetrics im = trainer_->round();
-    ROS_INFO("trainer_node: round %d: %ld transitions, %ld train steps, q_loss %.4f, policy_loss %.4f (%.2f s)",
-             trainer_->rounds(), trainer_->added(), im.train_steps, im.sac.q_loss, im.sac.policy_loss, im.seconds);
+    ROS_INFO(
+        "trainer_node: round %d: %ld transitions, %ld train steps, q_loss %.4f, policy_loss %.4f "
+        "(%.2f s)",
+        trainer_->rounds(), trainer_->added(), im.train_steps, im.sac.q_loss, im.sac.policy_loss,
+        im.seconds);
     const bool last = cfg_.max_rounds > 0 && trainer_->rounds() >= cfg_.max_rounds;
     if (trainer_->rounds() % cfg_.artifact_every == 0 || last) {
       std::filesystem::create_directories(cfg_.out_dir);

@@ -5,8 +5,8 @@
 // over the central 90% of its range, the paper's {-9, -4.5, 0, 4.5, 9} for ant-goal with N = 5;
 // else sampled and sorted), the posterior z of a meta-test on each, then M successful rollouts
 // per task with stochastic actions (up to 20 M tries; --all-episodes: M rollouts, successful or
-// not); the distance of every same-task pair and every neighbour-task pair over the DTW dims, under DTW (the
-// smoothness loss's dtw_length / dtw_normalization) and under the pointwise distance (both
+// not); the distance of every same-task pair and every neighbour-task pair over the DTW dims, under
+// DTW (the smoothness loss's dtw_length / dtw_normalization) and under the pointwise distance (both
 // resampled to one length, mean per-step distance). Prints `CV <same|neighbour> <dtw|euclidean>
 // <value>` (std / mean over those pairs). --config: the env and the DTW settings from the
 // training config (the encoder and meta-test always from the artifact, which its weights match);
@@ -21,18 +21,15 @@
 #include <string>
 
 #include "mlps_skills/artifact.h"
+#include "mlps_skills/artifact_tools.h"
 #include "mlps_skills/distance_cv.h"
 #include "mlps_skills/meta_test.h"
+#include "mlps_skills/mlps_config.h"
 #include "mlps_skills/threads.h"
-#include "mlps_skills/torch_weights.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
 namespace {
-
-YAML::Node section(const YAML::Node& n, const char* key) {
-  return n[key] ? YAML::Clone(n[key]) : YAML::Node(YAML::NodeType::Map);
-}
 
 double mean(const std::vector<TrajectoryPair>& pairs, bool same, bool use_dtw) {
   double s = 0;
@@ -62,13 +59,20 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--artifact") dir = next();
-    else if (a == "--config") config = next();
-    else if (a == "--tasks") n_tasks = std::stoi(next());
-    else if (a == "--episodes") episodes = std::stoi(next());
-    else if (a == "--seed") seed = std::stol(next());
-    else if (a == "--out") out = next();
-    else if (a == "--all-episodes") all_episodes = true;
+    if (a == "--artifact")
+      dir = next();
+    else if (a == "--config")
+      config = next();
+    else if (a == "--tasks")
+      n_tasks = std::stoi(next());
+    else if (a == "--episodes")
+      episodes = std::stoi(next());
+    else if (a == "--seed")
+      seed = std::stol(next());
+    else if (a == "--out")
+      out = next();
+    else if (a == "--all-episodes")
+      all_episodes = true;
     else {
       dir.clear();
       break;
@@ -83,34 +87,24 @@ int main(int argc, char** argv) {
   try {
     Artifact art = loadArtifact(dir);
     const SkillMeta& meta = art.meta;
-    if (meta.z_dim == 0) throw std::runtime_error("'" + dir + "' is a discrete skill: no z to infer");
-    YAML::Node hp = YAML::Clone(meta.hyperparameters);
-    YAML::Node env_node = section(hp, "env");
-    hp.remove("env");
-    const MlpsConfig m = readMlpsConfig(mlps_sim::ConfigReader(hp, "hyperparameters"));
-    std::string robot = meta.robot, family = meta.family;
-    YAML::Node rc = section(env_node, "robot_config"), fc = section(env_node, "family_config");
+    if (meta.z_dim == 0)
+      throw std::runtime_error("'" + dir + "' is a discrete skill: no z to infer");
+    const MlpsConfig m = artifactMlpsConfig(meta);
     MlpsConfig dtw_cfg = m;
-    if (!config.empty()) {
+    std::unique_ptr<mlps_sim::Env> env;
+    if (config.empty()) {
+      env = makeArtifactEnv(meta);
+    } else {
       SkillTrainConfig c = readSkillTrainConfig(config);
       if (c.robot != meta.robot || c.family != meta.family)
-        throw std::runtime_error(config + " is " + c.robot + " x " + c.family + "; the artifact is " +
-                                 meta.robot + " x " + meta.family);
-      rc = c.robot_config;
-      fc = c.family_config;
+        throw std::runtime_error(config + " is " + c.robot + " x " + c.family +
+                                 "; the artifact is " + meta.robot + " x " + meta.family);
+      env = makeArtifactEnv(meta, c.robot_config, c.family_config);
       dtw_cfg = c.mlps;
     }
-    auto env = mlps_sim::makeEnv(robot, mlps_sim::ConfigReader(rc, "robot_config"), family,
-                                 mlps_sim::ConfigReader(fc, "family_config"));
-    mlps_sim::Rng probe(0);
-    env->reset(env->family().sample(probe), 0);
-    if (!(env->layout() == meta.layout()))
-      throw std::runtime_error("the environment's observation layout differs from the artifact's");
     EigenTanhGaussianPolicy policy(art.weights);
-    const ContextSpec spec = makeContextSpec(m, env->layout(), meta.encoder_inputs, env->actionDim());
-    auto encoder = makeEncoder(makeEncoderSpec(m, spec, meta.z_dim));
-    importModule(*encoder, "encoder.", art.weights);
-    encoder->eval();
+    const ArtifactEncoder enc = loadArtifactEncoder(art);
+    const std::vector<int> obs_select = meta.policyIndices();
 
     // Tasks ordered along the hidden parameter, so that t and t + 1 are neighbours.
     const auto& ps = env->family().paramSpec();
@@ -124,9 +118,10 @@ int main(int argc, char** argv) {
       for (int i = 0; i < n_tasks; ++i) tasks.push_back(env->family().sample(r));
       std::sort(tasks.begin(), tasks.end());
     }
-    const MetaTestResult mt =
-        metaTest(*env, policy, encoder.get(), spec, m.meta_test, tasks, static_cast<std::uint64_t>(seed));
-    const std::vector<int> dims = env->layout().indices(dtw_cfg.dtw_dims);
+    const MetaTestResult mt = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks,
+                                       static_cast<std::uint64_t>(seed), obs_select);
+    const std::vector<int> dims =
+        meta.policyLayout().indices(dtw_cfg.dtw_dims);  // episodes hold the policy's inputs
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed) + 1);
     std::vector<std::vector<Eigen::MatrixXd>> trajs(tasks.size());
     int successes = 0, rollouts = 0;
@@ -134,8 +129,10 @@ int main(int argc, char** argv) {
       const std::vector<float> z(mt.tasks[t].z.begin(), mt.tasks[t].z.end());
       int tries = 0, ok = 0;
       // The paper compares success trajectories: a failed one (stuck at the wall) is another shape.
-      while (static_cast<int>(trajs[t].size()) < episodes && tries < (all_episodes ? episodes : 20 * episodes)) {
-        Episode ep = rollout(*env, tasks[t], rng(), policy, z, /*deterministic=*/false, rng, env->horizon());
+      while (static_cast<int>(trajs[t].size()) < episodes &&
+             tries < (all_episodes ? episodes : 20 * episodes)) {
+        Episode ep = rollout(*env, tasks[t], rng(), policy, z, /*deterministic=*/false, rng,
+                             env->horizon(), obs_select);
         ++tries;
         ok += ep.success ? 1 : 0;
         if (ep.success || all_episodes) trajs[t].push_back(ep.states(dims));
@@ -143,7 +140,8 @@ int main(int argc, char** argv) {
       successes += ok;
       rollouts += tries;
       std::printf("task %zu %s=%.3f z=[", t, ps.names[0].c_str(), tasks[t][0]);
-      for (size_t k = 0; k < mt.tasks[t].z.size(); ++k) std::printf("%s%.3f", k ? ", " : "", mt.tasks[t].z[k]);
+      for (size_t k = 0; k < mt.tasks[t].z.size(); ++k)
+        std::printf("%s%.3f", k ? ", " : "", mt.tasks[t].z[k]);
       std::printf("] rollouts %d success %d kept %zu\n", tries, ok, trajs[t].size());
     }
     DistanceSettings ds;
@@ -152,18 +150,20 @@ int main(int argc, char** argv) {
     const DistanceCvResult r = distanceCv(trajs, ds);
     int n_same = 0;
     for (const auto& p : r.pairs) n_same += p.same_task ? 1 : 0;
-    std::printf("rollouts %d (success %.3f), pairs same %d neighbour %d, dtw_length %d, "
-                "dtw_normalization %s\n",
-                rollouts, static_cast<double>(successes) / rollouts, n_same,
-                static_cast<int>(r.pairs.size()) - n_same, ds.length, dtw_cfg.dtw_normalization.c_str());
+    std::printf(
+        "rollouts %d (success %.3f), pairs same %d neighbour %d, dtw_length %d, "
+        "dtw_normalization %s\n",
+        rollouts, static_cast<double>(successes) / rollouts, n_same,
+        static_cast<int>(r.pairs.size()) - n_same, ds.length, dtw_cfg.dtw_normalization.c_str());
     for (bool same : {true, false}) {
       const char* g = same ? "same" : "neighbour";
       std::printf("MEAN %s dtw %.6g\nMEAN %s euclidean %.6g\n", g, mean(r.pairs, same, true), g,
                   mean(r.pairs, same, false));
     }
-    std::printf("CV same dtw %.6g\nCV same euclidean %.6g\nCV neighbour dtw %.6g\n"
-                "CV neighbour euclidean %.6g\n",
-                r.same_dtw, r.same_euclidean, r.neighbour_dtw, r.neighbour_euclidean);
+    std::printf(
+        "CV same dtw %.6g\nCV same euclidean %.6g\nCV neighbour dtw %.6g\n"
+        "CV neighbour euclidean %.6g\n",
+        r.same_dtw, r.same_euclidean, r.neighbour_dtw, r.neighbour_euclidean);
     if (!out.empty()) {
       std::ofstream f(out);
       if (!f) throw std::runtime_error("cannot write '" + out + "'");

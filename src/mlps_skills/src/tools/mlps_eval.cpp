@@ -16,9 +16,9 @@
 #include <string>
 
 #include "mlps_skills/artifact.h"
+#include "mlps_skills/artifact_tools.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/threads.h"
-#include "mlps_skills/torch_weights.h"
 #include "mlps_skills/z_sweep.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
@@ -39,16 +39,26 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--artifact") dir = next();
-    else if (a == "--tasks") tasks = std::stoi(next());
-    else if (a == "--seed") seed = std::stol(next());
-    else if (a == "--episodes") episodes = std::stoi(next());
-    else if (a == "--bounds") bounds = true;
-    else if (a == "--repeats") repeats = std::stoi(next());
-    else if (a == "--percent") percent = std::stod(next());
-    else if (a == "--z-csv") zcsv = next();
-    else if (a == "--write-bounds") bounds = write_bounds = true;
-    else if (a == "--sweep") sweep = std::stoi(next());
+    if (a == "--artifact")
+      dir = next();
+    else if (a == "--tasks")
+      tasks = std::stoi(next());
+    else if (a == "--seed")
+      seed = std::stol(next());
+    else if (a == "--episodes")
+      episodes = std::stoi(next());
+    else if (a == "--bounds")
+      bounds = true;
+    else if (a == "--repeats")
+      repeats = std::stoi(next());
+    else if (a == "--percent")
+      percent = std::stod(next());
+    else if (a == "--z-csv")
+      zcsv = next();
+    else if (a == "--write-bounds")
+      bounds = write_bounds = true;
+    else if (a == "--sweep")
+      sweep = std::stoi(next());
     else {
       std::fprintf(stderr,
                    "usage: mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] "
@@ -64,32 +74,17 @@ int main(int argc, char** argv) {
   try {
     Artifact art = loadArtifact(dir);
     const SkillMeta& meta = art.meta;
-    YAML::Node hp = YAML::Clone(meta.hyperparameters);
-    YAML::Node env_node = hp["env"] ? YAML::Clone(hp["env"]) : YAML::Node(YAML::NodeType::Map);
-    hp.remove("env");
-    MlpsConfig m = readMlpsConfig(mlps_sim::ConfigReader(hp, "hyperparameters"));
+    MlpsConfig m = artifactMlpsConfig(meta);
     if (tasks >= 0) m.meta_test.tasks = tasks;
     if (episodes >= 1) m.meta_test.context_episodes = episodes;
     if (repeats >= 1) m.bounds.repeats = repeats;
     if (percent > 0) m.bounds.percent = percent;
-    YAML::Node rc = env_node["robot_config"] ? env_node["robot_config"] : YAML::Node(YAML::NodeType::Map);
-    YAML::Node fc = env_node["family_config"] ? env_node["family_config"] : YAML::Node(YAML::NodeType::Map);
-    auto env = mlps_sim::makeEnv(meta.robot, mlps_sim::ConfigReader(rc, "robot_config"), meta.family,
-                                 mlps_sim::ConfigReader(fc, "family_config"));
-    mlps_sim::Rng probe(0);
-    env->reset(env->family().sample(probe), 0);
-    if (!(env->layout() == meta.layout()))
-      throw std::runtime_error("the environment's observation layout differs from the artifact's");
+    auto env = makeArtifactEnv(meta);  // throws if its layout differs from the artifact's
     EigenTanhGaussianPolicy policy(art.weights);
-    ContextSpec spec;
-    std::shared_ptr<ContextEncoderImpl> encoder;
-    if (meta.z_dim > 0) {
-      spec = makeContextSpec(m, env->layout(), meta.encoder_inputs, env->actionDim());
-      const EncoderSpec es = makeEncoderSpec(m, spec, meta.z_dim);
-      encoder = makeEncoder(es);
-      importModule(*encoder, "encoder.", art.weights);
-      encoder->eval();
-    }
+    const ArtifactEncoder enc = loadArtifactEncoder(art);
+    const ContextSpec& spec = enc.spec;
+    ContextEncoderImpl* encoder = enc.net.get();
+    const std::vector<int> obs_select = meta.policyIndices();
     auto sample = [&](int n, std::uint64_t s) {
       mlps_sim::Rng r(s);
       std::vector<mlps_sim::TaskParams> out;
@@ -98,13 +93,14 @@ int main(int argc, char** argv) {
     };
     const int n = m.meta_test.tasks > 0 ? m.meta_test.tasks : m.train_tasks;
     const auto test_tasks = sample(n, static_cast<std::uint64_t>(seed));
-    MetaTestResult r = metaTest(*env, policy, encoder.get(), spec, m.meta_test, test_tasks,
-                                static_cast<std::uint64_t>(seed));
+    MetaTestResult r = metaTest(*env, policy, encoder, spec, m.meta_test, test_tasks,
+                                static_cast<std::uint64_t>(seed), obs_select);
     const auto& names = env->family().paramSpec().names;
     for (size_t i = 0; i < r.tasks.size(); ++i) {
       const auto& t = r.tasks[i];
       std::printf("task %zu", i);
-      for (size_t k = 0; k < t.params.size(); ++k) std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
+      for (size_t k = 0; k < t.params.size(); ++k)
+        std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
       std::printf(" z=[");
       for (size_t k = 0; k < t.z.size(); ++k) std::printf("%s%.3f", k ? ", " : "", t.z[k]);
       std::printf("] return %.2f success %d steps %d\n", t.ret, t.success ? 1 : 0, t.steps);
@@ -116,13 +112,16 @@ int main(int argc, char** argv) {
         throw std::runtime_error("--sweep needs a parameterized skill with bounds (z dim " +
                                  std::to_string(meta.z_dim) + ", bounds dim " +
                                  std::to_string(meta.bounds.dim()) + ")");
-      ZSweepResult zs = sweepZ(*env, policy, meta.bounds, sweep, test_tasks, static_cast<std::uint64_t>(seed));
+      ZSweepResult zs = sweepZ(*env, policy, meta.bounds, sweep, test_tasks,
+                               static_cast<std::uint64_t>(seed), obs_select);
       for (size_t i = 0; i < zs.tasks.size(); ++i) {
         const auto& t = zs.tasks[i];
         std::printf("sweep task %zu", i);
-        for (size_t k = 0; k < t.params.size(); ++k) std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
+        for (size_t k = 0; k < t.params.size(); ++k)
+          std::printf(" %s=%.3f", names[k].c_str(), t.params[k]);
         std::printf(" best z=[");
-        for (size_t k = 0; k < t.best_z.size(); ++k) std::printf("%s%.3f", k ? ", " : "", t.best_z[k]);
+        for (size_t k = 0; k < t.best_z.size(); ++k)
+          std::printf("%s%.3f", k ? ", " : "", t.best_z[k]);
         std::printf("] return %.2f solved %d by %d of %d z\n", t.best_return, t.solved ? 1 : 0,
                     t.solving_points, zs.grid_points);
       }
@@ -133,8 +132,8 @@ int main(int argc, char** argv) {
       // The training tasks exactly as the trainer drew them: first draw of mt19937_64(seed).
       std::mt19937_64 rng(meta.provenance.seed);
       auto train = sample(m.train_tasks, rng());
-      BoundsResult b = collectBounds(*env, policy, encoder.get(), spec, m.meta_test, m.bounds,
-                                     meta.z_dim, train, static_cast<std::uint64_t>(seed) + 31337);
+      BoundsResult b = collectBounds(*env, policy, encoder, spec, m.meta_test, m.bounds, meta.z_dim,
+                                     train, static_cast<std::uint64_t>(seed) + 31337, obs_select);
       std::printf("bounds (%.1f%% central range over %zu z, success %.3f):", m.bounds.percent,
                   b.samples.size(), b.success_rate);
       for (int k = 0; k < b.bounds.dim(); ++k)

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "artifact_tools.h"
 #include "collection.h"
+#include "mlps_skills/artifact_tools.h"
 #include "mlps_skills/stream_trainer.h"
 
 namespace mlps_skills {
@@ -62,9 +62,9 @@ TEST(TaskVisit, RunsPriorThenPosteriorThenExtraPhasesOfWholeEpisodes) {
     v.add(fakeEpisode(3, 2, 60, 0.0f));
   }
   // 2 x 60 >= 100 prior, 60 >= 50 posterior, 2 x 60 >= 100 extra.
-  const std::vector<CollectionPhase> want = {CollectionPhase::Prior, CollectionPhase::Prior,
-                                             CollectionPhase::Posterior, CollectionPhase::ExtraPosterior,
-                                             CollectionPhase::ExtraPosterior};
+  const std::vector<CollectionPhase> want = {
+      CollectionPhase::Prior, CollectionPhase::Prior, CollectionPhase::Posterior,
+      CollectionPhase::ExtraPosterior, CollectionPhase::ExtraPosterior};
   EXPECT_EQ(phases, want);
   EXPECT_EQ(v.context().size(), 3u);  // the extra-posterior episodes are not context
   EXPECT_EQ(v.steps(CollectionPhase::Prior), 120);

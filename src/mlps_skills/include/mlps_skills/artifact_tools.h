@@ -1,5 +1,5 @@
-// What the ROS actor-learner nodes need from a skill artifact beyond acting (ROS-free; it lives
-// beside the nodes that use it): the env it was trained on, its context encoder, and the
+// What evaluating or retraining a skill artifact needs beyond acting (mlps_eval, dtw_cv, the
+// collector and trainer nodes): the env it was trained on, its context encoder, and the
 // parameter bounds of Sec. 3.2 computed exactly as mlps_train and `mlps_eval --bounds` compute
 // them (collectBounds: repeated meta-tests in an in-process copy of the env).
 #pragma once
@@ -23,6 +23,10 @@ MlpsConfig artifactMlpsConfig(const SkillMeta& meta);
 // The env of the artifact's robot and family with its stored robot/family configs (reset once,
 // so its layout is known). Throws if its observation layout differs from the artifact's.
 std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta);
+// The same robot and family with other configs (e.g. a wider task range); the layout must match.
+std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta,
+                                               const YAML::Node& robot_config,
+                                               const YAML::Node& family_config);
 
 // The context encoder phi(z | context) of an artifact: its `encoder.*` weights in the network
 // the hyperparameters describe, in eval mode, and what one context row is. `net` is null for a

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""rostest of the shipped artifacts (launched by test/hps_solve_learned.test): hps_node with the
+shipped HPS policy calls the shipped MLPS skills on skill_server and solves the 2-barrier point
+course through ROS, one call per barrier (goal, then bridge). Waits are on events with wall-clock
+timeouts (test_hps_solve.py says why)."""
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+from mlps_msgs.msg import HpsDecision, SolveGoal
+from test_hps_solve import SOLVE_TIMEOUT, Inbox, connect_solve
+
+SKILLS = ("goal", "bridge", "gather", "box")  # config/hps/solve/point_course_2b_learned_skills.yaml
+
+
+class HpsSolveLearnedTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_hps_solve_learned")
+        cls.decisions = Inbox("/hps_node/decision", HpsDecision)
+        cls.solve = connect_solve()
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and cls.decisions.sub.get_num_connections() == 0:
+            time.sleep(0.01)
+
+    def test_solves_the_two_barrier_course_with_the_shipped_skills(self):
+        n_dec = self.decisions.count()
+        done = threading.Event()
+        self.solve.send_goal(SolveGoal(reset=True), done_cb=lambda state, result: done.set())
+        self.assertTrue(done.wait(SOLVE_TIMEOUT), "no Solve result within %.0f s" % SOLVE_TIMEOUT)
+        state, r = self.solve.get_state(), self.solve.get_result()
+        self.assertEqual(state, GoalStatus.SUCCEEDED, r)
+        self.assertTrue(r.success, r)
+        self.assertEqual(r.reason, "success")
+        self.assertAlmostEqual(r.total_return, 110.0, places=6)  # +5 +5 per barrier, +100 at the end
+        self.assertEqual(r.steps, 2)  # one call per barrier
+        last = self.decisions.wait(lambda d: d.done, 30, start=n_dec)
+        self.assertIsNotNone(last, "no final decision on /hps_node/decision")
+        ds = self.decisions.since(n_dec)
+        self.assertEqual([d.skill for d in ds], ["goal", "bridge"])  # the learned skills, by name
+        for d in ds:
+            self.assertEqual(SKILLS[d.k], d.skill)
+        self.assertTrue(ds[0].subtask_done, ds[0])  # ended at the first barrier
+        self.assertTrue(ds[1].success, ds[1])
+        self.assertEqual(ds[1].outcome_name, "SUCCEEDED")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("mlps_sim", "hps_solve_learned", HpsSolveLearnedTest)
