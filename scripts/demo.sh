@@ -5,7 +5,8 @@
 # separate ROS nodes. Prints each high-level decision (skill, z, Q, outcome) and the result, and
 # exits 0 only if the course was solved. Needs a sourced devel/setup.bash. Extra arguments go to
 # roslaunch (e.g. headless:=false for rviz). DEMO=2b runs the 2-barrier course with the rostest's
-# fixture artifact instead (solve.launch's defaults).
+# fixture artifact instead (solve.launch's defaults); DEMO=2b_learned the 2-barrier course with
+# the shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
@@ -16,10 +17,14 @@ export OPENBLAS_NUM_THREADS=1
 log=$(mktemp /tmp/mlps_demo.XXXXXX.log)
 trap 'rm -f "$log"' EXIT
 course=()
-if [ "${DEMO:-10b3c}" = "10b3c" ]; then
-  course=("artifact:=$here/artifacts/hps/point_course_10b3c_scripted"
-          "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10")
-fi
+case "${DEMO:-10b3c}" in
+  10b3c) course=("artifact:=$here/artifacts/hps/point_course_10b3c_scripted"
+                 "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10") ;;
+  2b_learned) course=("artifact:=$here/artifacts/hps/point_course_2b_learned"
+                      "skill_config:=$here/config/hps/solve/point_course_2b_learned_skills.yaml" "max_decisions:=4") ;;
+  2b) ;;
+  *) echo "demo: DEMO must be 10b3c, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
+esac
 echo "demo: roslaunch launch/solve.launch solve_on_start:=true ${course[*]#$here/} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.
 timeout -s INT 300 roslaunch -p "$port" "$here/launch/solve.launch" solve_on_start:=true "${course[@]}" "$@" 2>&1 |
