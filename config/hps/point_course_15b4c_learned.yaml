@@ -1,0 +1,40 @@
+# MLPS+HPS on the point course 15b-4c (adds box): point_course_15b4c_scripted.yaml (same task,
+# agent and budget) with the shipped MLPS skills instead of the scripted controllers.
+# Skill artifacts: artifacts/point/ (fast profile; artifacts/README.md), paths relative to this file.
+# Every key is documented in config/hps/README.md.
+seed: 0
+env:
+  robot: point
+  family: course
+  family_config:           # = config/families/course_15b4c.yaml
+    families: [goal, bridge, gather, box]
+    n_barriers: 15
+    seed: 0
+    reward: sparse
+    per_barrier_reward: 5.0
+    final_reward: 100.0
+    steps_per_barrier: 400
+    goal: {}
+    bridge: {}
+    gather: {}
+    box: {}
+skills:
+  - {name: goal, kind: learned, artifact: ../../artifacts/point/goal, duration: 200}
+  - {name: bridge, kind: learned, artifact: ../../artifacts/point/bridge, duration: 150}
+  - {name: gather, kind: learned, artifact: ../../artifacts/point/gather, duration: 250}
+  - {name: box, kind: learned, artifact: ../../artifacts/point/box, duration: 300}
+tpamdp:
+  state: [x, y_course, barriers]
+  max_decisions: 15
+agent:
+  algorithm: hps
+  state_mean: [0.0, 150.0, 7.5]
+  state_std: [5.0, 150.0, 7.5]
+  discrete_update: expected
+  discrete_entropy: 1.0
+train:
+  steps: 30000
+  start_steps: 256
+  eval_every: 1000
+  eval_episodes: 5
+  checkpoint_every: 2000
