@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "mlps_sim/env.h"
 #include "mlps_skills/artifact.h"
+#include "mlps_skills/artifact_tools.h"
 #include "mlps_skills/learned_skill.h"
 #include "mlps_skills/mlps_config.h"
+#include "rank_correlation.h"
 
 namespace fs = std::filesystem;
 
@@ -92,6 +95,37 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
     ASSERT_EQ(static_cast<int>(action.size()), env->actionDim());
     for (double v : action) EXPECT_TRUE(std::isfinite(v) && std::abs(v) <= 1.0) << v;
   }
+}
+
+// The paper's embedding claim as a check on the shipped goal skill: the posterior mean that the
+// encoder infers from two context episodes of an unseen task orders the tasks by door position.
+// mlps_eval's protocol and tasks (`mlps_eval --artifact artifacts/point/goal --tasks 20`:
+// measured best z dim |Spearman(door_x, z)| 0.71; deterministic for this artifact).
+TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasks) {
+  const Artifact a = loadArtifact((root() / "artifacts" / "point" / "goal").string());
+  auto env = makeArtifactEnv(a.meta);
+  const MlpsConfig m = artifactMlpsConfig(a.meta);
+  EigenTanhGaussianPolicy policy(a.weights);
+  const ArtifactEncoder enc = loadArtifactEncoder(a);
+  const std::uint64_t seed = 12345;  // mlps_eval's default
+  mlps_sim::Rng rng(seed);
+  std::vector<mlps_sim::TaskParams> tasks;
+  for (int i = 0; i < 20; ++i) tasks.push_back(env->family().sample(rng));
+  const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks, seed,
+                                    a.meta.policyIndices());
+  std::vector<double> door, z0, z1;
+  for (const auto& t : r.tasks) {
+    door.push_back(t.params[0]);
+    z0.push_back(t.z[0]);
+    z1.push_back(t.z[1]);
+  }
+  const double rho =
+      std::max(std::abs(test::spearman(door, z0)), std::abs(test::spearman(door, z1)));
+  std::printf(
+      "[ embedding ] shipped goal skill, 20 unseen tasks: best z dim |Spearman(door_x, z)| = "
+      "%.2f\n",
+      rho);
+  EXPECT_GE(rho, 0.5) << "the posterior z no longer orders the doors";
 }
 
 }  // namespace
