@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "mlps_skills/meta_test.h"
+
 namespace mlps_skills {
 namespace test {
 
@@ -27,6 +29,39 @@ inline double spearman(const std::vector<double>& a, const std::vector<double>& 
     sbb += (rb[i] - mean) * (rb[i] - mean);
   }
   return sab / std::sqrt(saa * sbb);
+}
+
+// How well a meta-test's inferred z orders its tasks by the first hidden parameter: the largest
+// |Spearman(param, z_d)| over the z dims.
+inline double bestDimSpearman(const MetaTestResult& r) {
+  std::vector<double> param(r.tasks.size());
+  for (size_t i = 0; i < r.tasks.size(); ++i) param[i] = r.tasks[i].params.at(0);
+  double best = 0;
+  const size_t dims = r.tasks.empty() ? 0 : r.tasks[0].z.size();
+  for (size_t d = 0; d < dims; ++d) {
+    std::vector<double> z(r.tasks.size());
+    for (size_t i = 0; i < r.tasks.size(); ++i) z[i] = r.tasks[i].z.at(d);
+    best = std::max(best, std::abs(spearman(param, z)));
+  }
+  return best;
+}
+
+// Over all task pairs: Spearman(|param_i - param_j|, |z_i - z_j|). Unlike a single z dim, it does
+// not depend on the direction in z-space along which the encoder orders the tasks (RESULTS.md's
+// embedding number, make_report.py's distance_spearman).
+inline double pairwiseDistanceSpearman(const MetaTestResult& r) {
+  std::vector<double> param_dist, z_dist;
+  for (size_t i = 0; i < r.tasks.size(); ++i)
+    for (size_t j = i + 1; j < r.tasks.size(); ++j) {
+      param_dist.push_back(std::abs(r.tasks[i].params.at(0) - r.tasks[j].params.at(0)));
+      double d2 = 0;
+      for (size_t k = 0; k < r.tasks[i].z.size(); ++k) {
+        const double d = r.tasks[i].z[k] - r.tasks[j].z.at(k);
+        d2 += d * d;
+      }
+      z_dist.push_back(std::sqrt(d2));
+    }
+  return spearman(param_dist, z_dist);
 }
 
 }  // namespace test

@@ -113,14 +113,7 @@ TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasks) {
   for (int i = 0; i < 20; ++i) tasks.push_back(env->family().sample(rng));
   const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks, seed,
                                     a.meta.policyIndices());
-  std::vector<double> door, z0, z1;
-  for (const auto& t : r.tasks) {
-    door.push_back(t.params[0]);
-    z0.push_back(t.z[0]);
-    z1.push_back(t.z[1]);
-  }
-  const double rho =
-      std::max(std::abs(test::spearman(door, z0)), std::abs(test::spearman(door, z1)));
+  const double rho = test::bestDimSpearman(r);
   std::printf(
       "[ embedding ] shipped goal skill, 20 unseen tasks: best z dim |Spearman(door_x, z)| = "
       "%.2f\n",

@@ -72,28 +72,12 @@ TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
   // An untrained policy scores 0 here (it never passes the door and reaches the goal).
   EXPECT_GE(r.success_rate, kMinSuccess);
   // How well the inferred z tracks the hidden door position (printed; see the note above).
-  std::vector<double> door, z0, z1;
-  for (const auto& t : r.tasks) {
-    door.push_back(t.params[0]);
-    z0.push_back(t.z[0]);
-    z1.push_back(t.z[1]);
-  }
-  const double rho_dim =
-      std::max(std::abs(test::spearman(door, z0)), std::abs(test::spearman(door, z1)));
-  // Over all task pairs: does latent distance grow with door distance? Unlike a single z dim,
-  // this does not depend on the direction in z-space along which the encoder orders the doors
-  // (RESULTS.md's embedding number, make_report.py's distance_spearman).
-  std::vector<double> door_dist, z_dist;
-  for (size_t i = 0; i < r.tasks.size(); ++i)
-    for (size_t j = i + 1; j < r.tasks.size(); ++j) {
-      door_dist.push_back(std::abs(door[i] - door[j]));
-      z_dist.push_back(std::hypot(z0[i] - z0[j], z1[i] - z1[j]));
-    }
-  const double rho = test::spearman(door_dist, z_dist);
+  const double rho_dim = test::bestDimSpearman(r);
+  const double rho = test::pairwiseDistanceSpearman(r);
   std::printf(
       "[ learning ] Spearman(|door_x_i - door_x_j|, |z_i - z_j|) = %.2f over %zu pairs; "
       "best single z dim |Spearman(door_x, z)| = %.2f\n",
-      rho, door_dist.size(), rho_dim);
+      rho, r.tasks.size() * (r.tasks.size() - 1) / 2, rho_dim);
 }
 
 }  // namespace
