@@ -34,6 +34,10 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   r.get("target_tau", c.target_tau, 1e-6, 1.0);
   r.getChoice("exploration", c.exploration, {"gumbel_softmax", "epsilon_greedy"});
   readEpsilon(r, c.epsilon_start, c.epsilon_end, c.epsilon_decay_steps);
+  r.get("epsilon_random_z", c.epsilon_random_z);
+  if (c.epsilon_random_z && c.exploration != "epsilon_greedy") {
+    r.fail("epsilon_random_z", "true", "false unless exploration is epsilon_greedy");
+  }
   r.getChoice("critic", c.critic, {"joint", "two"});
   r.getChoice("discrete_update", c.discrete_update, {"gumbel_softmax", "expected"});
   if (c.discrete_update == "expected" && c.critic != "joint") {
@@ -43,7 +47,8 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   return c;
 }
 
-std::unique_ptr<PamdpAgent> HpsAgent::create(const AgentContext& ctx, const mlps_sim::ConfigReader& r) {
+std::unique_ptr<PamdpAgent> HpsAgent::create(const AgentContext& ctx,
+                                             const mlps_sim::ConfigReader& r) {
   std::string algorithm = "hps";
   r.getChoice("algorithm", algorithm, {"hps"});
   HpsConfig c = readHpsConfig(r, ctx.state_dim);
@@ -122,18 +127,23 @@ Decision HpsAgent::act(const std::vector<double>& state, bool explore) {
   torch::Tensor sn = norm(s);
   torch::Tensor lg = pi_d_->forward(sn);
   Decision d;
+  bool random_k = false;
   if (!explore) {
     d.k = static_cast<int>(lg.argmax(-1).item<int64_t>());
   } else if (cfg_.exploration == "gumbel_softmax") {
     d.k = static_cast<int>(gumbelSoftmax(lg, cfg_.tau_act, true, gen_).argmax(-1).item<int64_t>());
   } else {
-    const double u = torch::rand({1}, gen_).item<double>();
-    d.k = u < epsilon() ? static_cast<int>(torch::randint(K_, {1}, gen_, torch::kLong).item<int64_t>())
-                        : static_cast<int>(lg.argmax(-1).item<int64_t>());
+    random_k = torch::rand({1}, gen_).item<double>() < epsilon();
+    d.k = random_k ? static_cast<int>(torch::randint(K_, {1}, gen_, torch::kLong).item<int64_t>())
+                   : static_cast<int>(lg.argmax(-1).item<int64_t>());
   }
   torch::Tensor y = onehot(torch::tensor({static_cast<int64_t>(d.k)}));
   torch::Tensor z = torch::zeros({1, dz_});
-  if (dz_ > 0) z = pi_c_->forward(sn, y, !explore, gen_).action * masks_[d.k];
+  if (dz_ > 0 && random_k && cfg_.epsilon_random_z) {
+    z = (2.0 * torch::rand({1, dz_}, gen_) - 1.0) * masks_[d.k];
+  } else if (dz_ > 0) {
+    z = pi_c_->forward(sn, y, !explore, gen_).action * masks_[d.k];
+  }
   d.stored = toVector(z);
   d.z.assign(d.stored.begin(), d.stored.begin() + skills_[d.k].z_dim);
   d.q = q_->forward(sn, z, y).item<double>();
@@ -240,7 +250,8 @@ Losses HpsAgent::update(const Batch& b) {
   out["loss_actor"] = minimize(a.loss, {opt_d_.get(), opt_c_.get()});
   out["entropy_c"] = -p.logp_c.mean().item<double>();
 
-  torch::Tensor lv = 0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), a.v_target);
+  torch::Tensor lv =
+      0.5 * torch::mse_loss(v_->forward(sn, torch::Tensor(), torch::Tensor()), a.v_target);
   out["loss_v"] = minimize(lv, {opt_v_.get()});
   mlps_skills::softUpdate(*v_target_, *v_, cfg_.target_tau);
   ++updates_;

@@ -72,26 +72,28 @@ TEST(HpsAgent, DiscreteEntropyGradientIsTheExactEntropysGradient) {
   // on the logits must be the closed form beta pi_j (log pi_j - sum_k pi_k log pi_k) for every
   // gumbel draw (a one-sample log pi_d(k~) gave a draw-dependent, biased one; pi_d collapsed).
   for (const std::string mode : {"gumbel_softmax", "expected"}) {
-  HpsConfig cfg = small();
-  cfg.alpha = 0.0;
-  cfg.discrete_entropy = 0.5;
-  cfg.discrete_update = mode;
-  HpsAgent agent(context(), cfg);
-  torch::NoGradGuard ng_init;
-  for (auto& p : agent.qNet()->parameters()) p.zero_();
-  auto params = agent.piD()->parameters();
-  params[params.size() - 2].zero_();  // logits = the last bias, whatever the state
-  params.back().copy_(torch::tensor({1.5f, -0.5f}));
-  torch::Tensor logits = params.back().detach().clone();
-  torch::Tensor pi = torch::softmax(logits, -1), logpi = torch::log_softmax(logits, -1);
-  torch::Tensor expected = 0.5 * pi * (logpi - (pi * logpi).sum());
-  for (int draw = 0; draw < 3; ++draw) {
-    torch::AutoGradMode grad_on(true);
-    for (auto& p : agent.piD()->parameters()) p.mutable_grad() = torch::Tensor();
-    agent.actorLoss(torch::randn({64, 2})).backward();
-    torch::Tensor g = agent.piD()->parameters().back().grad();
-    EXPECT_TRUE(torch::allclose(g, expected, 1e-5, 1e-6)) << mode << "\n" << g << "\nexpected\n" << expected;
-  }
+    HpsConfig cfg = small();
+    cfg.alpha = 0.0;
+    cfg.discrete_entropy = 0.5;
+    cfg.discrete_update = mode;
+    HpsAgent agent(context(), cfg);
+    torch::NoGradGuard ng_init;
+    for (auto& p : agent.qNet()->parameters()) p.zero_();
+    auto params = agent.piD()->parameters();
+    params[params.size() - 2].zero_();  // logits = the last bias, whatever the state
+    params.back().copy_(torch::tensor({1.5f, -0.5f}));
+    torch::Tensor logits = params.back().detach().clone();
+    torch::Tensor pi = torch::softmax(logits, -1), logpi = torch::log_softmax(logits, -1);
+    torch::Tensor expected = 0.5 * pi * (logpi - (pi * logpi).sum());
+    for (int draw = 0; draw < 3; ++draw) {
+      torch::AutoGradMode grad_on(true);
+      for (auto& p : agent.piD()->parameters()) p.mutable_grad() = torch::Tensor();
+      agent.actorLoss(torch::randn({64, 2})).backward();
+      torch::Tensor g = agent.piD()->parameters().back().grad();
+      EXPECT_TRUE(torch::allclose(g, expected, 1e-5, 1e-6)) << mode << "\n"
+                                                            << g << "\nexpected\n"
+                                                            << expected;
+    }
   }
 }
 
@@ -141,6 +143,56 @@ TEST(HpsAgent, EpsilonGreedyDecaysLinearly) {
   EXPECT_NEAR(agent.epsilon(), 0.1, 1e-12);
 }
 
+TEST(HpsAgent, EpsilonRandomZDrawsTheParameterOfARandomSkillUniformly) {
+  HpsConfig cfg = small();
+  cfg.exploration = "epsilon_greedy";
+  cfg.epsilon_start = cfg.epsilon_end = 1.0;  // every k random
+  for (bool random_z : {false, true}) {
+    cfg.epsilon_random_z = random_z;
+    HpsAgent agent(context(), cfg);
+    {
+      // pi_c puts every z at tanh(3) ~ 0.995 with almost no noise.
+      torch::NoGradGuard ng;
+      for (auto& p : agent.piC()->parameters()) p.zero_();
+      agent.piC()->mean->bias.fill_(3.0);
+      agent.piC()->log_std->bias.fill_(-5.0);
+    }
+    double lowest = 1.0, sum = 0.0;
+    const int n = 400;
+    for (int i = 0; i < n; ++i) {
+      const Decision d = agent.act({0.0, 0.0}, true);
+      ASSERT_EQ(static_cast<int>(d.z.size()), d.k == 0 ? 1 : 2);
+      for (double z : d.z) {
+        EXPECT_LE(std::abs(z), 1.0);
+        lowest = std::min(lowest, z);
+      }
+      sum += d.z[0];
+    }
+    if (random_z) {
+      EXPECT_LT(lowest, -0.9);
+      EXPECT_NEAR(sum / n, 0.0, 0.15);  // uniform in [-1, 1]: mean 0, sd 0.58 / sqrt(400)
+    } else {
+      EXPECT_GT(lowest, 0.99);
+    }
+    // Evaluation ignores exploration.
+    EXPECT_GT(agent.act({0.0, 0.0}, false).z[0], 0.99);
+  }
+}
+
+TEST(HpsAgent, EpsilonRandomZNeedsEpsilonGreedyExploration) {
+  const auto read = [](const std::string& yaml) {
+    return readHpsConfig(mlps_sim::ConfigReader::fromString(yaml, "agent"), 2);
+  };
+  EXPECT_TRUE(read("{exploration: epsilon_greedy, epsilon_random_z: true}").epsilon_random_z);
+  try {
+    read("{epsilon_random_z: true}");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("agent.epsilon_random_z"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("epsilon_greedy"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PdqnAgent, LearnsTheBestSkillAndParameterOfABandit) {
   PdqnConfig cfg;
   cfg.hidden = {64, 64};
@@ -173,7 +225,8 @@ TEST(HyarAgent, VaeReconstructsParametersAndThePolicyFindsTheBanditOptimum) {
   HyarAgent agent(context(), cfg);
   at::Generator gen = at::detail::createCPUGenerator(9);
   double recon = 0;
-  for (int i = 0; i < agent.pretrainSteps(); ++i) recon = agent.pretrain(banditBatch(gen, 128))["loss_recon"];
+  for (int i = 0; i < agent.pretrainSteps(); ++i)
+    recon = agent.pretrain(banditBatch(gen, 128))["loss_recon"];
   EXPECT_LT(recon, 0.05) << "the conditional VAE must reconstruct x_k from (s, k, latent)";
   for (int i = 0; i < 1000; ++i) agent.update(banditBatch(gen, 128));
   Decision d = agent.act({1.0, 1.0}, false);

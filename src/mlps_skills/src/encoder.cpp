@@ -55,8 +55,8 @@ SequentialEncoderImpl::SequentialEncoderImpl(int in_dim, int z_dim, int channels
   input_ = register_module("input", torch::nn::Linear(in_dim, channels));
   convs_ = register_module("convs", torch::nn::ModuleList());
   for (int i = 0; i < layers; ++i) {
-    convs_->push_back(torch::nn::Conv1d(
-        torch::nn::Conv1dOptions(channels, channels, 2).dilation(1 << i)));
+    convs_->push_back(
+        torch::nn::Conv1d(torch::nn::Conv1dOptions(channels, channels, 2).dilation(1 << i)));
   }
   attention_ = register_module("attention", torch::nn::Linear(channels, 1));
   head_ = register_module("head", torch::nn::Linear(channels, 2 * z_dim));
@@ -72,9 +72,24 @@ Posterior SequentialEncoderImpl::encode(const torch::Tensor& context) {
     h = h + torch::relu(m->as<torch::nn::Conv1d>()->forward(x));
     d *= 2;
   }
-  h = h.transpose(1, 2);                                         // [T, K, C]
-  torch::Tensor w = torch::softmax(attention_->forward(h), 1);   // [T, K, 1] soft attention
-  torch::Tensor pooled = (w * h).sum(1);                         // [T, C]
+  h = h.transpose(1, 2);                                        // [T, K, C]
+  torch::Tensor w = torch::softmax(attention_->forward(h), 1);  // [T, K, 1] soft attention
+  torch::Tensor pooled = (w * h).sum(1);                        // [T, C]
+  torch::Tensor out = head_->forward(pooled);
+  return {out.narrow(-1, 0, z_dim_), torch::softplus(out.narrow(-1, z_dim_, z_dim_)) + 1e-7};
+}
+
+MeanPoolEncoderImpl::MeanPoolEncoderImpl(int in_dim, int z_dim, const std::vector<int>& hidden)
+    : ContextEncoderImpl(in_dim, z_dim) {
+  if (hidden.empty()) throw std::invalid_argument("mean encoder: needs at least one hidden width");
+  const int width = hidden.back();
+  features_ = register_module(
+      "features", Mlp(in_dim, std::vector<int>(hidden.begin(), hidden.end() - 1), width));
+  head_ = register_module("head", Mlp(width, std::vector<int>{width}, 2 * z_dim));
+}
+
+Posterior MeanPoolEncoderImpl::encode(const torch::Tensor& context) {
+  torch::Tensor pooled = torch::relu(features_->forward(normalize(context))).mean(1);  // [T, W]
   torch::Tensor out = head_->forward(pooled);
   return {out.narrow(-1, 0, z_dim_), torch::softplus(out.narrow(-1, z_dim_, z_dim_)) + 1e-7};
 }
@@ -84,8 +99,9 @@ std::shared_ptr<ContextEncoderImpl> makeEncoder(const EncoderSpec& s) {
     return std::make_shared<ProductOfGaussiansEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
   if (s.type == "sequential")
     return std::make_shared<SequentialEncoderImpl>(s.in_dim, s.z_dim, s.channels, s.layers);
+  if (s.type == "mean") return std::make_shared<MeanPoolEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
   throw std::invalid_argument("unknown encoder type '" + s.type +
-                              "'; valid choices: product, sequential");
+                              "'; valid choices: product, sequential, mean");
 }
 
 }  // namespace mlps_skills

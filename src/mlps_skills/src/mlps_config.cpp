@@ -75,7 +75,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.get("latent_dim", c.latent_dim, 0, 256);
   r.get("encoder_dims", c.encoder_dims);
   r.get("policy_dims", c.policy_dims);
-  r.getChoice("encoder", c.encoder, {"product", "sequential"});
+  r.getChoice("encoder", c.encoder, {"product", "sequential", "mean"});
   r.get("context_next_obs", c.context_next_obs);
   r.get("context_obs_delta", c.context_obs_delta);
   r.get("seq_channels", c.seq_channels, 1, 4096);

@@ -113,6 +113,24 @@ TEST(ProductOfGaussians, EncoderPosteriorSharpensWithMoreContext) {
   EXPECT_TRUE((many.var < few.var).all().item<bool>());
 }
 
+TEST(MeanPoolEncoder, PosteriorIgnoresOrderAndContextSize) {
+  torch::manual_seed(0);
+  MeanPoolEncoderImpl enc(5, 2, {16, 16});
+  torch::Tensor ctx = torch::randn({3, 40, 5});
+  Posterior p = enc.encode(ctx);
+  EXPECT_EQ(p.mu.sizes(), (std::vector<int64_t>{3, 2}));
+  EXPECT_TRUE((p.var > 0).all().item<bool>());
+  // The same transitions shuffled, or each repeated 4 times, give the same posterior: meta-test
+  // contexts (whole episodes) are larger than the training batches.
+  Posterior shuffled = enc.encode(ctx.index_select(1, torch::randperm(40)));
+  Posterior repeated = enc.encode(ctx.repeat({1, 4, 1}));
+  EXPECT_TRUE(torch::allclose(shuffled.mu, p.mu, 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(repeated.mu, p.mu, 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(repeated.var, p.var, 1e-5, 1e-6));
+  EXPECT_GT((p.mu[0] - p.mu[1]).abs().sum().item<double>(), 1e-6);
+  EXPECT_THROW(MeanPoolEncoderImpl(5, 2, {}), std::invalid_argument);
+}
+
 TEST(SequentialEncoder, OutputShapeAndCausalPooling) {
   torch::manual_seed(0);
   SequentialEncoderImpl enc(5, 3, 8, 3);

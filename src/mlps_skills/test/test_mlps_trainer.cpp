@@ -74,6 +74,8 @@ TEST(MlpsTrainer, ResumeIdenticalWithSequentialEncoderAndSmoothness) {
   expectResumeIdentical("{encoder: sequential, beta: 1}");
 }
 
+TEST(MlpsTrainer, ResumeIdenticalWithMeanPoolEncoder) { expectResumeIdentical("{encoder: mean}"); }
+
 TEST(MlpsTrainer, ResumeIdenticalForDiscreteSkill) {
   expectResumeIdentical("{latent_dim: 0, train_tasks: 1, meta_batch: 1, tasks_per_iteration: 1}");
 }
@@ -164,7 +166,8 @@ TEST(MlpsConfig, UnknownKeysAndBadValuesAreNamed) {
     readSkillTrainConfigString(tinyConfig("{encoder: lstm}"));
     ADD_FAILURE() << "expected a ConfigError";
   } catch (const mlps_sim::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("product, sequential"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("product, sequential, mean"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(readSkillTrainConfigString(tinyConfig("{meta_batch: 9}")), mlps_sim::ConfigError);
   EXPECT_THROW(readSkillTrainConfigString(tinyConfig(""), "fast"), mlps_sim::ConfigError);

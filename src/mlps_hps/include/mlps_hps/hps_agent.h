@@ -33,7 +33,11 @@ struct HpsConfig {
   double epsilon_start = 1.0;
   double epsilon_end = 0.05;
   int epsilon_decay_steps = 5000;  // linear, in high-level env steps
-  std::string critic = "joint";    // or two (HHQN-style ablation)
+  // epsilon_greedy only: when epsilon picks a random k, draw its z uniformly in [-1, 1]^dz too
+  // instead of from pi_c (whose z for a skill it never used in a state is close to the z of
+  // the states where it did, so a random k alone rarely finds the z a new barrier needs).
+  bool epsilon_random_z = false;
+  std::string critic = "joint";  // or two (HHQN-style ablation)
   // How the update treats k: gumbel_softmax (paper: one straight-through sample of pi_d per
   // state) or expected (every k per state: pi_c's loss for each skill, pi_d's as the exact
   // expectation sum_k pi_d(k) [discrete_entropy log pi_d(k) - Q(s, k, z_k) + alpha log pi_c],
@@ -47,7 +51,8 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim);
 class HpsAgent : public AgentBase {
  public:
   HpsAgent(const AgentContext& ctx, HpsConfig cfg);
-  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
+  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx,
+                                            const mlps_sim::ConfigReader& r);
 
   std::string algorithm() const override { return "hps"; }
   Decision act(const std::vector<double>& state, bool explore) override;
@@ -58,7 +63,7 @@ class HpsAgent : public AgentBase {
   // Pieces exposed for tests (hand-built batches).
   const HpsConfig& config() const { return cfg_; }
   double epsilon() const;
-  torch::Tensor logits(const torch::Tensor& s);        // pi_d on raw states
+  torch::Tensor logits(const torch::Tensor& s);  // pi_d on raw states
   torch::Tensor q(const torch::Tensor& s, const torch::Tensor& k, const torch::Tensor& z);
   torch::Tensor v(const torch::Tensor& s, bool target);
   // The critic's regression target reward_scale * r + gamma (1 - terminal) V_target(s').
@@ -66,22 +71,23 @@ class HpsAgent : public AgentBase {
   // Actor loss on states s with k drawn in the update way (for tests of its gradient).
   torch::Tensor actorLoss(const torch::Tensor& s);
   mlps_skills::Mlp& piD() { return pi_d_; }
+  mlps_skills::TanhGaussianActor& piC() { return pi_c_; }
   mlps_skills::Critic& qNet() { return q_; }
   mlps_skills::Critic& vTarget() { return v_target_; }
 
  private:
   struct PolicySample {
-    torch::Tensor y;       // [N, K] one-hot (straight-through)
-    torch::Tensor z;       // [N, dz] masked
-    torch::Tensor logp_c;  // [N, 1]
-    torch::Tensor logp_d;  // [N, 1] log pi_d of the sampled k
+    torch::Tensor y;              // [N, K] one-hot (straight-through)
+    torch::Tensor z;              // [N, dz] masked
+    torch::Tensor logp_c;         // [N, 1]
+    torch::Tensor logp_d;         // [N, 1] log pi_d of the sampled k
     torch::Tensor neg_entropy_d;  // [N, 1] sum_k pi_d log pi_d, exact (a one-sample log pi_d(k)
                                   // through the straight-through one-hot has a biased gradient)
   };
   struct ActorTerms {
     PolicySample p;
-    torch::Tensor q;     // Q(s, k~, z~) of the sample
-    torch::Tensor loss;  // E[alpha log pi_c - Q] - discrete_entropy H(pi_d)
+    torch::Tensor q;         // Q(s, k~, z~) of the sample
+    torch::Tensor loss;      // E[alpha log pi_c - Q] - discrete_entropy H(pi_d)
     torch::Tensor v_target;  // [N, 1] detached soft value of the policy at s
   };
   ActorTerms expectedActorTerms(const torch::Tensor& sn);

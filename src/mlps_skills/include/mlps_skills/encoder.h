@@ -1,7 +1,8 @@
 // Context encoders phi(z | context) of MLPS (Sec. 3.1, App. A.1): (a) PEARL's product of
 // independent Gaussian factors over context transitions, (b) the sequential encoder of
-// Algorithm 2 (temporal convolution + soft attention over a whole, resampled trajectory).
-// Both output a diagonal Gaussian posterior per task; z is drawn with the reparameterisation trick.
+// Algorithm 2 (temporal convolution + soft attention over a whole, resampled trajectory), and
+// (c, ours) a mean-pooling set encoder usable in place of (a) with Algorithm 1.
+// All output a diagonal Gaussian posterior per task; z is drawn with the reparameterisation trick.
 #pragma once
 
 #include <torch/torch.h>
@@ -70,11 +71,28 @@ class SequentialEncoderImpl : public ContextEncoderImpl {
   torch::nn::Linear attention_{nullptr}, head_{nullptr};
 };
 
+// (c) Deep-sets aggregation: an MLP maps each transition to features, their mean over the
+// context goes through a head to (mu, softplus -> var). Unlike (a), the head can combine
+// transitions non-linearly: on the doorway a transition moving straight ahead tells how far
+// the door is but not on which side, a product of Gaussian factors can only average the two
+// mirror images, a head on pooled features can intersect them. The mean (not the sum) keeps
+// the posterior independent of the context size (64 transitions in training, whole episodes
+// in meta-test).
+class MeanPoolEncoderImpl : public ContextEncoderImpl {
+ public:
+  // hidden: per-transition layers, the last one is the pooled feature width (>= 1 entry).
+  MeanPoolEncoderImpl(int in_dim, int z_dim, const std::vector<int>& hidden);
+  Posterior encode(const torch::Tensor& context) override;
+
+ private:
+  Mlp features_{nullptr}, head_{nullptr};
+};
+
 struct EncoderSpec {
-  std::string type = "product";  // product | sequential
+  std::string type = "product";  // product | sequential | mean
   int in_dim = 0;
   int z_dim = 0;
-  std::vector<int> hidden{400, 400, 400};  // product encoder
+  std::vector<int> hidden{400, 400, 400};  // product and mean encoders
   int channels = 64;                       // sequential encoder
   int layers = 4;
 };

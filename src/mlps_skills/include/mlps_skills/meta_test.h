@@ -23,7 +23,7 @@ struct ContextSpec {
   int obs_dim = 0, act_dim = 0;
   bool next_obs = false;
   bool obs_delta = false;
-  std::string encoder = "product";  // product | sequential
+  std::string encoder = "product";  // product | mean | sequential
   int seq_length = 64;
   int dim() const {
     return static_cast<int>(enc_idx.size()) * (1 + (next_obs ? 1 : 0) + (obs_delta ? 1 : 0)) +

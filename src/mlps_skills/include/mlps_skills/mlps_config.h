@@ -50,7 +50,7 @@ struct MlpsConfig {
   // must be among them (the context is built from the same stored observations).
   std::vector<std::string> policy_dims;
   // Ours / PEARL's.
-  std::string encoder = "product";  // product (Algorithm 1) | sequential (Algorithm 2)
+  std::string encoder = "product";  // product | mean (Algorithm 1) | sequential (Algorithm 2)
   bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
   bool context_obs_delta = false;   // add s'[encoder_dims] - s[encoder_dims] to each transition
   int seq_channels = 64, seq_layers = 4, seq_length = 64;  // sequential encoder
