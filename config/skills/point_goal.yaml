@@ -29,7 +29,9 @@ mlps:
                           # (the first MLPS+HPS runs stalled at barrier 2 for this reason)
   # --- ours / PEARL's defaults ---
   encoder: product        # product: product of Gaussians + Algorithm 1 (success trajectories);
-                          # sequential: temporal conv + soft attention, Algorithm 2 (any pair)
+                          # sequential: temporal conv + soft attention, Algorithm 2 (any pair);
+                          # mean: deep-sets mean pooling + head, Algorithm 1 (ours; fast
+                          # profile, 300 iterations: meta-test 0.10, no better than product)
   context_next_obs: true  # add s'[encoder_dims] to each context transition (PEARL default: off).
                           # On: the encoder sees x, y only (the paper), and the reward is progress
                           # toward the door, so without s' the displacement that the reward
