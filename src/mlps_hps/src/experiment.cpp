@@ -7,7 +7,8 @@
 namespace mlps_hps {
 
 Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) {
-  if (!root_in || !root_in.IsMap()) throw mlps_sim::ConfigError("experiment '" + where + "' must be a map");
+  if (!root_in || !root_in.IsMap())
+    throw mlps_sim::ConfigError("experiment '" + where + "' must be a map");
   Experiment e;
   e.raw = YAML::Clone(root_in);
   // The skill list and nested free-form maps are taken out before validation: a ConfigReader
@@ -18,8 +19,10 @@ Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) 
   root.remove("skills");
   YAML::Node env = root["env"];
   if (env && env.IsMap()) {
-    e.robot_config = env["robot_config"] ? YAML::Clone(env["robot_config"]) : YAML::Node(YAML::NodeType::Map);
-    e.family_config = env["family_config"] ? YAML::Clone(env["family_config"]) : YAML::Node(YAML::NodeType::Map);
+    e.robot_config =
+        env["robot_config"] ? YAML::Clone(env["robot_config"]) : YAML::Node(YAML::NodeType::Map);
+    e.family_config =
+        env["family_config"] ? YAML::Clone(env["family_config"]) : YAML::Node(YAML::NodeType::Map);
     env.remove("robot_config");
     env.remove("family_config");
   } else {
@@ -56,14 +59,15 @@ Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) 
     tr.get("eval_episodes", t.eval_episodes, 0, 100000);
     tr.get("checkpoint_every", t.checkpoint_every, 0, 1000000000);
     tr.get("progress", t.progress);
+    tr.get("max_decisions", t.max_decisions, 0, 1000000);
     tr.rejectUnknownKeys();
   }
   r.rejectUnknownKeys();
   if (e.agent["algorithm"]) e.algorithm = e.agent["algorithm"].as<std::string>();
   if (!agentRegistry().contains(e.algorithm)) {
-    throw mlps_sim::ConfigError("config key 'agent.algorithm': value '" + e.algorithm +
-                                "' is invalid; allowed: " +
-                                mlps_sim::joinStrings(agentRegistry().names()));
+    throw mlps_sim::ConfigError(
+        "config key 'agent.algorithm': value '" + e.algorithm +
+        "' is invalid; allowed: " + mlps_sim::joinStrings(agentRegistry().names()));
   }
   return e;
 }
@@ -90,8 +94,9 @@ Experiment loadExperiment(const std::string& file) {
 
 std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e) {
   registerHpsFamilies();
-  auto env = mlps_sim::makeEnv(e.robot, mlps_sim::ConfigReader(e.robot_config, "env.robot_config"),
-                               e.family, mlps_sim::ConfigReader(e.family_config, "env.family_config"));
+  auto env =
+      mlps_sim::makeEnv(e.robot, mlps_sim::ConfigReader(e.robot_config, "env.robot_config"),
+                        e.family, mlps_sim::ConfigReader(e.family_config, "env.family_config"));
   auto skills = mlps_skills::SkillLibrary::fromYaml(e.skills, "skills");
   return std::make_unique<Tpamdp>(std::move(env), std::move(skills), e.tpamdp);
 }

@@ -24,7 +24,8 @@ double now() {
 const char* kProgressHeader =
     "high_level_steps,episode,episode_return,success,barriers,decisions,low_level_steps,reason,"
     "loss_q,loss_v,loss_actor,q_mean\n";
-const char* kEvalHeader = "high_level_steps,success_rate,mean_return,mean_barriers,mean_decisions\n";
+const char* kEvalHeader =
+    "high_level_steps,success_rate,mean_return,mean_barriers,mean_decisions\n";
 
 void appendLine(const fs::path& file, const char* header, const std::string& line) {
   const bool fresh = !fs::exists(file) || fs::file_size(file) == 0;
@@ -70,6 +71,11 @@ EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& t
 Trainer::Trainer(Experiment e, std::string out_dir, bool resume)
     : e_(std::move(e)), out_(std::move(out_dir)) {
   tp_ = makeTpamdp(e_);
+  if (e_.train.max_decisions > 0 && e_.train.max_decisions != e_.tpamdp.max_decisions) {
+    Experiment training = e_;
+    training.tpamdp.max_decisions = e_.train.max_decisions;
+    train_tp_ = makeTpamdp(training);
+  }
   task_ = experimentTask(e_, tp_->env().family());
   AgentContext ctx = agentContext(e_, *tp_);
   agent_ = makeAgent(e_, ctx);
@@ -95,11 +101,12 @@ void Trainer::progress(double ret, double succ) {
   const double rate = (steps_ - start_steps_done_) / std::max(elapsed, 1e-9);
   const double eta = rate > 0 ? std::max<double>(0.0, e_.train.steps - steps_) / rate : 0.0;
   const int em = static_cast<int>(eta) / 60, es = static_cast<int>(eta) % 60;
-  std::fprintf(stderr, "\r[%s%s] %lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  "
+  std::fprintf(stderr,
+               "\r[%s%s] %lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  "
                "%.0f steps/s  ETA %02d:%02d ",
                std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-               static_cast<long long>(steps_), e_.train.steps, static_cast<long long>(episodes_), ret,
-               succ, last_eval_.success_rate, rate, em, es);
+               static_cast<long long>(steps_), e_.train.steps, static_cast<long long>(episodes_),
+               ret, succ, last_eval_.success_rate, rate, em, es);
   std::fflush(stderr);
 }
 
@@ -110,15 +117,17 @@ EvalResult Trainer::run(int stop_after) {
   start_steps_done_ = steps_;
   const std::uint64_t eval_seed = 1000000000ull + e_.seed * 1000003ull;
   while (steps_ < stop) {
-    std::vector<double> s = tp_->reset(task_, e_.seed * 1000003ull + static_cast<std::uint64_t>(episodes_));
+    Tpamdp& tp = trainingTpamdp();
+    std::vector<double> s =
+        tp.reset(task_, e_.seed * 1000003ull + static_cast<std::uint64_t>(episodes_));
     double ret = 0;
     HighLevelStep h;
     Losses sum;
     int n_updates = 0;
-    while (!tp_->done()) {
+    while (!tp.done()) {
       Decision d = agent_->act(s, true);
       agent_->onEnvStep();
-      h = tp_->step(d.k, d.z);
+      h = tp.step(d.k, d.z);
       replay_->add(s, d.k, d.stored, h.reward, h.state, h.terminal);
       ret += h.reward;
       s = h.state;
@@ -133,7 +142,7 @@ EvalResult Trainer::run(int stop_after) {
     };
     std::ostringstream row;
     row << steps_ << "," << episodes_ << "," << fmt(ret) << "," << (h.success ? 1 : 0) << ","
-        << h.subtasks_completed << "," << tp_->decisions() << "," << tp_->env().episodeStep() << ","
+        << h.subtasks_completed << "," << tp.decisions() << "," << tp.env().episodeStep() << ","
         << h.reason << "," << mean("loss_q") << "," << mean("loss_v") << "," << mean("loss_actor")
         << "," << mean("q_mean") << "\n";
     appendLine(fs::path(out_) / "progress.csv", kProgressHeader, row.str());
@@ -165,8 +174,8 @@ EvalResult Trainer::run(int stop_after) {
 }
 
 void Trainer::writeArtifact() {
-  saveArtifact((fs::path(out_) / "artifact").string(), artifactMeta(e_, tp_->stateDim(), tp_->skills().infos()),
-               *agent_);
+  saveArtifact((fs::path(out_) / "artifact").string(),
+               artifactMeta(e_, tp_->stateDim(), tp_->skills().infos()), *agent_);
 }
 
 void Trainer::saveCheckpoint() {
@@ -179,13 +188,12 @@ void Trainer::saveCheckpoint() {
     const fs::path p = fs::path(out_) / f;
     return fs::exists(p) ? static_cast<int64_t>(fs::file_size(p)) : int64_t{0};
   };
-  a.write("trainer.counters",
-          torch::tensor({steps_, episodes_, updates_, next_eval_, next_checkpoint_,
-                         static_cast<int64_t>(pretrained_), size_of("progress.csv"),
-                         size_of("eval.csv")}));
-  a.write("trainer.last_eval",
-          torch::tensor({last_eval_.success_rate, last_eval_.mean_return, last_eval_.mean_barriers,
-                         last_eval_.mean_decisions}, torch::kDouble));
+  a.write("trainer.counters", torch::tensor({steps_, episodes_, updates_, next_eval_,
+                                             next_checkpoint_, static_cast<int64_t>(pretrained_),
+                                             size_of("progress.csv"), size_of("eval.csv")}));
+  a.write("trainer.last_eval", torch::tensor({last_eval_.success_rate, last_eval_.mean_return,
+                                              last_eval_.mean_barriers, last_eval_.mean_decisions},
+                                             torch::kDouble));
   const fs::path tmp = dir / "state.pt.tmp";
   a.save_to(tmp.string());
   fs::rename(tmp, dir / "state.pt");
@@ -207,7 +215,8 @@ void Trainer::loadCheckpoint() {
   next_eval_ = c[3].item<int64_t>();
   next_checkpoint_ = c[4].item<int64_t>();
   pretrained_ = c[5].item<int64_t>() != 0;
-  last_eval_ = {ev[0].item<double>(), ev[1].item<double>(), ev[2].item<double>(), ev[3].item<double>()};
+  last_eval_ = {ev[0].item<double>(), ev[1].item<double>(), ev[2].item<double>(),
+                ev[3].item<double>()};
   // Rows logged after the checkpoint are dropped: they are re-generated identically.
   const int64_t sizes[2] = {c[6].item<int64_t>(), c[7].item<int64_t>()};
   const char* files[2] = {"progress.csv", "eval.csv"};

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "mlps_hps/trainer.h"
 #include "test_helpers.h"
@@ -18,7 +19,8 @@ constexpr int kBudget = 1500;  // high-level steps
 TEST(HpsLearning, SolvesTheTwoDoorCourseWithinBudget) {
   Experiment e = test::experiment();
   e.train.steps = kBudget;
-  const std::string out = (fs::temp_directory_path() / ("hps_learn_" + std::to_string(::getpid()))).string();
+  const std::string out =
+      (fs::temp_directory_path() / ("hps_learn_" + std::to_string(::getpid()))).string();
   Trainer trainer(e, out, false);
   EvalResult r = trainer.run();
   EXPECT_DOUBLE_EQ(r.success_rate, 1.0);
@@ -54,6 +56,39 @@ TEST(HpsLearning, ResumeFromACheckpointIsExact) {
   EXPECT_EQ(pa, read(fs::path(b) / "progress.csv"));
   EXPECT_EQ(read(fs::path(a) / "eval.csv"), read(fs::path(b) / "eval.csv"));
   fs::remove_all(base);
+}
+
+TEST(HpsLearning, TrainingEpisodesUseTheTrainingHorizonAndEvaluationsTheTaskOne) {
+  Experiment e = test::experiment();  // tpamdp.max_decisions 4
+  e.train.max_decisions = 9;
+  e.train.steps = 200;
+  e.train.start_steps = 1000;  // no updates: the agent acts from its initial networks
+  e.train.eval_every = 100;
+  e.train.eval_episodes = 3;
+  const fs::path out = fs::temp_directory_path() / ("hps_horizon_" + std::to_string(::getpid()));
+  Trainer trainer(e, out.string(), false);
+  EXPECT_EQ(trainer.trainingTpamdp().config().max_decisions, 9);
+  EXPECT_EQ(trainer.tpamdp().config().max_decisions, 4);
+  trainer.run();
+  auto maxColumn = [](const fs::path& csv, int column) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);  // header
+    double m = 0;
+    while (std::getline(in, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      for (int c = 0; c <= column; ++c) std::getline(row, cell, ',');
+      m = std::max(m, std::stod(cell));
+    }
+    return m;
+  };
+  // progress.csv column 5 = decisions of a training episode; eval.csv column 4 = mean decisions.
+  // An untrained agent fails calls, so its training episodes run past 4 decisions.
+  EXPECT_GT(maxColumn(out / "progress.csv", 5), 4.0);
+  EXPECT_LE(maxColumn(out / "progress.csv", 5), 9.0);
+  EXPECT_LE(maxColumn(out / "eval.csv", 4), 4.0);
+  fs::remove_all(out);
 }
 
 }  // namespace

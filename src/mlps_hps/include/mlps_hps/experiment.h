@@ -16,15 +16,19 @@
 namespace mlps_hps {
 
 struct TrainConfig {
-  int steps = 10000;             // high-level steps (decisions) to train for
-  int start_steps = 256;         // transitions collected before the first update
+  int steps = 10000;      // high-level steps (decisions) to train for
+  int start_steps = 256;  // transitions collected before the first update
   int batch_size = 128;
   int updates_per_step = 1;
   int replay_size = 100000;
-  int eval_every = 1000;         // high-level steps between evaluations (0 = only at the end)
+  int eval_every = 1000;  // high-level steps between evaluations (0 = only at the end)
   int eval_episodes = 5;
-  int checkpoint_every = 2000;   // high-level steps between checkpoints (taken at episode ends)
-  bool progress = true;          // progress bar on stderr
+  int checkpoint_every = 2000;  // high-level steps between checkpoints (taken at episode ends)
+  // High-level horizon of the training episodes; 0 = tpamdp.max_decisions. Evaluations (and the
+  // artifact) always use tpamdp.max_decisions. Larger: a failed call still leaves calls to try
+  // the barrier again, so exploration reaches the frontier barrier more than once per episode.
+  int max_decisions = 0;
+  bool progress = true;  // progress bar on stderr
 };
 
 struct Experiment {
@@ -35,12 +39,12 @@ struct Experiment {
   YAML::Node family_config;
   std::vector<double> task_params;  // fixed hidden parameters; empty = sampled from task_seed
   std::uint64_t task_seed = 0;
-  YAML::Node skills;                // the skill list (mlps_skills::SkillLibrary::fromYaml)
+  YAML::Node skills;  // the skill list (mlps_skills::SkillLibrary::fromYaml)
   TpamdpConfig tpamdp;
-  YAML::Node agent;                 // {algorithm, ...} for agentRegistry()
+  YAML::Node agent;  // {algorithm, ...} for agentRegistry()
   std::string algorithm = "hps";
   TrainConfig train;
-  YAML::Node raw;                   // the whole file (copied into checkpoints and artifacts)
+  YAML::Node raw;  // the whole file (copied into checkpoints and artifacts)
 };
 
 Experiment loadExperiment(const std::string& file);

@@ -34,7 +34,8 @@ class Trainer {
   // evaluation.
   EvalResult run(int stop_after = -1);
 
-  Tpamdp& tpamdp() { return *tp_; }
+  Tpamdp& tpamdp() { return *tp_; }  // the evaluation one (tpamdp.max_decisions)
+  Tpamdp& trainingTpamdp() { return train_tp_ ? *train_tp_ : *tp_; }
   PamdpAgent& agent() { return *agent_; }
   int64_t steps() const { return steps_; }
   const mlps_sim::TaskParams& task() const { return task_; }
@@ -48,6 +49,7 @@ class Trainer {
   Experiment e_;
   std::string out_;
   std::unique_ptr<Tpamdp> tp_;
+  std::unique_ptr<Tpamdp> train_tp_;  // only when train.max_decisions differs
   std::unique_ptr<PamdpAgent> agent_;
   std::unique_ptr<Replay> replay_;
   mlps_sim::TaskParams task_;
