@@ -46,5 +46,20 @@ TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirec
   fs::current_path(cwd);
 }
 
+TEST(ExperimentFile, EveryShippedExperimentBuildsItsTaskAndAgent) {
+  // A typo in any key of config/hps/*.yaml is a ConfigError here, not after a long run starts.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kRoot / "config" / "hps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++files;
+    const Experiment e = loadExperiment(entry.path().string());
+    auto tp = makeTpamdp(e);
+    EXPECT_GT(tp->numSkills(), 0);
+    EXPECT_NE(makeAgent(e, agentContext(e, *tp)), nullptr);
+  }
+  EXPECT_GE(files, 20);
+}
+
 }  // namespace
 }  // namespace mlps_hps
