@@ -1,0 +1,55 @@
+// Every shipped HPS policy (artifacts/hps/<name>/) against the experiment it was trained with
+// (config/hps/<name>.yaml): its metadata must match the skills that file loads today (names,
+// kinds, z dims, bounds, durations; a retrained skill changes its bounds, and hps_node would then
+// refuse the artifact), and it must still solve its course in-process, as hps_eval measured.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "mlps_hps/artifact.h"
+#include "mlps_hps/experiment.h"
+#include "mlps_hps/tpamdp.h"
+#include "mlps_hps/trainer.h"
+
+namespace fs = std::filesystem;
+
+namespace mlps_hps {
+namespace {
+
+const fs::path kRoot = (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+
+std::vector<fs::path> shippedArtifacts() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(kRoot / "artifacts" / "hps"))
+    if (e.is_directory()) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
+  torch::set_num_threads(1);
+  const std::vector<fs::path> dirs = shippedArtifacts();
+  ASSERT_GE(dirs.size(), 2u);
+  for (const fs::path& dir : dirs) {
+    const std::string name = dir.filename().string();
+    SCOPED_TRACE(name);
+    const fs::path config = kRoot / "config" / "hps" / (name + ".yaml");
+    ASSERT_TRUE(fs::exists(config)) << "no experiment file " << config;
+    const Experiment e = loadExperiment(config.string());
+    auto tp = makeTpamdp(e);
+    const ArtifactMeta meta = readArtifactMeta(dir.string());
+    EXPECT_EQ(meta.algorithm, e.algorithm);
+    EXPECT_NO_THROW(checkArtifact(meta, e.tpamdp.state, tp->stateDim(), tp->skills().infos()));
+    auto agent = loadArtifact(dir.string(), e.tpamdp.state, agentContext(e, *tp));
+    // hps_eval's seeds; every shipped policy measured success 1.0 over 20 of them
+    // (artifacts/hps/README.md). 10 here keep the test short; threshold 0.9.
+    const EvalResult r =
+        evaluate(*tp, *agent, experimentTask(e, tp->env().family()), 10, 12345, false);
+    EXPECT_GE(r.success_rate, 0.9);
+    EXPECT_LE(r.mean_decisions, e.tpamdp.max_decisions);
+  }
+}
+
+}  // namespace
+}  // namespace mlps_hps
