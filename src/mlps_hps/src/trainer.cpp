@@ -147,11 +147,7 @@ EvalResult Trainer::run(int stop_after) {
         << "," << mean("q_mean") << "\n";
     appendLine(fs::path(out_) / "progress.csv", kProgressHeader, row.str());
     if (t.eval_every > 0 && steps_ >= next_eval_) {
-      last_eval_ = evaluate(*tp_, *agent_, task_, t.eval_episodes, eval_seed);
-      appendLine(fs::path(out_) / "eval.csv", kEvalHeader,
-                 std::to_string(steps_) + "," + fmt(last_eval_.success_rate) + "," +
-                     fmt(last_eval_.mean_return) + "," + fmt(last_eval_.mean_barriers) + "," +
-                     fmt(last_eval_.mean_decisions) + "\n");
+      recordEvaluation(evaluate(*tp_, *agent_, task_, t.eval_episodes, eval_seed));
       while (next_eval_ <= steps_) next_eval_ += t.eval_every;
     }
     if (t.checkpoint_every > 0 && steps_ >= next_checkpoint_) {
@@ -162,19 +158,35 @@ EvalResult Trainer::run(int stop_after) {
   }
   if (e_.train.progress) std::fprintf(stderr, "\n");
   if (steps_ >= t.steps) {
-    last_eval_ = evaluate(*tp_, *agent_, task_, std::max(t.eval_episodes, 1), eval_seed);
-    appendLine(fs::path(out_) / "eval.csv", kEvalHeader,
-               std::to_string(steps_) + "," + fmt(last_eval_.success_rate) + "," +
-                   fmt(last_eval_.mean_return) + "," + fmt(last_eval_.mean_barriers) + "," +
-                   fmt(last_eval_.mean_decisions) + "\n");
+    recordEvaluation(evaluate(*tp_, *agent_, task_, std::max(t.eval_episodes, 1), eval_seed));
     saveCheckpoint();
     writeArtifact();
   }
   return last_eval_;
 }
 
-void Trainer::writeArtifact() {
-  saveArtifact((fs::path(out_) / "artifact").string(),
+void Trainer::recordEvaluation(const EvalResult& r) {
+  last_eval_ = r;
+  appendLine(fs::path(out_) / "eval.csv", kEvalHeader,
+             std::to_string(steps_) + "," + fmt(r.success_rate) + "," + fmt(r.mean_return) + "," +
+                 fmt(r.mean_barriers) + "," + fmt(r.mean_decisions) + "\n");
+  // Off-policy learners on a sparse course can solve it and forget it again within 1-2k calls
+  // (10b-3c over the MLPS skills), so the best evaluated policy is kept beside the last one.
+  const bool better =
+      !has_best_ || r.success_rate > best_eval_.success_rate ||
+      (r.success_rate == best_eval_.success_rate && r.mean_return > best_eval_.mean_return);
+  if (!better) return;
+  has_best_ = true;
+  best_eval_ = r;
+  writeArtifact("artifact_best");
+  std::ofstream(fs::path(out_) / "artifact_best" / "evaluation.txt")
+      << "high_level_steps " << steps_ << "\nsuccess_rate " << r.success_rate << "\nmean_return "
+      << r.mean_return << "\nmean_barriers " << r.mean_barriers << "\nmean_decisions "
+      << r.mean_decisions << "\n";
+}
+
+void Trainer::writeArtifact(const std::string& name) {
+  saveArtifact((fs::path(out_) / name).string(),
                artifactMeta(e_, tp_->stateDim(), tp_->skills().infos()), *agent_);
 }
 
@@ -194,6 +206,10 @@ void Trainer::saveCheckpoint() {
   a.write("trainer.last_eval", torch::tensor({last_eval_.success_rate, last_eval_.mean_return,
                                               last_eval_.mean_barriers, last_eval_.mean_decisions},
                                              torch::kDouble));
+  a.write("trainer.best_eval",
+          torch::tensor({has_best_ ? 1.0 : 0.0, best_eval_.success_rate, best_eval_.mean_return,
+                         best_eval_.mean_barriers, best_eval_.mean_decisions},
+                        torch::kDouble));
   const fs::path tmp = dir / "state.pt.tmp";
   a.save_to(tmp.string());
   fs::rename(tmp, dir / "state.pt");
@@ -217,6 +233,12 @@ void Trainer::loadCheckpoint() {
   pretrained_ = c[5].item<int64_t>() != 0;
   last_eval_ = {ev[0].item<double>(), ev[1].item<double>(), ev[2].item<double>(),
                 ev[3].item<double>()};
+  torch::Tensor best;
+  if (a.try_read("trainer.best_eval", best)) {  // absent in checkpoints of older trees
+    has_best_ = best[0].item<double>() > 0.5;
+    best_eval_ = {best[1].item<double>(), best[2].item<double>(), best[3].item<double>(),
+                  best[4].item<double>()};
+  }
   // Rows logged after the checkpoint are dropped: they are re-generated identically.
   const int64_t sizes[2] = {c[6].item<int64_t>(), c[7].item<int64_t>()};
   const char* files[2] = {"progress.csv", "eval.csv"};

@@ -28,6 +28,11 @@ TEST(HpsLearning, SolvesTheTwoDoorCourseWithinBudget) {
   EXPECT_DOUBLE_EQ(r.mean_decisions, 2.0);  // the optimum: one doorway call per barrier
   EXPECT_TRUE(fs::exists(fs::path(out) / "artifact" / "hps.yaml"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "progress.csv"));
+  // The best evaluated policy is kept beside the last one, with its evaluation.
+  EXPECT_TRUE(fs::exists(fs::path(out) / "artifact_best" / "weights.pt"));
+  std::ifstream best(fs::path(out) / "artifact_best" / "evaluation.txt");
+  const std::string text(std::istreambuf_iterator<char>(best), {});
+  EXPECT_NE(text.find("success_rate 1\n"), std::string::npos) << text;
   fs::remove_all(out);
 }
 
@@ -55,6 +60,9 @@ TEST(HpsLearning, ResumeFromACheckpointIsExact) {
   EXPECT_GT(std::count(pa.begin(), pa.end(), '\n'), 20);
   EXPECT_EQ(pa, read(fs::path(b) / "progress.csv"));
   EXPECT_EQ(read(fs::path(a) / "eval.csv"), read(fs::path(b) / "eval.csv"));
+  const std::string best = read(fs::path(a) / "artifact_best" / "evaluation.txt");
+  EXPECT_NE(best.find("high_level_steps"), std::string::npos);
+  EXPECT_EQ(best, read(fs::path(b) / "artifact_best" / "evaluation.txt"));
   fs::remove_all(base);
 }
 

@@ -1,7 +1,8 @@
 // The HPS training loop shared by hps_train and the tests: collect high-level transitions with
 // the exploring policy, update after start_steps, evaluate the deterministic policy every
 // eval_every steps, checkpoint (exactly resumable) at episode ends, write the artifact at the end.
-// Output dir: progress.csv (one row per episode), eval.csv, checkpoint/, artifact/.
+// Output dir: progress.csv (one row per episode), eval.csv, checkpoint/, artifact/ (the last
+// policy), artifact_best/ (the best evaluated one, with its evaluation.txt).
 #pragma once
 
 #include <cstdint>
@@ -43,7 +44,10 @@ class Trainer {
  private:
   void saveCheckpoint();
   void loadCheckpoint();
-  void writeArtifact();
+  void writeArtifact(const std::string& name = "artifact");
+  // Appends r to eval.csv; when it beats the best so far (success rate, then return), also
+  // writes out_dir/artifact_best (+ evaluation.txt).
+  void recordEvaluation(const EvalResult& r);
   void progress(double ret, double succ);
 
   Experiment e_;
@@ -56,7 +60,8 @@ class Trainer {
   int64_t steps_ = 0, episodes_ = 0, updates_ = 0;
   int64_t next_eval_ = 0, next_checkpoint_ = 0;
   bool pretrained_ = false;
-  EvalResult last_eval_;
+  EvalResult last_eval_, best_eval_;
+  bool has_best_ = false;
   double start_time_ = 0;
   int64_t start_steps_done_ = 0;
 };
