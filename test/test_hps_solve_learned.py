@@ -14,7 +14,7 @@ from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import HpsDecision, SolveGoal
 from test_hps_solve import SOLVE_TIMEOUT, Inbox, connect_solve
 
-SKILLS = ("goal", "bridge", "gather", "box")  # config/hps/solve/point_course_2b_learned_skills.yaml
+SKILLS = ("goal", "bridge", "gather", "box")  # config/hps/solve/point_course_learned_skills.yaml
 
 
 class HpsSolveLearnedTest(unittest.TestCase):
