@@ -4,9 +4,12 @@
 #                         (mlps_train's per-iteration wall time; the shipped fast-profile runs)
 #   train.hps.wall_s      mean wall time of the HPS 10b-3c runs (docs/results/
 #                         hps_10b3c_comparisons/hps_s*_wall.txt, written by
-#                         scripts/run_hps_comparisons.sh); train.<method>.wall_s for the others
+#                         scripts/run_hps_comparisons.sh); train.<method>.wall_s for the others;
+#                         train.learned.<method>.wall_s the same over the MLPS skills
+#                         (docs/results/hps_10b3c_learned_comparisons/; learned.epsgreedy_h20
+#                         trained the policy `make demo` runs)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
-#                         solving 10b-3c through ROS), timed here
+#                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
 # not across machines. Needs a sourced devel/setup.bash for the demo.
 set -uo pipefail
@@ -17,10 +20,15 @@ for m in docs/results/skills/*/metrics.csv; do
   awk -F, -v s="$s" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "seconds") c = i; next }
        c { t += $c } END { if (c) printf "BENCH train.%s.wall_s %.0f s\n", s, t }' "$m"
 done
-for method in $(ls docs/results/hps_10b3c_comparisons/*_wall.txt 2>/dev/null | sed -E 's|.*/(.+)_s[0-9]+_wall.txt|\1|' | sort -u); do
-  cat docs/results/hps_10b3c_comparisons/"$method"_s*_wall.txt |
-    awk -v m="$method" '{ t += $2; n++ } END { printf "BENCH train.%s.wall_s %.0f s\n", m, t / n }'
-done
+# hps_wall DIR PREFIX: one line per method of DIR/<method>_s<seed>_wall.txt (mean over seeds).
+hps_wall() {
+  for method in $(ls "$1"/*_wall.txt 2>/dev/null | sed -E 's|.*/(.+)_s[0-9]+_wall.txt|\1|' | sort -u); do
+    cat "$1/$method"_s*_wall.txt |
+      awk -v m="$2$method" '{ t += $2; n++ } END { printf "BENCH train.%s.wall_s %.0f s\n", m, t / n }'
+  done
+}
+hps_wall docs/results/hps_10b3c_comparisons ""
+hps_wall docs/results/hps_10b3c_learned_comparisons "learned."  # over the MLPS skills
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'

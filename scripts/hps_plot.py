@@ -61,7 +61,7 @@ def main():
     ap.add_argument("--title", default="")
     args = ap.parse_args()
 
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = plt.subplots(figsize=(9, 4))
     for label, dirs in groups_from_args(args.runs).items():
         curves = []
         for d in dirs:
@@ -85,7 +85,7 @@ def main():
     if args.title:
         ax.set_title(args.title)
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")  # beside the curves
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
     print("wrote %s" % args.out)

@@ -28,7 +28,8 @@ import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
-          "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)"}
+          "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
+          "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes"}
 
 
 def rows(path):
@@ -74,6 +75,17 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
             hit = [int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0]
             first.append(str(hit[0]) if hit else "never")
         report("%s.%s.first_solved_step" % (prefix, m), ",".join(first))
+        # hps_train's artifact_best (the best 5-episode evaluation), re-evaluated on 20 episodes
+        best = [p.replace("_eval.csv", "_best_eval20.txt") for p in runs[m]]
+        if all(os.path.exists(b) for b in best):
+            vals = {}
+            for b in best:
+                with open(b) as f:
+                    kv = dict(line.split() for line in f if line.strip())
+                for k in ("success_rate", "mean_barriers"):
+                    vals.setdefault(k, []).append(float(kv[k]))
+            for k, v in vals.items():
+                report("%s.%s.best_eval20_%s_per_seed" % (prefix, m, k), ",".join("%g" % x for x in v))
 
 
 def meta_test(results, figures):
