@@ -37,6 +37,12 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
+def key_values(path):
+    """hps_eval's output / evaluation.txt: one "key value" pair per line."""
+    with open(path) as f:
+        return dict(line.split() for line in f if line.strip())
+
+
 def report(name, value):
     print("REPORT %s %s" % (name, value))
 
@@ -60,8 +66,7 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
     for m in order:
         finals = {"success_rate": [], "mean_barriers": [], "mean_decisions": []}
         for p in runs[m]:
-            with open(p.replace("_eval.csv", "_eval20.txt")) as f:
-                kv = dict(line.split() for line in f if line.strip())
+            kv = key_values(p.replace("_eval.csv", "_eval20.txt"))
             for k in finals:
                 finals[k].append(float(kv[k]))
         n = len(runs[m])
@@ -80,8 +85,7 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
         if all(os.path.exists(b) for b in best):
             vals = {}
             for b in best:
-                with open(b) as f:
-                    kv = dict(line.split() for line in f if line.strip())
+                kv = key_values(b)
                 for k in ("success_rate", "mean_barriers"):
                     vals.setdefault(k, []).append(float(kv[k]))
             for k, v in vals.items():

@@ -42,6 +42,11 @@ std::string fmt(double v) {
 
 }  // namespace
 
+void writeEvalResult(std::ostream& out, const EvalResult& r) {
+  out << "success_rate " << r.success_rate << "\nmean_return " << r.mean_return
+      << "\nmean_barriers " << r.mean_barriers << "\nmean_decisions " << r.mean_decisions << "\n";
+}
+
 EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& task, int n,
                     std::uint64_t base_seed, bool explore) {
   EvalResult r;
@@ -179,10 +184,9 @@ void Trainer::recordEvaluation(const EvalResult& r) {
   has_best_ = true;
   best_eval_ = r;
   writeArtifact("artifact_best");
-  std::ofstream(fs::path(out_) / "artifact_best" / "evaluation.txt")
-      << "high_level_steps " << steps_ << "\nsuccess_rate " << r.success_rate << "\nmean_return "
-      << r.mean_return << "\nmean_barriers " << r.mean_barriers << "\nmean_decisions "
-      << r.mean_decisions << "\n";
+  std::ofstream out(fs::path(out_) / "artifact_best" / "evaluation.txt");
+  out << "high_level_steps " << steps_ << "\n";
+  writeEvalResult(out, r);
 }
 
 void Trainer::writeArtifact(const std::string& name) {

@@ -7,13 +7,14 @@
 
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/tpamdp.h"
+#include "test_helpers.h"
 
 namespace fs = std::filesystem;
 
 namespace mlps_hps {
 namespace {
 
-const fs::path kRoot = (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+const fs::path kRoot = test::kRepoRoot;
 
 TEST(ExperimentFile, RelativeArtifactPathsResolveAgainstTheFile) {
   const fs::path dir = fs::temp_directory_path() / "mlps_hps_test_experiment" / "configs";

@@ -3,6 +3,7 @@
 
 #include <torch/torch.h>
 
+#include <filesystem>
 #include <string>
 
 #include "mlps_hps/doors_course.h"
@@ -11,6 +12,10 @@
 
 namespace mlps_hps {
 namespace test {
+
+// The repository root (config/, artifacts/), from this file's location.
+inline const std::filesystem::path kRepoRoot =
+    (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
 
 // Doors at x = 6 and x = -4; skills: doorway (k 0, z in [-1, 1] -> door x = 10 z), waypoint
 // (k 1). Sparse reward: +5 per barrier, +100 at the end.

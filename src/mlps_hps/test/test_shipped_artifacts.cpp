@@ -11,13 +11,14 @@
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/tpamdp.h"
 #include "mlps_hps/trainer.h"
+#include "test_helpers.h"
 
 namespace fs = std::filesystem;
 
 namespace mlps_hps {
 namespace {
 
-const fs::path kRoot = (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+const fs::path kRoot = test::kRepoRoot;
 
 std::vector<fs::path> shippedArtifacts() {
   std::vector<fs::path> out;

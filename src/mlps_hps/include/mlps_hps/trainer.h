@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <random>
 #include <string>
 
@@ -22,6 +23,10 @@ struct EvalResult {
   double mean_barriers = 0.0;
   double mean_decisions = 0.0;
 };
+
+// "key value" lines (success_rate, mean_return, mean_barriers, mean_decisions): hps_eval's output
+// and artifact_best/evaluation.txt, parsed alike by scripts/make_report.py.
+void writeEvalResult(std::ostream& out, const EvalResult& r);
 
 // Runs the deterministic (explore = false) policy for n episodes with seeds base_seed + i.
 EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& task, int n,

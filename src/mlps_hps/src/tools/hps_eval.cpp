@@ -9,8 +9,8 @@
 #include <string>
 
 #include "mlps_hps/artifact.h"
-#include "mlps_skills/threads.h"
 #include "mlps_hps/trainer.h"
+#include "mlps_skills/threads.h"
 
 int main(int argc, char** argv) {
   std::string config, artifact;
@@ -19,11 +19,16 @@ int main(int argc, char** argv) {
   bool explore = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) config = argv[++i];
-    else if (a == "--artifact" && i + 1 < argc) artifact = argv[++i];
-    else if (a == "--episodes" && i + 1 < argc) episodes = std::atoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--explore") explore = true;
+    if (a == "--config" && i + 1 < argc)
+      config = argv[++i];
+    else if (a == "--artifact" && i + 1 < argc)
+      artifact = argv[++i];
+    else if (a == "--episodes" && i + 1 < argc)
+      episodes = std::atoi(argv[++i]);
+    else if (a == "--seed" && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--explore")
+      explore = true;
     else {
       config.clear();
       break;
@@ -41,9 +46,8 @@ int main(int argc, char** argv) {
     auto task = mlps_hps::experimentTask(e, tp->env().family());
     auto agent = mlps_hps::loadArtifact(artifact, e.tpamdp.state, mlps_hps::agentContext(e, *tp));
     mlps_hps::EvalResult r = mlps_hps::evaluate(*tp, *agent, task, episodes, seed, explore);
-    std::cout << "episodes " << episodes << "\nsuccess_rate " << r.success_rate << "\nmean_return "
-              << r.mean_return << "\nmean_barriers " << r.mean_barriers << "\nmean_decisions "
-              << r.mean_decisions << "\n";
+    std::cout << "episodes " << episodes << "\n";
+    mlps_hps::writeEvalResult(std::cout, r);
   } catch (const std::exception& ex) {
     std::cerr << "hps_eval: " << ex.what() << "\n";
     return 1;
