@@ -32,13 +32,18 @@ mlps:
                           # sequential: temporal conv + soft attention, Algorithm 2 (any pair);
                           # mean: deep-sets mean pooling + head, Algorithm 1 (ours; fast
                           # profile, 300 iterations: meta-test 0.10, no better than product)
-  context_next_obs: true  # add s'[encoder_dims] to each context transition (PEARL default: off).
-                          # On: the encoder sees x, y only (the paper), and the reward is progress
-                          # toward the door, so without s' the displacement that the reward
-                          # measures is hidden (velocity is not in the encoder's state)
-  context_obs_delta: false # add s'[encoder_dims] - s[encoder_dims] instead of leaving the
-                          # difference to the encoder. Fast profile, 200 iterations, s' - s in
-                          # place of s': meta-test 0.0-0.3 (0.3 at the end), no better than s'
+  context_next_obs: false # add s'[encoder_dims] to each context transition (PEARL default: off)
+  context_obs_delta: true # add s'[encoder_dims] - s[encoder_dims]: the encoder sees x, y only
+                          # (the paper) and the reward is progress toward the door, so the
+                          # displacement the reward measures must be in the context
+  context_step_scale: own # per-step columns (reward, s' - s) scaled by their own std (0.13)
+                          # instead of the floor of 1 (with the floor the reward reached the
+                          # encoder at 0.13 and the step, as s' next to s, at 0.03-0.04 of the
+                          # positions' unit scale). Fast profile, 300 iterations, seed 0,
+                          # `mlps_eval --tasks 50`: meta-test 0.64 (own) vs 0.08 (floor, s' in
+                          # place of s' - s: the previous shipped goal skill)
+  context_clip: 5         # normalised context columns clamped to +-5 (the door and goal bonuses
+                          # would be 100+ stds of the per-step reward)
   seq_channels: 64        # sequential encoder: channels
   seq_layers: 4           # sequential encoder: causal dilated conv layers (dilation 1, 2, 4, ..)
   seq_length: 64          # sequential encoder: trajectories resampled to this many steps

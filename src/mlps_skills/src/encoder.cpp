@@ -95,13 +95,18 @@ Posterior MeanPoolEncoderImpl::encode(const torch::Tensor& context) {
 }
 
 std::shared_ptr<ContextEncoderImpl> makeEncoder(const EncoderSpec& s) {
+  std::shared_ptr<ContextEncoderImpl> e;
   if (s.type == "product")
-    return std::make_shared<ProductOfGaussiansEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
-  if (s.type == "sequential")
-    return std::make_shared<SequentialEncoderImpl>(s.in_dim, s.z_dim, s.channels, s.layers);
-  if (s.type == "mean") return std::make_shared<MeanPoolEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
-  throw std::invalid_argument("unknown encoder type '" + s.type +
-                              "'; valid choices: product, sequential, mean");
+    e = std::make_shared<ProductOfGaussiansEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
+  else if (s.type == "sequential")
+    e = std::make_shared<SequentialEncoderImpl>(s.in_dim, s.z_dim, s.channels, s.layers);
+  else if (s.type == "mean")
+    e = std::make_shared<MeanPoolEncoderImpl>(s.in_dim, s.z_dim, s.hidden);
+  else
+    throw std::invalid_argument("unknown encoder type '" + s.type +
+                                "'; valid choices: product, sequential, mean");
+  e->setInputClip(s.clip);
+  return e;
 }
 
 }  // namespace mlps_skills

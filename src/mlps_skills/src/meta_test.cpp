@@ -28,6 +28,15 @@ void rowsImpl(const ContextSpec& s, int n, const float* obs, const float* act, c
 }
 }  // namespace
 
+std::vector<int> ContextSpec::stepColumns() const {
+  const int n = static_cast<int>(enc_idx.size());
+  const int reward = n + act_dim;
+  std::vector<int> cols{reward};
+  if (obs_delta)
+    for (int k = dim() - n; k < dim(); ++k) cols.push_back(k);
+  return cols;
+}
+
 ContextSpec makeContextSpec(const MlpsConfig& m, const mlps_sim::ObsLayout& layout,
                             const std::vector<std::string>& encoder_dims, int act_dim) {
   ContextSpec s;
@@ -49,6 +58,7 @@ EncoderSpec makeEncoderSpec(const MlpsConfig& m, const ContextSpec& spec, int z_
   es.hidden = m.encoder_hidden;
   es.channels = m.seq_channels;
   es.layers = m.seq_layers;
+  es.clip = m.context_clip;
   return es;
 }
 

@@ -78,6 +78,8 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.getChoice("encoder", c.encoder, {"product", "sequential", "mean"});
   r.get("context_next_obs", c.context_next_obs);
   r.get("context_obs_delta", c.context_obs_delta);
+  r.getChoice("context_step_scale", c.context_step_scale, {"floor", "own"});
+  r.get("context_clip", c.context_clip, 0.0, 1e6);
   r.get("seq_channels", c.seq_channels, 1, 4096);
   r.get("seq_layers", c.seq_layers, 1, 12);
   r.get("seq_length", c.seq_length, 2, 10000);
@@ -117,6 +119,10 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.rejectUnknownKeys();
   c.sac.hidden = c.hidden;
   c.sac.lr = c.lr;
+  if (c.context_step_scale == "own" && c.context_clip <= 0.0)
+    r.fail("context_clip", "0",
+           "context_step_scale: own needs context_clip > 0 (the door and goal bonuses would "
+           "reach the encoder as 100+ stds)");
   if (c.latent_dim > 0 && c.encoder_dims.empty())
     r.fail("encoder_dims", "[]", "a parameterized skill (latent_dim > 0) needs encoder dims");
   if (!c.policy_dims.empty() && c.latent_dim > 0) {

@@ -147,22 +147,27 @@ void MlpsTrainer::fitNormalizers() {
   // (the dims are metres and m/s). Context features get the same floor: their state dims are the
   // same positions, and the reward's initial spread (random-walk progress, ~0.1) is far below the
   // door and goal bonuses that arrive later (10-20), which would otherwise be fed as 100+ stds.
-  auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2, double floor,
-                   torch::Tensor& mu, torch::Tensor& sd) {
+  // With context_step_scale: own the per-step columns (reward, s' - s) keep their own std
+  // instead, and the encoder clamps what the bonuses would otherwise make huge.
+  auto stats = [n](const std::vector<double>& a, const std::vector<double>& a2,
+                   const std::vector<double>& floor, torch::Tensor& mu, torch::Tensor& sd) {
     const int d = static_cast<int>(a.size());
     mu = torch::zeros({d});
     sd = torch::ones({d});
     for (int k = 0; k < d; ++k) {
       double mean = a[k] / n, var = std::max(0.0, a2[k] / n - mean * mean);
       mu[k] = mean;
-      sd[k] = var < 1e-12 ? 1.0 : std::max(floor, std::sqrt(var));  // constant dims: unscaled
+      sd[k] = var < 1e-12 ? 1.0 : std::max(floor[k], std::sqrt(var));  // constant: unscaled
     }
   };
   torch::Tensor mu, sd;
-  stats(s, s2, kObsStdFloor, mu, sd);
+  stats(s, s2, std::vector<double>(obs_dim_, kObsStdFloor), mu, sd);
   sac_->setNormalizer(mu, sd);
   if (encoder_) {
-    stats(c, c2, kObsStdFloor, mu, sd);
+    std::vector<double> floor(ctx_dim_, kObsStdFloor);
+    if (cfg_.mlps.context_step_scale == "own")
+      for (int k : spec_.stepColumns()) floor[k] = 0.0;
+    stats(c, c2, floor, mu, sd);
     encoder_->setNormalizer(mu, sd);
     target_encoder_->setNormalizer(mu, sd);
   }

@@ -48,6 +48,15 @@ TEST(ContextRows, NextStateThenDisplacementAfterTheReward) {
             (std::vector<float>{1.0f, 2.0f, 0.3f, -0.4f, 0.25f, 1.5f, 1.0f, 0.5f, -1.0f}));
 }
 
+TEST(ContextRows, StepColumnsAreTheRewardThenTheDisplacement) {
+  MlpsConfig m;
+  m.context_next_obs = true;
+  EXPECT_EQ(makeContextSpec(m, pointLayout(), {"x", "y"}, 2).stepColumns(), std::vector<int>{4});
+  m.context_obs_delta = true;
+  EXPECT_EQ(makeContextSpec(m, pointLayout(), {"x", "y"}, 2).stepColumns(),
+            (std::vector<int>{4, 7, 8}));
+}
+
 TEST(ContextRows, DisplacementAloneAndTheEncoderInputMatches) {
   MlpsConfig m;
   m.context_obs_delta = true;

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "mlps_skills/mlps_trainer.h"
@@ -113,6 +114,45 @@ TEST(MlpsTrainer, ObservationScalingNeverAmplifiesADim) {
   const WeightTensor& cs = w.get("encoder.in_std");
   ASSERT_EQ(cs.numel(), t.contextDim());
   for (int k = 0; k < t.contextDim(); ++k) EXPECT_GE(cs.data[k], 1.0f) << "context dim " << k;
+}
+
+// context_step_scale: own: the reward and displacement columns keep their own (sub-metre) std,
+// so per-step progress reaches the encoder at unit scale; the state columns keep the floor, and
+// the encoder clamps every normalised column to +-context_clip.
+TEST(MlpsTrainer, OwnStepScaleKeepsTheRewardAndDisplacementSpreadAndClamps) {
+  torch::set_num_threads(1);
+  MlpsTrainer t(readSkillTrainConfigString(
+      tinyConfig("{context_obs_delta: true, context_step_scale: own, context_clip: 4}")));
+  t.initialize();
+  const WeightFile w = t.exportWeights();
+  const WeightTensor& cs = w.get("encoder.in_std");
+  const std::vector<int> step = t.contextSpec().stepColumns();
+  ASSERT_EQ(step.size(), 3u);  // reward, dx, dy
+  for (int k = 0; k < t.contextDim(); ++k) {
+    const bool is_step = std::find(step.begin(), step.end(), k) != step.end();
+    if (is_step)
+      EXPECT_LT(cs.data[k], 0.5f) << "step column " << k << " was floored";
+    else
+      EXPECT_GE(cs.data[k], 1.0f) << "state/action column " << k;
+  }
+  // A door bonus (10) lands at the clamp, not at 100+ stds: same posterior as a reward of 1e3.
+  torch::NoGradGuard ng;
+  torch::Tensor ctx = torch::zeros({1, 1, t.contextDim()});
+  ctx[0][0][step[0]] = 10.0f;
+  const Posterior a = t.encoder()->encode(ctx);
+  ctx[0][0][step[0]] = 1000.0f;
+  const Posterior b = t.encoder()->encode(ctx);
+  EXPECT_TRUE(torch::allclose(a.mu, b.mu));
+  EXPECT_TRUE(torch::allclose(a.var, b.var));
+}
+
+TEST(MlpsTrainer, OwnStepScaleWithoutAClampIsRefusedNamingTheKey) {
+  try {
+    readSkillTrainConfigString(tinyConfig("{context_step_scale: own}"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("context_clip"), std::string::npos) << e.what();
+  }
 }
 
 // A skill trained on one family runs in courses, whose course-wide entries (y_course, barriers)

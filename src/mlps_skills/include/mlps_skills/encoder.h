@@ -40,12 +40,20 @@ class ContextEncoderImpl : public torch::nn::Module {
   int zDim() const { return z_dim_; }
   // Input normalisation (registered buffers in_mean, in_std), set from the initial data.
   void setNormalizer(const torch::Tensor& mean, const torch::Tensor& std);
+  const torch::Tensor& inputStd() const { return in_std; }
+  // Normalised inputs are clamped to +-clip (0: not clamped), so a rare bonus reward cannot
+  // dominate a product of factors.
+  void setInputClip(double clip) { in_clip_ = clip; }
 
  protected:
   ContextEncoderImpl(int in_dim, int z_dim);
-  torch::Tensor normalize(const torch::Tensor& x) const { return (x - in_mean) / in_std; }
+  torch::Tensor normalize(const torch::Tensor& x) const {
+    torch::Tensor n = (x - in_mean) / in_std;
+    return in_clip_ > 0.0 ? torch::clamp(n, -in_clip_, in_clip_) : n;
+  }
   torch::Tensor in_mean, in_std;
   int in_dim_, z_dim_;
+  double in_clip_ = 0.0;
 };
 
 // (a) An MLP maps each transition to (mu_n, softplus -> var_n); the posterior is their product.
@@ -95,6 +103,7 @@ struct EncoderSpec {
   std::vector<int> hidden{400, 400, 400};  // product and mean encoders
   int channels = 64;                       // sequential encoder
   int layers = 4;
+  double clip = 0.0;  // clamp of the normalised input (0: none); from the config, not a buffer
 };
 
 std::shared_ptr<ContextEncoderImpl> makeEncoder(const EncoderSpec& spec);

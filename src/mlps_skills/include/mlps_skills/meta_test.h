@@ -29,6 +29,8 @@ struct ContextSpec {
     return static_cast<int>(enc_idx.size()) * (1 + (next_obs ? 1 : 0) + (obs_delta ? 1 : 0)) +
            act_dim + 1;
   }
+  // Columns of the per-step quantities: the reward, then the displacement s' - s if present.
+  std::vector<int> stepColumns() const;
 };
 
 // The context rows and the encoder a config describes: one definition for the trainer, the

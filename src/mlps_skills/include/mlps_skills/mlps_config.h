@@ -53,6 +53,11 @@ struct MlpsConfig {
   std::string encoder = "product";  // product | mean (Algorithm 1) | sequential (Algorithm 2)
   bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
   bool context_obs_delta = false;   // add s'[encoder_dims] - s[encoder_dims] to each transition
+  // Scale of the per-step context features (reward, s' - s): "floor" = their std on the initial
+  // data floored at 1, as every other feature; "own" = their own std (per-step progress of
+  // ~0.1 m then reaches the encoder at unit scale). "own" needs context_clip > 0.
+  std::string context_step_scale = "floor";
+  double context_clip = 0.0;  // clamp normalised context features to +-clip (0: no clamp)
   int seq_channels = 64, seq_layers = 4, seq_length = 64;  // sequential encoder
   std::vector<std::string> dtw_dims;                       // default: encoder_dims
   int dtw_length = 50;  // resample trajectories to this many steps first (0: raw)
