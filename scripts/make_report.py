@@ -29,7 +29,8 @@ import numpy as np  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
           "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
-          "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes"}
+          "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
+          "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes"}
 
 
 def rows(path):
@@ -153,6 +154,9 @@ def main():
     os.makedirs(a.figures, exist_ok=True)
     comparisons(a.results, a.figures)
     comparisons(a.results, a.figures, "hps_10b3c_learned_comparisons", "hps10learned", "MLPS skills")
+    # the same experiments over the skills retrained with context_step_scale: own (goal, goal_opml)
+    comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale", "hps10stepscale",
+                "MLPS skills, step-scaled goal encoder")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     print("figures in %s" % a.figures)

@@ -7,7 +7,9 @@
 # Each (method, seed) is one hps_train run in RUN_DIR/<method>_s<seed>; its eval.csv is copied to
 # docs/results/hps_10b3c_comparisons/ (scripted) or docs/results/hps_10b3c_learned_comparisons/.
 # A killed run resumes from its checkpoint when the script is started again; finished runs are
-# skipped.
+# skipped. RESULTS=DIR copies the results there instead (e.g. runs over retrained skills, kept
+# beside the earlier ones). A run that kept a best policy (artifact_best/) also gets it evaluated
+# on 20 episodes (<method>_s<seed>_best_eval20.txt).
 # Usage: [SKILLS=learned] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
@@ -16,10 +18,11 @@ cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 SKILLS=${SKILLS:-scripted}
 case "$SKILLS" in
-  scripted) RESULTS=docs/results/hps_10b3c_comparisons; default_runs=runs/hps_10b3c ;;
-  learned) RESULTS=docs/results/hps_10b3c_learned_comparisons; default_runs=runs/hps_10b3c_learned_cmp ;;
+  scripted) default_results=docs/results/hps_10b3c_comparisons; default_runs=runs/hps_10b3c ;;
+  learned) default_results=docs/results/hps_10b3c_learned_comparisons; default_runs=runs/hps_10b3c_learned_cmp ;;
   *) echo "SKILLS must be scripted or learned, not '$SKILLS'" >&2; exit 2 ;;
 esac
+RESULTS=${RESULTS:-$default_results}
 RUNS=${1:-$default_runs}
 SEEDS=${2:-0 1 2}
 METHODS=${3:-hps pdqn hyar hhqn epsgreedy}
@@ -48,7 +51,11 @@ for s in $SEEDS; do
       "$TRAIN" --config "$cfg" --seed "$s" --out "$out" "${resume[@]}" 2>&1 | tr '\r' '\n' | tail -2
       echo "wall_s $(( $(date +%s) - start ))" > "$out/done"
       "$EVAL" --config "$cfg" --artifact "$out/artifact" --episodes 20 > "$out/eval20.txt"
+      if [ -d "$out/artifact_best" ]; then
+        "$EVAL" --config "$cfg" --artifact "$out/artifact_best" --episodes 20 > "$out/best_eval20.txt"
+      fi
     fi
+    [ -f "$out/best_eval20.txt" ] && cp "$out/best_eval20.txt" "$RESULTS/${m}_s${s}_best_eval20.txt"
     cp "$out/eval.csv" "$RESULTS/${m}_s${s}_eval.csv"
     cp "$out/eval20.txt" "$RESULTS/${m}_s${s}_eval20.txt"
     cp "$out/done" "$RESULTS/${m}_s${s}_wall.txt"

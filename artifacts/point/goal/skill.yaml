@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -1.1526736617088318
-    - -1.8797125309705733
+    - -2.5649198949337007
+    - -1.6785823553800583
   upper:
-    - 2.4364973604679103
-    - 1.82636994421482
+    - 0.59799718707799843
+    - 1.7486243098974228
 observation:
   - name: x
     size: 1
@@ -49,8 +49,10 @@ hyperparameters:
   encoder_dims: [x, y]
   policy_dims: [x, y, proprio, coins]
   encoder: product
-  context_next_obs: true
-  context_obs_delta: false
+  context_next_obs: false
+  context_obs_delta: true
+  context_step_scale: own
+  context_clip: 5
   seq_channels: 64
   seq_layers: 4
   seq_length: 64
@@ -94,13 +96,13 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
+  git_commit: d60c93023cc2d7af41f46df542dd1bdbefeec861
   seed: 0
-  steps: 457983
+  steps: 443385
   metrics:
-    bounds_success: 0.1875
-    meta_test_return: 10.557733959128885
-    meta_test_success: 0
+    bounds_success: 0.65625
+    meta_test_return: 50.743604030131102
+    meta_test_success: 0.90000000000000002
     train_steps: 90000
 weights:
   file: weights.bin

@@ -8,11 +8,11 @@ action_dim: 2
 duration: 400
 bounds:
   lower:
-    - -3.0749773144721986
-    - -1.1127424985170364
+    - -2.8035513460636139
+    - -2.4393575310707094
   upper:
-    - -0.027734587155283194
-    - 3.1256833851337431
+    - 2.7292195975780476
+    - -0.21010477058589561
 observation:
   - name: x
     size: 1
@@ -49,8 +49,10 @@ hyperparameters:
   encoder_dims: [x, y]
   policy_dims: [x, y, proprio, coins]
   encoder: product
-  context_next_obs: true
-  context_obs_delta: false
+  context_next_obs: false
+  context_obs_delta: true
+  context_step_scale: own
+  context_clip: 5
   seq_channels: 64
   seq_layers: 4
   seq_length: 64
@@ -94,13 +96,13 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 4ab2134cc5a846feb4be99c8edbe452ce8e4e771
+  git_commit: d60c93023cc2d7af41f46df542dd1bdbefeec861
   seed: 0
-  steps: 459224
+  steps: 433134
   metrics:
-    bounds_success: 0.34375
-    meta_test_return: 15.65473749676843
-    meta_test_success: 0.20000000000000001
+    bounds_success: 0.65625
+    meta_test_return: 39.140420735785924
+    meta_test_success: 0.59999999999999998
     train_steps: 90000
 weights:
   file: weights.bin

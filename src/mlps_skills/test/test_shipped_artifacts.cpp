@@ -98,10 +98,12 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
 }
 
 // The paper's embedding claim as a check on the shipped goal skill: the posterior mean that the
-// encoder infers from two context episodes of an unseen task orders the tasks by door position.
-// mlps_eval's protocol and tasks (`mlps_eval --artifact artifacts/point/goal --tasks 20`:
-// measured best z dim |Spearman(door_x, z)| 0.71; deterministic for this artifact).
-TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasks) {
+// encoder infers from two context episodes of an unseen task orders the tasks by door position,
+// and the skill then passes the door and reaches the goal on most of them. mlps_eval's protocol
+// and tasks (`mlps_eval --artifact artifacts/point/goal --tasks 20`: measured best z dim
+// |Spearman(door_x, z)| 0.89 and success 0.70; deterministic for this artifact; the goal skill
+// trained with the context's floor scaling gave 0.71 and 0.10).
+TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasksAndSolvesThem) {
   const Artifact a = loadArtifact((root() / "artifacts" / "point" / "goal").string());
   auto env = makeArtifactEnv(a.meta);
   const MlpsConfig m = artifactMlpsConfig(a.meta);
@@ -119,6 +121,7 @@ TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasks) {
       "%.2f\n",
       rho);
   EXPECT_GE(rho, 0.5) << "the posterior z no longer orders the doors";
+  EXPECT_GE(r.success_rate, 0.5) << "meta-test success of the shipped goal skill";
 }
 
 }  // namespace

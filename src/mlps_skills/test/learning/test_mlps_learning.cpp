@@ -18,18 +18,18 @@
 namespace mlps_skills {
 namespace {
 
-// Measured (seed 0, one compute thread, ~3.5 min of CPU): meta-test success 0.30 (return 19.9)
-// on the 20 unseen tasks below. An untrained policy scores 0 (it never passes the door and
-// reaches the goal). The threshold keeps a margin below the measured value; the paper-level
-// target (>= 0.9) needs longer training at larger sizes (docs/mlps_training.md).
+// Measured (seed 0, one compute thread, ~3.5 min of CPU on an idle machine): meta-test success
+// 0.65 (return 43.8) on the 20 unseen tasks below, best single z dim |Spearman(door_x, z)| 0.97,
+// Spearman over task pairs of latent vs door distance 0.81. An untrained policy scores 0 (it
+// never passes the door and reaches the goal). The thresholds keep a margin below the measured
+// values; the paper-level target (>= 0.9) needs more (docs/mlps_training.md).
 //
-// The test used to assert that the inferred z tracks the door (rank correlation >= 0.4). At 80
-// iterations that is not a property of the method but of the run: it measured 0.53 with the
-// policy reading every observation entry and -0.01 (pairs) / 0.20 (best z dim) after dropping two
-// entries that are redundant or constant in this family (y_course = y + midlane, barriers = 0).
-// It is printed here; the embedding is asserted on the shipped 300-iteration goal skill instead
-// (ShippedArtifacts.GoalPosteriorOrdersTheDoorsOfUnseenTasks).
-constexpr double kMinSuccess = 0.2;
+// Before the goal config's `context_step_scale: own` (the reward and s' - s columns floored at
+// a std of 1) this run measured 0.30 success and 0.20 / -0.01 for the two correlations, which
+// were then run noise rather than a property of the method and were only printed; with the
+// per-step columns at their own scale the embedding is asserted again.
+constexpr double kMinSuccess = 0.4;
+constexpr double kMinBestDimSpearman = 0.6;
 
 std::string configPath() {
   namespace fs = std::filesystem;
@@ -71,13 +71,14 @@ TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
       r.mean_return);
   // An untrained policy scores 0 here (it never passes the door and reaches the goal).
   EXPECT_GE(r.success_rate, kMinSuccess);
-  // How well the inferred z tracks the hidden door position (printed; see the note above).
+  // How well the inferred z tracks the hidden door position.
   const double rho_dim = test::bestDimSpearman(r);
   const double rho = test::pairwiseDistanceSpearman(r);
   std::printf(
       "[ learning ] Spearman(|door_x_i - door_x_j|, |z_i - z_j|) = %.2f over %zu pairs; "
       "best single z dim |Spearman(door_x, z)| = %.2f\n",
       rho, r.tasks.size() * (r.tasks.size() - 1) / 2, rho_dim);
+  EXPECT_GE(rho_dim, kMinBestDimSpearman) << "the inferred z no longer tracks the door";
 }
 
 }  // namespace
