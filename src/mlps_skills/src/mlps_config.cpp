@@ -179,6 +179,40 @@ SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::
   return c;
 }
 
+void applyMlpsOverrides(SkillTrainConfig& cfg, const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return;
+  YAML::Node mlps = YAML::Clone(cfg.mlps_node);
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("override '" + o + "': expected key=value (e.g. train_tasks=100)");
+    const std::string key = o.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("override '" + o + "': the value is not YAML: " + e.what());
+    }
+    // Walk the dotted path, creating maps as needed; the validation below rejects unknown keys.
+    std::vector<std::string> parts;
+    for (size_t b = 0, d; b <= key.size(); b = d + 1) {
+      d = key.find('.', b);
+      if (d == std::string::npos) d = key.size();
+      parts.push_back(key.substr(b, d - b));
+    }
+    std::vector<YAML::Node> path{mlps};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node child = path.back()[parts[i]];
+      if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
+      path.back()[parts[i]] = child;
+      path.push_back(child);
+    }
+    path.back()[parts.back()] = value;
+  }
+  cfg.mlps = readMlpsConfig(ConfigReader(mlps, "mlps"));
+  cfg.mlps_node = mlps;
+}
+
 SkillTrainConfig readSkillTrainConfig(const std::string& file, const std::string& profile) {
   std::ifstream in(file);
   if (!in) throw ConfigError("cannot open config file '" + file + "'");

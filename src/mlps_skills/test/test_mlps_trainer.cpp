@@ -155,6 +155,32 @@ TEST(MlpsTrainer, OwnStepScaleWithoutAClampIsRefusedNamingTheKey) {
   }
 }
 
+// mlps_train --set: overrides land after the profile, nested keys work, and the section is
+// validated again (the experiments of docs/mlps_training.md are the shipped config plus --set).
+TEST(MlpsConfigOverrides, ApplyAfterTheProfileAndAreValidated) {
+  SkillTrainConfig cfg = readSkillTrainConfigString(tinyConfig(""));
+  applyMlpsOverrides(
+      cfg, {"train_tasks=6", "meta_test.tasks=3", "context_step_scale=own", "context_clip=5"});
+  EXPECT_EQ(cfg.mlps.train_tasks, 6);
+  EXPECT_EQ(cfg.mlps.meta_test.tasks, 3);
+  EXPECT_EQ(cfg.mlps.context_step_scale, "own");
+  EXPECT_EQ(cfg.mlps_node["train_tasks"].as<int>(), 6);  // recorded for the artifact
+  EXPECT_EQ(cfg.mlps.meta_batch, 3);                     // the rest untouched
+  auto expectError = [&](const std::string& o, const std::string& needle) {
+    SkillTrainConfig c = readSkillTrainConfigString(tinyConfig(""));
+    try {
+      applyMlpsOverrides(c, {o});
+      ADD_FAILURE() << "expected a ConfigError for " << o;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("no_such_key=1", "no_such_key");
+  expectError("train_tasks", "key=value");
+  expectError("train_tasks=0", "train_tasks");
+  expectError("meta_batch=99", "meta_batch");  // more than train_tasks
+}
+
 // A skill trained on one family runs in courses, whose course-wide entries (y_course, barriers)
 // take values the family never shows: with policy_dims the actor, critics and replay see only
 // the listed entries, and the artifact says so, so LearnedSkill feeds the same inputs.

@@ -95,5 +95,9 @@ SkillTrainConfig readSkillTrainConfig(const std::string& file, const std::string
 SkillTrainConfig readSkillTrainConfigString(const std::string& yaml,
                                             const std::string& profile = "",
                                             const std::string& base_dir = ".");
+// Command-line overrides of the effective `mlps` section, applied after the profile: each entry
+// "key=value" (nested keys with dots: "meta_test.tasks=5"; the value is YAML). The section is
+// validated again, so a bad key or value fails as in the file, naming it.
+void applyMlpsOverrides(SkillTrainConfig& cfg, const std::vector<std::string>& overrides);
 
 }  // namespace mlps_skills

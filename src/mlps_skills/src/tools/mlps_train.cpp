@@ -1,6 +1,8 @@
 // mlps_train --config config/skills/<name>.yaml --out <dir> [--profile fast] [--resume]
-//            [--iterations N] [--seed S] [--beta B] [--quiet]
-// --beta 0 trains the paper's OPML baseline (no smoothness loss) from the same file.
+//            [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...] [--quiet]
+// --beta 0 trains the paper's OPML baseline (no smoothness loss) from the same file; --set
+// overrides any key of the effective mlps section (after the profile), e.g.
+// --set train_tasks=100 --set meta_test.tasks=20. All of them are recorded in the artifact.
 // Trains an MLPS (or plain SAC, for z dim 0) skill; writes <dir>/metrics.csv,
 // <dir>/checkpoint, <dir>/z_collected.csv and the artifact <dir>/skill.
 #include <torch/torch.h>
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "mlps_skills/threads.h"
 #include "mlps_skills/train_run.h"
@@ -17,8 +20,11 @@ namespace {
 void usage() {
   std::fprintf(stderr,
                "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
-               "                  [--iterations N] [--seed S] [--beta B] [--quiet]\n"
-               "  --beta 0: the OPML baseline (same config without the smoothness loss)\n");
+               "                  [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...]\n"
+               "                  [--quiet]\n"
+               "  --beta 0: the OPML baseline (same config without the smoothness loss)\n"
+               "  --set KEY=VALUE: override a key of the mlps section after the profile\n"
+               "                   (nested: meta_test.tasks=20); repeatable\n");
 }
 }  // namespace
 
@@ -29,6 +35,7 @@ int main(int argc, char** argv) {
   int iterations = -1;
   long seed = -1;
   double beta = -1;
+  std::vector<std::string> overrides;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -38,14 +45,24 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--config") config = next();
-    else if (a == "--out") opt.out_dir = next();
-    else if (a == "--profile") profile = next();
-    else if (a == "--resume") opt.resume = true;
-    else if (a == "--iterations") iterations = std::stoi(next());
-    else if (a == "--seed") seed = std::stol(next());
-    else if (a == "--beta") beta = std::stod(next());
-    else if (a == "--quiet") opt.progress = false;
+    if (a == "--config")
+      config = next();
+    else if (a == "--out")
+      opt.out_dir = next();
+    else if (a == "--profile")
+      profile = next();
+    else if (a == "--resume")
+      opt.resume = true;
+    else if (a == "--iterations")
+      iterations = std::stoi(next());
+    else if (a == "--seed")
+      seed = std::stol(next());
+    else if (a == "--beta")
+      beta = std::stod(next());
+    else if (a == "--set")
+      overrides.push_back(next());
+    else if (a == "--quiet")
+      opt.progress = false;
     else {
       std::fprintf(stderr, "unknown argument '%s'\n", a.c_str());
       usage();
@@ -58,6 +75,7 @@ int main(int argc, char** argv) {
   }
   try {
     mlps_skills::SkillTrainConfig cfg = mlps_skills::readSkillTrainConfig(config, profile);
+    mlps_skills::applyMlpsOverrides(cfg, overrides);
     if (iterations >= 0) {
       cfg.mlps.iterations = iterations;
       cfg.mlps_node["iterations"] = iterations;
