@@ -40,7 +40,6 @@ class ContextEncoderImpl : public torch::nn::Module {
   int zDim() const { return z_dim_; }
   // Input normalisation (registered buffers in_mean, in_std), set from the initial data.
   void setNormalizer(const torch::Tensor& mean, const torch::Tensor& std);
-  const torch::Tensor& inputStd() const { return in_std; }
   // Normalised inputs are clamped to +-clip (0: not clamped), so a rare bonus reward cannot
   // dominate a product of factors.
   void setInputClip(double clip) { in_clip_ = clip; }

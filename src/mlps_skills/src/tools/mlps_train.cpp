@@ -32,10 +32,9 @@ int main(int argc, char** argv) {
   mlps_skills::configureComputeProcess();
   std::string config, profile;
   mlps_skills::TrainRunOptions opt;
-  int iterations = -1;
-  long seed = -1;
-  double beta = -1;
-  std::vector<std::string> overrides;
+  // --set KEY=VALUE entries, then the --iterations / --seed / --beta shortcuts (so those win):
+  // all go through the same validated override of the mlps section.
+  std::vector<std::string> overrides, shortcuts;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -54,11 +53,11 @@ int main(int argc, char** argv) {
     else if (a == "--resume")
       opt.resume = true;
     else if (a == "--iterations")
-      iterations = std::stoi(next());
+      shortcuts.push_back("iterations=" + next());
     else if (a == "--seed")
-      seed = std::stol(next());
+      shortcuts.push_back("seed=" + next());
     else if (a == "--beta")
-      beta = std::stod(next());
+      shortcuts.push_back("beta=" + next());
     else if (a == "--set")
       overrides.push_back(next());
     else if (a == "--quiet")
@@ -75,19 +74,8 @@ int main(int argc, char** argv) {
   }
   try {
     mlps_skills::SkillTrainConfig cfg = mlps_skills::readSkillTrainConfig(config, profile);
-    mlps_skills::applyMlpsOverrides(cfg, overrides);
-    if (iterations >= 0) {
-      cfg.mlps.iterations = iterations;
-      cfg.mlps_node["iterations"] = iterations;
-    }
-    if (seed >= 0) {
-      cfg.mlps.seed = static_cast<std::uint64_t>(seed);
-      cfg.mlps_node["seed"] = seed;
-    }
-    if (beta >= 0) {
-      cfg.mlps.beta = beta;
-      cfg.mlps_node["beta"] = beta;  // recorded in the artifact's hyperparameters
-    }
+    overrides.insert(overrides.end(), shortcuts.begin(), shortcuts.end());
+    mlps_skills::applyMlpsOverrides(cfg, overrides);  // recorded in the artifact's hyperparameters
     mlps_skills::TrainRunResult r = mlps_skills::runTraining(cfg, opt);
     std::printf("iterations %d, meta-test success %.3f, return %.2f\n", r.iterations,
                 r.meta_test_success, r.meta_test_return);
