@@ -30,7 +30,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
           "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
           "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
-          "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes"}
+          "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes",
+          "epsgreedy_h20_twin": "the same HPS, twin critic"}
+LATE_STEP = 10000  # "late" evaluations of the 30k-call runs: how well a run keeps what it learned
 
 
 def rows(path):
@@ -81,6 +83,14 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
             hit = [int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0]
             first.append(str(hit[0]) if hit else "never")
         report("%s.%s.first_solved_step" % (prefix, m), ",".join(first))
+        # per run one row per step (hps_train repeats its final evaluation as the last row)
+        late = [r for p in runs[m] for r in {x["high_level_steps"]: x for x in rows(p)}.values()
+                if int(r["high_level_steps"]) >= LATE_STEP]
+        if len(late) > 2 * n:  # runs longer than the late step, not just a final row
+            solved = sum(float(r["success_rate"]) >= 1.0 for r in late)
+            report("%s.%s.evals_from_%d_solved" % (prefix, m, LATE_STEP), "%d of %d" % (solved, len(late)))
+            report("%s.%s.evals_from_%d_mean_barriers" % (prefix, m, LATE_STEP),
+                   "%.2f" % np.mean([float(r["mean_barriers"]) for r in late]))
         # hps_train's artifact_best (the best 5-episode evaluation), re-evaluated on 20 episodes
         best = [p.replace("_eval.csv", "_best_eval20.txt") for p in runs[m]]
         if all(os.path.exists(b) for b in best):
@@ -157,6 +167,8 @@ def main():
     # the same experiments over the skills retrained with context_step_scale: own (goal, goal_opml)
     comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale", "hps10stepscale",
                 "MLPS skills, step-scaled goal encoder")
+    comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale_cmp", "hps10stepscalecmp",
+                "MLPS skills, step-scaled goal encoder, 10k calls")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     print("figures in %s" % a.figures)

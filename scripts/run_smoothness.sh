@@ -6,8 +6,9 @@
 # beta 1 and 0 are the shipped artifacts/point/goal and goal_opml; other betas are trained into
 # RUN_DIR/goal_b<beta>. Per (beta, seed): RUN_DIR/hps_b<beta>_s<seed> (hps_train, then hps_eval
 # over 20 episodes); mlps_eval (meta-test, z-sweep) per skill; copies to docs/results/smoothness/.
-# Finished parts are skipped; a killed hps_train resumes from its checkpoint.
-# Usage: scripts/run_smoothness.sh [RUN_DIR (default runs/smoothness)] [BETAS (default "0 1 5")]
+# Finished parts are skipped; a killed hps_train resumes from its checkpoint. RESULTS=DIR copies
+# the results there instead (runs over retrained skills, kept beside the earlier ones).
+# Usage: [RESULTS=DIR] scripts/run_smoothness.sh [RUN_DIR (default runs/smoothness)] [BETAS (default "0 1 5")]
 #        [SEEDS (default "0 1 2")]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,7 @@ export PATH=/usr/bin:/bin:$PATH
 RUNS=${1:-runs/smoothness}
 BETAS=${2:-0 1 5}
 SEEDS=${3:-0 1 2}
-RESULTS=docs/results/smoothness
+RESULTS=${RESULTS:-docs/results/smoothness}
 mkdir -p "$RUNS" "$RESULTS"
 skill_of() {
   case "$1" in

@@ -2,7 +2,8 @@
 """rostest of hps_node (launched by test/hps_solve.test): it drives sim_node and skill_server
 through the 2-barrier point course to success on the Solve action, publishes its decisions,
 transitions and markers, survives skill calls that end ABORTED (sim paused) or PREEMPTED (solve
-canceled) without hanging, and refuses an artifact whose skills differ from the server's.
+canceled) without hanging, refuses an artifact whose skills differ from the server's, and
+reloads its artifact on ~reload (keeping the running policy when the new one is refused).
 Every wait is on an event (action result, topic message, process exit) with a generous
 wall-clock timeout, so a loaded 2-core machine only makes it slower. (actionlib's own timeouts
 count ROS time, which stands still while the lockstep sim_node is not stepped: not used.)"""
@@ -23,6 +24,7 @@ from visualization_msgs.msg import MarkerArray
 
 from mlps_msgs.msg import HpsDecision, HpsTransition, SolveAction, SolveGoal
 from mlps_msgs.srv import Pause
+from std_srvs.srv import Trigger
 
 SOLVE_TIMEOUT = 180.0  # wall seconds for one solve (a few seconds on an idle machine)
 HERE = os.path.dirname(os.path.realpath(__file__))
@@ -62,6 +64,17 @@ class Inbox:
                 if left <= 0:
                     return None
                 self.cond.wait(left)
+
+
+def copy_fixture(dest, skill_rename=None):
+    """The fixture artifact copied to dest, optionally with its bridge skill renamed (so that it
+    no longer matches skill_server's skill list)."""
+    shutil.copytree(FIXTURE, dest)
+    if skill_rename:
+        meta = os.path.join(dest, "hps.yaml")
+        text = open(meta).read().replace("name: bridge", "name: " + skill_rename)
+        open(meta, "w").write(text)
+    return dest
 
 
 def connect_solve():
@@ -195,11 +208,7 @@ class HpsSolveTest(unittest.TestCase):
     def test_d_refuses_an_artifact_whose_skills_differ_from_the_servers(self):
         tmp = tempfile.mkdtemp(prefix="hps_bad_artifact_")
         try:
-            bad = os.path.join(tmp, "artifact")
-            shutil.copytree(FIXTURE, bad)
-            meta = os.path.join(bad, "hps.yaml")
-            text = open(meta).read().replace("name: bridge", "name: wind")
-            open(meta, "w").write(text)
+            bad = copy_fixture(os.path.join(tmp, "artifact"), skill_rename="wind")
             exe = find_node("mlps_hps", "hps_node")[0]
             p = subprocess.run([exe, "__name:=hps_node_bad", "_artifact:=" + bad, "_startup_timeout:=120.0"],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=240,
@@ -209,6 +218,32 @@ class HpsSolveTest(unittest.TestCase):
         self.assertEqual(p.returncode, 1, p.stdout)
         self.assertIn("does not match", p.stdout)
         self.assertIn("name 'wind' in the artifact, 'bridge' configured", p.stdout)
+
+    def test_e_reload_checks_the_artifact_and_keeps_the_running_policy_when_refused(self):
+        rospy.wait_for_service("/hps_node/reload", timeout=60)
+        reload = rospy.ServiceProxy("/hps_node/reload", Trigger)
+        launched = rospy.get_param("/hps_node/artifact")
+        tmp = tempfile.mkdtemp(prefix="hps_reload_")
+        try:
+            rospy.set_param("/hps_node/artifact", copy_fixture(os.path.join(tmp, "bad"), skill_rename="wind"))
+            r = reload()
+            self.assertFalse(r.success, r.message)
+            self.assertIn("keeps the running policy", r.message)
+            self.assertIn("name 'wind' in the artifact, 'bridge' configured", r.message)
+            state, res = self.run_solve(SolveGoal(reset=True))
+            self.assertTrue(res.success, res)  # the running policy still acts
+            good = copy_fixture(os.path.join(tmp, "good"))
+            rospy.set_param("/hps_node/artifact", good)
+            r = reload()
+            self.assertTrue(r.success, r.message)
+            self.assertIn(good, r.message)
+            self.assertIn("acting with it now", r.message)  # no solve was active
+            shutil.rmtree(good)  # the reloaded policy is in memory: its files are not read again
+            state, res = self.run_solve(SolveGoal(reset=True))
+            self.assertTrue(res.success, res)
+        finally:
+            rospy.set_param("/hps_node/artifact", launched)
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

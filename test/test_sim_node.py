@@ -128,6 +128,17 @@ class SimNodeTest(unittest.TestCase):
         return log
 
     # -- published topics --------------------------------------------------------------------
+    def test_clock_is_latched_for_a_late_subscriber(self):
+        # A lockstep sim waiting for a command publishes no /clock; a node started now must
+        # still get the current sim time (actionlib clients block until the clock is valid).
+        obs = self.reset()
+        late = Inbox("/clock", Clock)
+        try:
+            c = late.wait(lambda c: c.clock == obs.header.stamp)
+            self.assertIsNotNone(c, "no latched /clock for a subscriber that joined while idle")
+        finally:
+            late.sub.unregister()
+
     def test_observation_markers_clock_and_tf_are_published(self):
         first = self.obs.wait()
         self.assertIsNotNone(first, "no latched observation on /sim/observation")

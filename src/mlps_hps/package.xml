@@ -16,5 +16,6 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>std_srvs</depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mlps_hps/experiment.h"
+
 namespace mlps_hps {
 
 namespace fs = std::filesystem;
@@ -22,14 +24,15 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   out << YAML::Key << "state_dim" << YAML::Value << m.state_dim;
   out << YAML::Key << "skills" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : m.skills) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name
-        << YAML::Key << "kind" << YAML::Value << mlps_skills::toString(s.kind) << YAML::Key
-        << "z_dim" << YAML::Value << s.z_dim << YAML::Key << "z_lower" << YAML::Value
-        << YAML::Flow << s.z_lower << YAML::Key << "z_upper" << YAML::Value << YAML::Flow
-        << s.z_upper << YAML::Key << "duration" << YAML::Value << s.duration << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name << YAML::Key
+        << "kind" << YAML::Value << mlps_skills::toString(s.kind) << YAML::Key << "z_dim"
+        << YAML::Value << s.z_dim << YAML::Key << "z_lower" << YAML::Value << YAML::Flow
+        << s.z_lower << YAML::Key << "z_upper" << YAML::Value << YAML::Flow << s.z_upper
+        << YAML::Key << "duration" << YAML::Value << s.duration << YAML::EndMap;
   }
   out << YAML::EndSeq;
-  out << YAML::Key << "agent" << YAML::Value << (m.agent ? m.agent : YAML::Node(YAML::NodeType::Map));
+  out << YAML::Key << "agent" << YAML::Value
+      << (m.agent ? m.agent : YAML::Node(YAML::NodeType::Map));
   out << YAML::EndMap;
   std::ofstream(tmp / "hps.yaml") << out.c_str() << "\n";
   torch::serialize::OutputArchive a;
@@ -97,14 +100,15 @@ void checkArtifact(const ArtifactMeta& m, const std::vector<std::string>& state,
     for (const auto& s : m.skills) a.push_back(s.name);
     for (const auto& s : skills) b.push_back(s.name);
     fail("the artifact has " + std::to_string(m.skills.size()) + " skills [" +
-         mlps_sim::joinStrings(a) + "] but " + std::to_string(skills.size()) +
-         " are configured [" + mlps_sim::joinStrings(b) + "]");
+         mlps_sim::joinStrings(a) + "] but " + std::to_string(skills.size()) + " are configured [" +
+         mlps_sim::joinStrings(b) + "]");
   }
   for (std::size_t k = 0; k < skills.size(); ++k) {
     const auto& a = m.skills[k];
     const auto& b = skills[k];
     const std::string at = "skill k = " + std::to_string(k) + ": ";
-    if (a.name != b.name) fail(at + "name '" + a.name + "' in the artifact, '" + b.name + "' configured");
+    if (a.name != b.name)
+      fail(at + "name '" + a.name + "' in the artifact, '" + b.name + "' configured");
     if (a.kind != b.kind) {
       fail(at + "'" + a.name + "' kind " + mlps_skills::toString(a.kind) + " in the artifact, " +
            mlps_skills::toString(b.kind) + " configured");
@@ -124,17 +128,23 @@ void checkArtifact(const ArtifactMeta& m, const std::vector<std::string>& state,
   }
 }
 
-std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir, const std::vector<std::string>& state,
+std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir,
+                                         const std::vector<std::string>& state,
                                          const AgentContext& ctx) {
   ArtifactMeta m = readArtifactMeta(dir);
   checkArtifact(m, state, ctx.state_dim, ctx.skills);
   YAML::Node agent_cfg = m.agent ? YAML::Clone(m.agent) : YAML::Node(YAML::NodeType::Map);
   agent_cfg["algorithm"] = m.algorithm;
-  auto agent = agentRegistry().create(m.algorithm, ctx, mlps_sim::ConfigReader(agent_cfg, "hps.yaml:agent"));
+  auto agent =
+      agentRegistry().create(m.algorithm, ctx, mlps_sim::ConfigReader(agent_cfg, "hps.yaml:agent"));
   torch::serialize::InputArchive a;
   a.load_from((fs::path(dir) / "weights.pt").string());
   agent->loadWeights(a);
   return agent;
+}
+
+std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir, const ExperimentRun& run) {
+  return loadArtifact(dir, run.experiment.tpamdp.state, agentContext(run.experiment, *run.tpamdp));
 }
 
 }  // namespace mlps_hps

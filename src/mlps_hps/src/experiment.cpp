@@ -110,6 +110,14 @@ mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFam
   return family.sample(rng);
 }
 
+ExperimentRun openExperiment(const std::string& file) {
+  ExperimentRun run;
+  run.experiment = loadExperiment(file);
+  run.tpamdp = makeTpamdp(run.experiment);
+  run.task = experimentTask(run.experiment, run.tpamdp->env().family());
+  return run;
+}
+
 AgentContext agentContext(const Experiment& e, const Tpamdp& tp) {
   AgentContext c;
   c.state_dim = tp.stateDim();

@@ -39,6 +39,10 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
     r.fail("epsilon_random_z", "true", "false unless exploration is epsilon_greedy");
   }
   r.getChoice("critic", c.critic, {"joint", "two"});
+  r.get("twin_critic", c.twin_critic);
+  if (c.twin_critic && c.critic != "joint") {
+    r.fail("twin_critic", "true", "false with critic: two");
+  }
   r.getChoice("discrete_update", c.discrete_update, {"gumbel_softmax", "expected"});
   if (c.discrete_update == "expected" && c.critic != "joint") {
     r.fail("discrete_update", c.discrete_update, "gumbel_softmax with critic: two");
@@ -70,6 +74,7 @@ HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
     params.back().zero_();
   }
   q_ = mlps_skills::Critic(ds_, dz_, K_, cfg_.hidden);
+  if (cfg_.twin_critic) q2_ = mlps_skills::Critic(ds_, dz_, K_, cfg_.hidden);
   v_ = mlps_skills::Critic(ds_, 0, 0, cfg_.hidden);
   v_target_ = mlps_skills::Critic(ds_, 0, 0, cfg_.hidden);
   mlps_skills::hardUpdate(*v_target_, *v_);
@@ -78,6 +83,7 @@ HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
   };
   opt_d_ = adam(pi_d_->parameters());
   opt_q_ = adam(q_->parameters());
+  if (q2_) opt_q2_ = adam(q2_->parameters());
   opt_v_ = adam(v_->parameters());
   if (dz_ > 0) {
     pi_c_ = mlps_skills::TanhGaussianActor(ds_, K_, dz_, cfg_.hidden);
@@ -90,12 +96,14 @@ HpsAgent::HpsAgent(const AgentContext& ctx, HpsConfig cfg)
   addModule("pi_d", *pi_d_);
   if (pi_c_) addModule("pi_c", *pi_c_);
   addModule("q", *q_);
+  if (q2_) addModule("q2", *q2_);
   if (qd_) addModule("qd", *qd_);
   addModule("v", *v_);
   addModule("v_target", *v_target_);
   addOptimizer("opt.d", *opt_d_);
   if (opt_c_) addOptimizer("opt.c", *opt_c_);
   addOptimizer("opt.q", *opt_q_);
+  if (opt_q2_) addOptimizer("opt.q2", *opt_q2_);
   if (opt_qd_) addOptimizer("opt.qd", *opt_qd_);
   addOptimizer("opt.v", *opt_v_);
   addCounter(env_steps_);
@@ -115,6 +123,12 @@ torch::Tensor HpsAgent::logits(const torch::Tensor& s) { return pi_d_->forward(n
 torch::Tensor HpsAgent::q(const torch::Tensor& s, const torch::Tensor& k, const torch::Tensor& z) {
   torch::Tensor y = onehot(k);
   return q_->forward(norm(s), z * torch::matmul(y, masks_), y);
+}
+
+torch::Tensor HpsAgent::actorQ(const torch::Tensor& sn, const torch::Tensor& z,
+                               const torch::Tensor& y) {
+  torch::Tensor q1 = q_->forward(sn, z, y);
+  return q2_ ? torch::min(q1, q2_->forward(sn, z, y)) : q1;
 }
 
 torch::Tensor HpsAgent::v(const torch::Tensor& s, bool target) {
@@ -191,7 +205,7 @@ HpsAgent::ActorTerms HpsAgent::expectedActorTerms(const torch::Tensor& sn) {
       z = o.action * masks_[k];
       lp = (perDimLogProb(o) * masks_[k]).sum(-1, true);
     }
-    torch::Tensor q = q_->forward(sn, z, y);
+    torch::Tensor q = actorQ(sn, z, y);
     loss_c = loss_c + cfg_.alpha * lp - q;  // each skill's z policy, whatever pi_d prefers
     soft_q.push_back(q - cfg_.alpha * lp);
     logp_c.push_back(lp);
@@ -218,7 +232,7 @@ HpsAgent::ActorTerms HpsAgent::actorTerms(const torch::Tensor& sn) {
     a.q = q_->forward(sn, p.z, p.y.detach());
     loss = loss - qd_->forward(sn, torch::Tensor(), p.y);
   } else {
-    a.q = q_->forward(sn, p.z, p.y);
+    a.q = actorQ(sn, p.z, p.y);
   }
   a.loss = (loss - a.q).mean();
   a.v_target = (a.q - cfg_.alpha * p.logp_c - cfg_.discrete_entropy * p.neg_entropy_d).detach();
@@ -238,6 +252,10 @@ Losses HpsAgent::update(const Batch& b) {
   torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);
   out["loss_q"] = minimize(lq, {opt_q_.get()});
   out["q_mean"] = q_pred.mean().item<double>();
+  if (q2_) {
+    torch::Tensor q2_pred = q2_->forward(sn, b.z * torch::matmul(y, masks_), y);
+    minimize(0.5 * torch::mse_loss(q2_pred, target), {opt_q2_.get()});
+  }
   if (qd_) {
     torch::Tensor qd_pred = qd_->forward(sn, torch::Tensor(), y);
     torch::Tensor lqd = 0.5 * torch::mse_loss(qd_pred, target);

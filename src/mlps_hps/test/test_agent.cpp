@@ -97,6 +97,38 @@ TEST(HpsAgent, DiscreteEntropyGradientIsTheExactEntropysGradient) {
   }
 }
 
+TEST(HpsAgent, TwinCriticActorsFollowTheSmallerCritic) {
+  // Both critics constant (5 and 1, in either order), alpha = 0, no pi_d entropy: the actor loss
+  // is -Q of the smaller critic, i.e. -1 per term (the expected update sums pi_c's loss over the
+  // K skills / K and pi_d's expectation: -2); a single critic would give -5 or -1 by position.
+  for (const std::string mode : {"gumbel_softmax", "expected"}) {
+    for (const bool first_is_larger : {true, false}) {
+      HpsConfig cfg = small();
+      cfg.alpha = 0.0;
+      cfg.discrete_update = mode;
+      cfg.twin_critic = true;
+      HpsAgent agent(context(), cfg);
+      ASSERT_TRUE(agent.q2Net());
+      torch::NoGradGuard ng;
+      const auto setConstant = [](mlps_skills::Critic& q, float value) {
+        for (auto& p : q->parameters()) p.zero_();
+        q->parameters().back().fill_(value);
+      };
+      setConstant(agent.qNet(), first_is_larger ? 5.0f : 1.0f);
+      setConstant(agent.q2Net(), first_is_larger ? 1.0f : 5.0f);
+      const double loss = agent.actorLoss(torch::randn({8, 2})).item<double>();
+      EXPECT_NEAR(loss, mode == "expected" ? -2.0 : -1.0, 1e-5) << mode << " " << first_is_larger;
+    }
+  }
+  try {
+    readHpsConfig(mlps_sim::ConfigReader::fromString("{critic: two, twin_critic: true}", "agent"),
+                  2);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("agent.twin_critic"), std::string::npos) << e.what();
+  }
+}
+
 // A one-state bandit over (k, z): skill b pays 1 - (z0 - 0.5)^2 - z1^2, skill a pays 0. The
 // joint critic learns it and both actors follow: argmax k = b, z near (0.5, 0).
 Batch banditBatch(at::Generator& gen, int n) {
@@ -112,10 +144,11 @@ Batch banditBatch(at::Generator& gen, int n) {
 }
 
 TEST(HpsAgent, LearnsTheBestSkillAndParameterOfABandit) {
-  for (const std::string critic : {"joint", "two", "joint/expected"}) {
+  for (const std::string critic : {"joint", "two", "joint/expected", "joint/twin"}) {
     HpsConfig cfg = small();
     cfg.critic = critic.substr(0, critic.find('/'));
     if (critic == "joint/expected") cfg.discrete_update = "expected";
+    cfg.twin_critic = critic == "joint/twin";
     cfg.alpha = 0.05;
     HpsAgent agent(context(), cfg);
     at::Generator gen = at::detail::createCPUGenerator(11);

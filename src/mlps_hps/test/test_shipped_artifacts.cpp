@@ -37,16 +37,16 @@ TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
     SCOPED_TRACE(name);
     const fs::path config = kRoot / "config" / "hps" / (name + ".yaml");
     ASSERT_TRUE(fs::exists(config)) << "no experiment file " << config;
-    const Experiment e = loadExperiment(config.string());
-    auto tp = makeTpamdp(e);
+    ExperimentRun run = openExperiment(config.string());  // as hps_eval opens it
+    const Experiment& e = run.experiment;
+    auto& tp = run.tpamdp;
     const ArtifactMeta meta = readArtifactMeta(dir.string());
     EXPECT_EQ(meta.algorithm, e.algorithm);
     EXPECT_NO_THROW(checkArtifact(meta, e.tpamdp.state, tp->stateDim(), tp->skills().infos()));
-    auto agent = loadArtifact(dir.string(), e.tpamdp.state, agentContext(e, *tp));
+    auto agent = loadArtifact(dir.string(), run);
     // hps_eval's seeds; every shipped policy measured success 1.0 over 20 of them
     // (artifacts/hps/README.md). 10 here keep the test short; threshold 0.9.
-    const EvalResult r =
-        evaluate(*tp, *agent, experimentTask(e, tp->env().family()), 10, 12345, false);
+    const EvalResult r = evaluate(*tp, *agent, run.task, 10, 12345, false);
     EXPECT_GE(r.success_rate, 0.9);
     EXPECT_LE(r.mean_decisions, e.tpamdp.max_decisions);
   }

@@ -24,7 +24,7 @@ struct ArtifactMeta {
   std::vector<std::string> state;  // high-level state layout entries
   int state_dim = 0;
   std::vector<mlps_skills::SkillInfo> skills;
-  YAML::Node agent;                // the agent config it was trained with
+  YAML::Node agent;  // the agent config it was trained with
 };
 
 void saveArtifact(const std::string& dir, const ArtifactMeta& meta, PamdpAgent& agent);
@@ -33,7 +33,11 @@ ArtifactMeta readArtifactMeta(const std::string& dir);
 void checkArtifact(const ArtifactMeta& meta, const std::vector<std::string>& state, int state_dim,
                    const std::vector<mlps_skills::SkillInfo>& skills);
 // Checks, builds the agent from the artifact's own agent config and loads its weights.
-std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir, const std::vector<std::string>& state,
+std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir,
+                                         const std::vector<std::string>& state,
                                          const AgentContext& ctx);
+struct ExperimentRun;
+// The same for the state layout and skills of an opened experiment (mlps_hps/experiment.h).
+std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir, const ExperimentRun& run);
 
 }  // namespace mlps_hps

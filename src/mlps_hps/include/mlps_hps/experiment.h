@@ -56,4 +56,13 @@ mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFam
 AgentContext agentContext(const Experiment& e, const Tpamdp& tp);
 std::unique_ptr<PamdpAgent> makeAgent(const Experiment& e, const AgentContext& ctx);
 
+// An experiment file opened to run a policy on: its TP-MDP and fixed task (what hps_eval,
+// hps_trace and hps_probe start from).
+struct ExperimentRun {
+  Experiment experiment;
+  std::unique_ptr<Tpamdp> tpamdp;
+  mlps_sim::TaskParams task;
+};
+ExperimentRun openExperiment(const std::string& file);
+
 }  // namespace mlps_hps

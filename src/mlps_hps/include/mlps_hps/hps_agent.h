@@ -38,6 +38,10 @@ struct HpsConfig {
   // the states where it did, so a random k alone rarely finds the z a new barrier needs).
   bool epsilon_random_z = false;
   std::string critic = "joint";  // or two (HHQN-style ablation)
+  // Clipped double Q (as SAC and TD3): a second joint critic trained on the same target, and the
+  // smaller of the two in the actors' loss and V's target. With one critic q_mean kept growing
+  // on 10b-3c while the evaluated policy fell from 8 barriers to 0-1 (overestimation).
+  bool twin_critic = false;
   // How the update treats k: gumbel_softmax (paper: one straight-through sample of pi_d per
   // state) or expected (every k per state: pi_c's loss for each skill, pi_d's as the exact
   // expectation sum_k pi_d(k) [discrete_entropy log pi_d(k) - Q(s, k, z_k) + alpha log pi_c],
@@ -73,6 +77,7 @@ class HpsAgent : public AgentBase {
   mlps_skills::Mlp& piD() { return pi_d_; }
   mlps_skills::TanhGaussianActor& piC() { return pi_c_; }
   mlps_skills::Critic& qNet() { return q_; }
+  mlps_skills::Critic& q2Net() { return q2_; }  // null unless twin_critic
   mlps_skills::Critic& vTarget() { return v_target_; }
 
  private:
@@ -94,14 +99,16 @@ class HpsAgent : public AgentBase {
   PolicySample samplePolicy(const torch::Tensor& sn);
   ActorTerms actorTerms(const torch::Tensor& sn);
   torch::Tensor onehot(const torch::Tensor& k) const;
+  // Q(s, k, z) for the actors and V: the joint critic, or the smaller of the twins.
+  torch::Tensor actorQ(const torch::Tensor& sn, const torch::Tensor& z, const torch::Tensor& y);
 
   HpsConfig cfg_;
   int dz_;
   torch::Tensor masks_;  // [K, dz]
   mlps_skills::Mlp pi_d_{nullptr};
   mlps_skills::TanhGaussianActor pi_c_{nullptr};
-  mlps_skills::Critic q_{nullptr}, qd_{nullptr}, v_{nullptr}, v_target_{nullptr};
-  std::unique_ptr<torch::optim::Adam> opt_d_, opt_c_, opt_q_, opt_qd_, opt_v_;
+  mlps_skills::Critic q_{nullptr}, q2_{nullptr}, qd_{nullptr}, v_{nullptr}, v_target_{nullptr};
+  std::unique_ptr<torch::optim::Adam> opt_d_, opt_c_, opt_q_, opt_q2_, opt_qd_, opt_v_;
   int64_t env_steps_ = 0, updates_ = 0;
 };
 

@@ -91,58 +91,105 @@ Obs::ConstPtr HpsNode::waitForObservation(std::uint64_t after_count, double time
 }
 
 void HpsNode::start() {
-  Obs::ConstPtr first = waitForObservation(0, cfg_.startup_timeout, [](const Obs&) { return true; });
+  Obs::ConstPtr first =
+      waitForObservation(0, cfg_.startup_timeout, [](const Obs&) { return true; });
   if (!first) {
     throw std::runtime_error("no observation on " + cfg_.sim + "/observation within " +
                              std::to_string(cfg_.startup_timeout) + " s (is sim_node running?)");
   }
-  // With /use_sim_time, actionlib's clients wait for a valid clock when they are constructed, but
-  // a lockstep sim_node publishes /clock only when it steps (not latched): start from the sim
-  // time its observation carries.
+  // With /use_sim_time, actionlib's clients wait for a valid clock when they are constructed; the
+  // latched /clock of sim_node may not have arrived yet, so start from the sim time its
+  // observation carries.
   if (ros::Time::isSimTime() && ros::Time::now().isZero())
     ros::Time::setNow(first->header.stamp.isZero() ? ros::Time(0, 1) : first->header.stamp);
   if (!ros::service::waitForService(cfg_.list_skills, ros::Duration(cfg_.startup_timeout))) {
     throw std::runtime_error("no ListSkills service " + cfg_.list_skills + " within " +
-                             std::to_string(cfg_.startup_timeout) + " s (is skill_server running?)");
+                             std::to_string(cfg_.startup_timeout) +
+                             " s (is skill_server running?)");
   }
   mlps_msgs::ListSkills srv;
-  if (!ros::service::call(cfg_.list_skills, srv)) throw std::runtime_error(cfg_.list_skills + " failed");
-  const auto served = ros_conv::skillsFromList(srv.response.skills);
+  if (!ros::service::call(cfg_.list_skills, srv))
+    throw std::runtime_error(cfg_.list_skills + " failed");
+  served_ = ros_conv::skillsFromList(srv.response.skills);
+  layout_ = mlps_sim::ros_conv::layoutFromMsg(first->layout);
   // Throws ArtifactError naming the first mismatch: the node must not act with a policy
   // trained over other skills or another state.
-  policy_ = std::make_unique<HighLevelPolicy>(cfg_.artifact, cfg_.state, served,
-                                              mlps_sim::ros_conv::layoutFromMsg(first->layout), cfg_.seed);
-  policy_->watchSubtasks(cfg_.subtask_entries);
-  for (const auto& s : served) {
+  policy_ = makePolicy(cfg_.artifact);
+  for (const auto& s : served_) {
     auto c = std::make_unique<SkillClient>(nh_, cfg_.action_ns + "/" + s.name, false);
     if (!waitForServer(*c, cfg_.server_timeout))
-      ROS_WARN("hps_node: action server %s/%s not up yet (its calls count as NO_RESULT until it is)",
-               cfg_.action_ns.c_str(), s.name.c_str());
+      ROS_WARN(
+          "hps_node: action server %s/%s not up yet (its calls count as NO_RESULT until it is)",
+          cfg_.action_ns.c_str(), s.name.c_str());
     clients_[s.name] = std::move(c);
   }
   solve_server_ = std::make_unique<SolveServer>(
-      pnh_, "solve", SolveServer::ExecuteCallback([this](const mlps_msgs::SolveGoalConstPtr& g) { onSolve(g); }),
+      pnh_, "solve",
+      SolveServer::ExecuteCallback([this](const mlps_msgs::SolveGoalConstPtr& g) { onSolve(g); }),
       false);
   solve_server_->start();
+  reload_srv_ = pnh_.advertiseService("reload", &HpsNode::onReload, this);
   ROS_INFO("hps_node: %s artifact %s over %zu skills, state [%s]; solving on %s/solve",
-           policy_->algorithm().c_str(), cfg_.artifact.c_str(), served.size(),
+           policy_->algorithm().c_str(), cfg_.artifact.c_str(), served_.size(),
            mlps_sim::joinStrings(policy_->meta().state).c_str(), pnh_.getNamespace().c_str());
 }
 
-void HpsNode::onSolve(const mlps_msgs::SolveGoalConstPtr& goal) {
-  const mlps_msgs::SolveResult r = solve(*goal, [this] { return solve_server_->isPreemptRequested() || !ros::ok(); });
-  if (r.reason == "preempted") solve_server_->setPreempted(r, r.message);
-  else if (r.reason == "error") solve_server_->setAborted(r, r.message);
-  else solve_server_->setSucceeded(r, r.message);
+std::unique_ptr<HighLevelPolicy> HpsNode::makePolicy(const std::string& artifact) const {
+  auto p = std::make_unique<HighLevelPolicy>(artifact, cfg_.state, served_, layout_, cfg_.seed);
+  p->watchSubtasks(cfg_.subtask_entries);
+  return p;
 }
 
-CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start, const std::function<bool()>& preempted,
-                            Obs* last) {
+void HpsNode::applyStagedPolicy() {
+  std::lock_guard<std::mutex> lock(staged_mutex_);
+  if (!staged_) return;
+  policy_ = std::move(staged_);
+  ROS_INFO("hps_node: now acting with %s", staged_artifact_.c_str());
+}
+
+bool HpsNode::onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::string artifact = cfg_.artifact;
+  pnh_.getParam("artifact", artifact);
+  try {
+    auto fresh = makePolicy(artifact);
+    std::lock_guard<std::mutex> lock(staged_mutex_);
+    staged_ = std::move(fresh);
+    staged_artifact_ = artifact;
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = "reload of " + artifact + " refused, keeps the running policy: " + e.what();
+    ROS_WARN("hps_node: %s", res.message.c_str());
+    return true;
+  }
+  std::unique_lock<std::mutex> solving(solve_mutex_, std::try_to_lock);
+  if (solving.owns_lock()) applyStagedPolicy();
+  res.success = true;
+  res.message = "loaded " + artifact +
+                (solving.owns_lock() ? ", acting with it now (no solve active)"
+                                     : ", acts from the next solve (a solve is active)");
+  ROS_INFO("hps_node: reload: %s", res.message.c_str());
+  return true;
+}
+
+void HpsNode::onSolve(const mlps_msgs::SolveGoalConstPtr& goal) {
+  const mlps_msgs::SolveResult r =
+      solve(*goal, [this] { return solve_server_->isPreemptRequested() || !ros::ok(); });
+  if (r.reason == "preempted")
+    solve_server_->setPreempted(r, r.message);
+  else if (r.reason == "error")
+    solve_server_->setAborted(r, r.message);
+  else
+    solve_server_->setSucceeded(r, r.message);
+}
+
+CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start,
+                            const std::function<bool()>& preempted, Obs* last) {
   CallResult res;
   const std::string where = cfg_.action_ns + "/" + call.skill;
   SkillClient& client = *clients_.at(call.skill);
   if (!waitForServer(client, cfg_.server_timeout)) {
-    res.message = "action server " + where + " not available within " + std::to_string(cfg_.server_timeout) + " s";
+    res.message = "action server " + where + " not available within " +
+                  std::to_string(cfg_.server_timeout) + " s";
     return res;
   }
   auto pending = std::make_shared<Pending>();
@@ -170,8 +217,8 @@ CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start, const std
   std::unique_lock<std::mutex> lock(mutex_);
   while (!pending->done) {
     if (canceled.empty()) {
-      if (obs_count_ > count && latest_ && latest_->episode == start.episode && latest_->step > start.step &&
-          policy_->subtaskSignature(latest_->data) != start_sig) {
+      if (obs_count_ > count && latest_ && latest_->episode == start.episode &&
+          latest_->step > start.step && policy_->subtaskSignature(latest_->data) != start_sig) {
         // The TPAMDP ends a skill when its subtask ends; the server only knows the episode's end.
         canceled = "ended at its subtask's end (" + list(start_sig) + " -> " +
                    list(policy_->subtaskSignature(latest_->data)) + ")";
@@ -226,7 +273,10 @@ CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start, const std
   return res;
 }
 
-mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const std::function<bool()>& preempted) {
+mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal,
+                                      const std::function<bool()>& preempted) {
+  std::lock_guard<std::mutex> solving(solve_mutex_);
+  applyStagedPolicy();
   mlps_msgs::SolveResult out;
   auto fail = [&](const std::string& why) {
     out.reason = "error";
@@ -239,8 +289,8 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const st
     mlps_msgs::ResetEnv srv;
     srv.request.use_seed = goal.use_seed;
     srv.request.seed = goal.seed;
-    if (!reset_client_.waitForExistence(ros::Duration(cfg_.server_timeout)) || !reset_client_.call(srv) ||
-        !srv.response.success)
+    if (!reset_client_.waitForExistence(ros::Duration(cfg_.server_timeout)) ||
+        !reset_client_.call(srv) || !srv.response.success)
       return fail(cfg_.sim + "/reset failed: " + srv.response.message);
     obs = srv.response.observation;
   } else {
@@ -248,8 +298,10 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const st
     if (!latest_) return fail("no observation from " + cfg_.sim);
     obs = *latest_;
   }
-  if (obs.done) return fail("the episode has already ended (" + obs.reason + "); solve with reset: true");
-  const int horizon = goal.max_decisions > 0 ? static_cast<int>(goal.max_decisions) : cfg_.max_decisions;
+  if (obs.done)
+    return fail("the episode has already ended (" + obs.reason + "); solve with reset: true");
+  const int horizon =
+      goal.max_decisions > 0 ? static_cast<int>(goal.max_decisions) : cfg_.max_decisions;
   const bool explore = goal.explore || cfg_.explore;
   SolveEpisode ep(horizon);
   try {
@@ -261,13 +313,14 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const st
       const std::vector<double> state = policy_->state(obs.data);
       const PlannedCall call = policy_->decide(state, explore);
       const auto step = static_cast<std::uint32_t>(ep.decisions());
-      marker_pub_.publish(ros_conv::decisionMarkers(call, obs.data, policy_->layout(), step, cfg_.frame_id,
-                                                    ros::Time::now()));
+      marker_pub_.publish(ros_conv::decisionMarkers(call, obs.data, policy_->layout(), step,
+                                                    cfg_.frame_id, ros::Time::now()));
       Obs last = obs;
       const CallResult res = runCall(call, obs, preempted, &last);
       const std::vector<double> next_state = res.have_obs ? policy_->state(res.obs) : state;
       const HighLevelTransition t = ep.record(call, state, res, next_state);
-      const auto d = ros_conv::toDecisionMsg(call, state, res, t, obs.episode, step, ros::Time::now());
+      const auto d =
+          ros_conv::toDecisionMsg(call, state, res, t, obs.episode, step, ros::Time::now());
       decision_pub_.publish(d);
       if (solve_server_ && solve_server_->isActive()) {
         mlps_msgs::SolveFeedback fb;
@@ -275,15 +328,18 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const st
         solve_server_->publishFeedback(fb);
       }
       if (cfg_.record) {
-        transition_pub_.publish(ros_conv::toTransitionMsg(t, policy_->algorithm(), obs.episode, step, ros::Time::now()));
+        transition_pub_.publish(ros_conv::toTransitionMsg(t, policy_->algorithm(), obs.episode,
+                                                          step, ros::Time::now()));
       }
       const std::string note = res.message.empty() ? "" : " (" + res.message + ")";
-      ROS_INFO("hps_node: step %u: %s (k %d) z=%s Q=%.2f -> %s, reward %.1f, %d steps%s", step, call.skill.c_str(),
-               call.k, list(call.z).c_str(), call.q, outcomeName(res.outcome), res.reward, res.low_steps, note.c_str());
+      ROS_INFO("hps_node: step %u: %s (k %d) z=%s Q=%.2f -> %s, reward %.1f, %d steps%s", step,
+               call.skill.c_str(), call.k, list(call.z).c_str(), call.q, outcomeName(res.outcome),
+               res.reward, res.low_steps, note.c_str());
       if (res.outcome == CallResult::kNoResult && !res.have_obs) {
         // Nothing is known of where the robot is: acting on with a stale state would be blind.
         ep.abort("error");
-        out.message = "skill call " + call.skill + " gave no result and no observation: " + res.message;
+        out.message =
+            "skill call " + call.skill + " gave no result and no observation: " + res.message;
         break;
       }
       obs = last;
@@ -297,9 +353,10 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal, const st
   out.steps = static_cast<std::uint32_t>(ep.decisions());
   out.low_level_steps = static_cast<std::uint32_t>(ep.lowLevelSteps());
   out.reason = ep.reason();
-  if (out.message.empty()) out.message = (ep.success() ? "solved" : "not solved") + std::string(" (") + ep.reason() + ")";
-  ROS_INFO("hps_node: solve: %s, return %.1f in %u decisions (%u low-level steps)", out.message.c_str(),
-           out.total_return, out.steps, out.low_level_steps);
+  if (out.message.empty())
+    out.message = (ep.success() ? "solved" : "not solved") + std::string(" (") + ep.reason() + ")";
+  ROS_INFO("hps_node: solve: %s, return %.1f in %u decisions (%u low-level steps)",
+           out.message.c_str(), out.total_return, out.steps, out.low_level_steps);
   return out;
 }
 

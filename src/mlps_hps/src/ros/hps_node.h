@@ -16,7 +16,9 @@
 #include <mlps_msgs/SolveAction.h>
 #include <ros/ros.h>
 
+#include <std_srvs/Trigger.h>
 #include <condition_variable>
+
 #include <functional>
 #include <map>
 #include <memory>
@@ -41,22 +43,36 @@ class HpsNode {
   // missing) and starts the ~solve action server. Needs a spinner running.
   void start();
   // One episode; `preempted` is polled between and during calls. Also the action's body.
-  mlps_msgs::SolveResult solve(const mlps_msgs::SolveGoal& goal, const std::function<bool()>& preempted);
+  mlps_msgs::SolveResult solve(const mlps_msgs::SolveGoal& goal,
+                               const std::function<bool()>& preempted);
 
  private:
   struct Pending;  // one skill call's result slot (shared with actionlib's callback)
 
   void onObservation(const mlps_msgs::Observation::ConstPtr& m);
   void onSolve(const mlps_msgs::SolveGoalConstPtr& goal);
+  // ~reload: loads and checks ~artifact (read anew) now; it replaces the running policy at once
+  // when no solve is active, else from the next solve. A refused artifact keeps the running one.
+  bool onReload(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  // A policy from `artifact`, checked against the served skills and the observation layout.
+  std::unique_ptr<HighLevelPolicy> makePolicy(const std::string& artifact) const;
+  void applyStagedPolicy();  // caller holds solve_mutex_
   // The first observation newer than `after` (by count) that `accept` takes; null on timeout.
-  mlps_msgs::Observation::ConstPtr waitForObservation(std::uint64_t after, double timeout,
-                                                      const std::function<bool(const mlps_msgs::Observation&)>& accept);
+  mlps_msgs::Observation::ConstPtr waitForObservation(
+      std::uint64_t after, double timeout,
+      const std::function<bool(const mlps_msgs::Observation&)>& accept);
   CallResult runCall(const PlannedCall& call, const mlps_msgs::Observation& start,
                      const std::function<bool()>& preempted, mlps_msgs::Observation* last);
 
   ros::NodeHandle nh_, pnh_;
   HpsNodeConfig cfg_;
   std::unique_ptr<HighLevelPolicy> policy_;
+  std::vector<mlps_skills::SkillInfo> served_;  // skill_server's ListSkills at start
+  mlps_sim::ObsLayout layout_;                  // sim_node's observation layout at start
+  std::mutex solve_mutex_;                      // held by solve(): policy_ changes only outside it
+  std::mutex staged_mutex_;
+  std::unique_ptr<HighLevelPolicy> staged_;  // reloaded while a solve ran; applied at the next
+  std::string staged_artifact_;
   std::map<std::string, std::unique_ptr<SkillClient>> clients_;
 
   std::mutex mutex_;
@@ -68,6 +84,7 @@ class HpsNode {
   ros::ServiceClient reset_client_;
   ros::Publisher decision_pub_, marker_pub_, transition_pub_;
   std::unique_ptr<SolveServer> solve_server_;
+  ros::ServiceServer reload_srv_;
 };
 
 }  // namespace mlps_hps

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mlps_hps/artifact.h"
+#include "mlps_hps/experiment.h"
 #include "mlps_hps/trainer.h"
 #include "mlps_skills/threads.h"
 
@@ -41,11 +42,10 @@ int main(int argc, char** argv) {
   }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
-    auto tp = mlps_hps::makeTpamdp(e);
-    auto task = mlps_hps::experimentTask(e, tp->env().family());
-    auto agent = mlps_hps::loadArtifact(artifact, e.tpamdp.state, mlps_hps::agentContext(e, *tp));
-    mlps_hps::EvalResult r = mlps_hps::evaluate(*tp, *agent, task, episodes, seed, explore);
+    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
+    auto agent = mlps_hps::loadArtifact(artifact, run);
+    mlps_hps::EvalResult r =
+        mlps_hps::evaluate(*run.tpamdp, *agent, run.task, episodes, seed, explore);
     std::cout << "episodes " << episodes << "\n";
     mlps_hps::writeEvalResult(std::cout, r);
   } catch (const std::exception& ex) {

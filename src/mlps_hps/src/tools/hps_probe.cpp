@@ -70,12 +70,11 @@ int main(int argc, char** argv) {
   }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
-    auto tp = mlps_hps::makeTpamdp(e);
-    const auto task = mlps_hps::experimentTask(e, tp->env().family());
+    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
+    auto& tp = run.tpamdp;
     std::vector<mlps_hps::ProbeCall> prefix;
     for (const auto& c : calls) prefix.push_back(parseCall(c));
-    const mlps_hps::ProbeResult r = mlps_hps::probeSkill(*tp, task, seed, prefix, skill, grid);
+    const mlps_hps::ProbeResult r = mlps_hps::probeSkill(*tp, run.task, seed, prefix, skill, grid);
     std::cout << "prefix " << prefix.size() << " calls, barriers " << r.barriers_before;
     printVec("state", r.after_prefix.state);
     std::cout << "\n";

@@ -10,6 +10,7 @@
 
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/episode_trace.h"
+#include "mlps_hps/experiment.h"
 #include "mlps_hps/trainer.h"
 #include "mlps_skills/threads.h"
 
@@ -29,12 +30,18 @@ int main(int argc, char** argv) {
   bool explore = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) config = argv[++i];
-    else if (a == "--artifact" && i + 1 < argc) artifact = argv[++i];
-    else if (a == "--out" && i + 1 < argc) out_file = argv[++i];
-    else if (a == "--geometry" && i + 1 < argc) geometry = argv[++i];
-    else if (a == "--seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--explore") explore = true;
+    if (a == "--config" && i + 1 < argc)
+      config = argv[++i];
+    else if (a == "--artifact" && i + 1 < argc)
+      artifact = argv[++i];
+    else if (a == "--out" && i + 1 < argc)
+      out_file = argv[++i];
+    else if (a == "--geometry" && i + 1 < argc)
+      geometry = argv[++i];
+    else if (a == "--seed" && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--explore")
+      explore = true;
     else {
       config.clear();
       break;
@@ -47,11 +54,10 @@ int main(int argc, char** argv) {
   }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
-    auto tp = mlps_hps::makeTpamdp(e);
-    auto task = mlps_hps::experimentTask(e, tp->env().family());
-    auto agent = mlps_hps::loadArtifact(artifact, e.tpamdp.state, mlps_hps::agentContext(e, *tp));
-    mlps_hps::EpisodeTrace t = mlps_hps::traceEpisode(*tp, *agent, task, seed, explore);
+    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
+    auto agent = mlps_hps::loadArtifact(artifact, run);
+    auto& tp = run.tpamdp;
+    mlps_hps::EpisodeTrace t = mlps_hps::traceEpisode(*tp, *agent, run.task, seed, explore);
     {
       std::ofstream out = openOut(out_file);
       mlps_hps::writeTraceCsv(out, t, tp->skills().maxZDim());
@@ -67,8 +73,8 @@ int main(int argc, char** argv) {
       const auto& c = t.calls[i];
       std::cout << "call " << i << " skill " << tp->skills().info(c.k).name << " z";
       for (double v : c.step.z) std::cout << ' ' << v;
-      std::cout << " low_steps " << c.step.low_steps << " reward " << c.step.reward
-                << " barriers " << c.step.subtasks_completed << "\n";
+      std::cout << " low_steps " << c.step.low_steps << " reward " << c.step.reward << " barriers "
+                << c.step.subtasks_completed << "\n";
     }
   } catch (const std::exception& ex) {
     std::cerr << "hps_trace: " << ex.what() << "\n";

@@ -29,13 +29,16 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
   task_ = initialTaskParams(cfg_, env_->family());
   pnh_.param(kClockPeriod, clock_period_, 0.0);
   if (!std::isfinite(clock_period_) || clock_period_ < 0)
-    throw ConfigError("sim_node parameter " + pnh_.resolveName(kClockPeriod) + " = " + std::to_string(clock_period_) +
+    throw ConfigError("sim_node parameter " + pnh_.resolveName(kClockPeriod) + " = " +
+                      std::to_string(clock_period_) +
                       ": must be >= 0 (sim seconds between /clock messages; 0 = every tick)");
   held_.assign(env_->actionDim(), 0.0);
-  // The observation and markers are latched so that a late peer gets the current state at once.
+  // The observation, markers and /clock are latched so that a late peer gets the current state
+  // (and, in lockstep, a valid sim time while the simulator waits for a command) at once.
   obs_pub_ = pnh_.advertise<mlps_msgs::Observation>("observation", 10, true);
-  if (cfg_.publish_transitions) transition_pub_ = pnh_.advertise<mlps_msgs::Transition>("transition", 100);
-  if (cfg_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (cfg_.publish_transitions)
+    transition_pub_ = pnh_.advertise<mlps_msgs::Transition>("transition", 100);
+  if (cfg_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   if (cfg_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
@@ -43,8 +46,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
   if (!startEpisode(task_, cfg_.seed, error)) throw ConfigError(error);
   dt_ = env_->controlDt();
 
-  cmd_sub_ = pnh_.subscribe("command", 10, &SimNode::onCommand, this,
-                            ros::TransportHints().tcpNoDelay());
+  cmd_sub_ =
+      pnh_.subscribe("command", 10, &SimNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
   set_task_srv_ = pnh_.advertiseService("set_task", &SimNode::onSetTask, this);
   pause_srv_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
@@ -62,7 +65,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
              std::vector<std::string> s;
              for (double v : task_) s.push_back(std::to_string(v));
              return s;
-           }()).c_str(),
+           }())
+               .c_str(),
            toString(cfg_.mode), dt_);
 }
 
@@ -124,8 +128,8 @@ void SimNode::publishState(const StepResult* result) {
 }
 
 void SimNode::publishMarkers() {
-  auto arr = ros_conv::sceneMarkers(env_->scene(), env_->model(), env_->data(), stamp_,
-                                    cfg_.world_frame);
+  auto arr =
+      ros_conv::sceneMarkers(env_->scene(), env_->model(), env_->data(), stamp_, cfg_.world_frame);
   visualization_msgs::Marker robot;
   robot.header = arr.markers.front().header;
   robot.ns = "robot";
@@ -179,14 +183,15 @@ void SimNode::step(const std::vector<double>& action) {
     transition_pub_.publish(boost::make_shared<mlps_msgs::Transition>(std::move(t)));
   }
   if (!r.done) return;
-  ROS_INFO("sim_node: episode %lu ended after %d steps: %s", static_cast<unsigned long>(episodes_ - 1),
-           env_->episodeStep(), r.reason.c_str());
+  ROS_INFO("sim_node: episode %lu ended after %d steps: %s",
+           static_cast<unsigned long>(episodes_ - 1), env_->episodeStep(), r.reason.c_str());
   if (r.reason == "unstable") ROS_WARN("sim_node: unstable simulation step; the episode ended");
   last_reason_ = r.reason;
   waiting_reset_ = true;
   if (cfg_.auto_reset) {
     std::string error;
-    if (!startEpisode(task_, cfg_.seed + episodes_, error)) ROS_ERROR("sim_node: auto reset failed: %s", error.c_str());
+    if (!startEpisode(task_, cfg_.seed + episodes_, error))
+      ROS_ERROR("sim_node: auto reset failed: %s", error.c_str());
   }
 }
 
@@ -206,9 +211,9 @@ void SimNode::onCommand(const mlps_msgs::Command::ConstPtr& msg) {
   }
   if (paused_ || waiting_reset_) {
     if (throttle(last_warn_)) {
-      ROS_WARN("sim_node: command ignored: %s", paused_ ? "paused (call ~pause with pause: false)"
-                                                        : ("the episode ended (" + last_reason_ +
-                                                           "); call ~reset").c_str());
+      ROS_WARN("sim_node: command ignored: %s",
+               paused_ ? "paused (call ~pause with pause: false)"
+                       : ("the episode ended (" + last_reason_ + "); call ~reset").c_str());
     }
     return;
   }
