@@ -132,12 +132,16 @@ def spearman(a, b):
 
 
 def embedding(results, figures):
-    pairs = [s for s in ("goal", "goal_opml") if os.path.exists(os.path.join(results, "skills", s, "z_collected.csv"))]
+    # the shipped goal skills (beta 1 and 0) and the smoothness experiment's beta-5 one (section 5)
+    sources = {"goal": os.path.join(results, "skills", "goal"),
+               "goal_opml": os.path.join(results, "skills", "goal_opml"),
+               "goal_b5": os.path.join(results, "smoothness_stepscale", "goal_b5")}
+    pairs = [s for s, d in sources.items() if os.path.exists(os.path.join(d, "z_collected.csv"))]
     if not pairs:
         return
     fig, axes = plt.subplots(1, len(pairs), figsize=(5 * len(pairs), 4), squeeze=False)
     for ax, s in zip(axes[0], pairs):
-        r = rows(os.path.join(results, "skills", s, "z_collected.csv"))
+        r = rows(os.path.join(sources[s], "z_collected.csv"))
         door = np.array([float(x["door_x"]) for x in r])
         z = np.array([[float(x["z0"]), float(x["z1"])] for x in r])
         sc = ax.scatter(z[:, 0], z[:, 1], c=door, cmap="viridis", s=25)
@@ -151,6 +155,11 @@ def embedding(results, figures):
         ax.set_ylabel("z1")
         report("embedding.%s.distance_spearman" % s, "%.2f" % rho)
         report("embedding.%s.best_dim_abs_spearman" % s, "%.2f" % best)
+        metrics = os.path.join(sources[s], "metrics.csv")
+        if os.path.exists(metrics):  # iterations in which the DTW smoothness term acted
+            m = rows(metrics)
+            report("embedding.%s.dtw_active_iterations" % s,
+                   "%d of %d" % (sum(float(x["dtw_active"]) > 0 for x in m), len(m)))
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "embedding_goal.png"), dpi=120)
     plt.close(fig)
