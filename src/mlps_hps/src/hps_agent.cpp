@@ -248,12 +248,13 @@ Losses HpsAgent::update(const Batch& b) {
   torch::Tensor target = criticTarget(b);
 
   // Critic(s).
-  torch::Tensor q_pred = q_->forward(sn, b.z * torch::matmul(y, masks_), y);
+  const torch::Tensor z = b.z * torch::matmul(y, masks_);  // the stored z, masked to skill k
+  torch::Tensor q_pred = q_->forward(sn, z, y);
   torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);
   out["loss_q"] = minimize(lq, {opt_q_.get()});
   out["q_mean"] = q_pred.mean().item<double>();
   if (q2_) {
-    torch::Tensor q2_pred = q2_->forward(sn, b.z * torch::matmul(y, masks_), y);
+    torch::Tensor q2_pred = q2_->forward(sn, z, y);
     minimize(0.5 * torch::mse_loss(q2_pred, target), {opt_q2_.get()});
   }
   if (qd_) {
