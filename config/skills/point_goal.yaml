@@ -28,6 +28,12 @@ mlps:
                           # a skill that read them would see unseen values from barrier 2 on
                           # (the first MLPS+HPS runs stalled at barrier 2 for this reason)
   # --- ours / PEARL's defaults ---
+  # task_sampling: uniform  # training tasks: uniform (independent draws, the paper's) or
+                          # stratified (a Latin hypercube: each hidden parameter's range cut
+                          # into train_tasks strata, one task in each). Meta-test tasks are
+                          # always uniform. Fast profile, 300 iterations, seed 0, `mlps_eval
+                          # --tasks 50`: stratified 0.14 vs uniform 0.64 (one seed each: not
+                          # better here; docs/mlps_training.md)
   encoder: product        # product: product of Gaussians + Algorithm 1 (success trajectories);
                           # sequential: temporal conv + soft attention, Algorithm 2 (any pair);
                           # mean: deep-sets mean pooling + head, Algorithm 1 (ours; fast

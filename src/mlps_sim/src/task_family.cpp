@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <numeric>
 #include <sstream>
 
 #include "mlps_sim/task.h"
@@ -14,6 +16,20 @@ TaskParams TaskFamily::sample(Rng& rng) const {
   return p;
 }
 
+std::vector<TaskParams> sampleLatinHypercube(const TaskFamily& family, int n, Rng& rng) {
+  const auto& spec = family.paramSpec();
+  std::vector<TaskParams> out(std::max(n, 0), TaskParams(spec.dim()));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<int> stratum(out.size());
+  for (int d = 0; d < spec.dim(); ++d) {
+    std::iota(stratum.begin(), stratum.end(), 0);
+    std::shuffle(stratum.begin(), stratum.end(), rng);
+    const double width = (spec.upper[d] - spec.lower[d]) / n;
+    for (int i = 0; i < n; ++i) out[i][d] = spec.lower[d] + (stratum[i] + u(rng)) * width;
+  }
+  return out;
+}
+
 void TaskFamily::validate(const TaskParams& params) const {
   const auto& spec = paramSpec();
   if (static_cast<int>(params.size()) != spec.dim()) {
@@ -24,9 +40,8 @@ void TaskFamily::validate(const TaskParams& params) const {
   for (int i = 0; i < spec.dim(); ++i) {
     if (!(params[i] >= spec.lower[i] && params[i] <= spec.upper[i])) {
       std::ostringstream os;
-      os << "hidden parameter '" << spec.names[i] << "' of task family '" << name()
-         << "': value " << params[i] << " is out of range [" << spec.lower[i] << ", "
-         << spec.upper[i] << "]";
+      os << "hidden parameter '" << spec.names[i] << "' of task family '" << name() << "': value "
+         << params[i] << " is out of range [" << spec.lower[i] << ", " << spec.upper[i] << "]";
       throw ConfigError(os.str());
     }
   }

@@ -42,7 +42,8 @@ TEST(Registries, HaveTheObstacleCourseEntries) {
   auto families = taskFamilyRegistry().names();
   for (const char* r : {"ant", "point"})
     EXPECT_NE(std::find(robots.begin(), robots.end(), r), robots.end()) << r;
-  for (const char* f : {"goal", "bridge", "gather", "gather_one_coin", "box", "course", "goal_smooth"})
+  for (const char* f :
+       {"goal", "bridge", "gather", "gather_one_coin", "box", "course", "goal_smooth"})
     EXPECT_NE(std::find(families.begin(), families.end(), f), families.end()) << f;
 }
 
@@ -96,6 +97,31 @@ TEST(Registries, DifferentSeedsGiveDifferentStarts) {
       Trace t1 = runSeeded(*env, 1, 0);
       Trace t2 = runSeeded(*env, 2, 0);
       EXPECT_NE(t1.obs[0], t2.obs[0]) << "reset noise or task sampling must depend on the seed";
+    }
+  }
+}
+
+// Training tasks drawn by mlps.task_sampling: stratified rely on this: every family's tasks are
+// valid, and each parameter's n strata hold exactly one task each.
+TEST(Registries, LatinHypercubeTasksFillEveryStratumOnce) {
+  for (const auto& family : taskFamilyRegistry().names()) {
+    SCOPED_TRACE(family);
+    auto env = test::makeEnv("point", family);
+    const ParamSpec& spec = env->family().paramSpec();
+    for (int n : {1, 7, 16}) {
+      Rng rng(3);
+      const auto tasks = sampleLatinHypercube(env->family(), n, rng);
+      ASSERT_EQ(static_cast<int>(tasks.size()), n);
+      for (const auto& t : tasks) EXPECT_NO_THROW(env->family().validate(t));
+      for (int d = 0; d < spec.dim(); ++d) {
+        std::vector<int> hits(n, 0);
+        const double width = (spec.upper[d] - spec.lower[d]) / n;
+        for (const auto& t : tasks)
+          ++hits[std::min(n - 1, static_cast<int>((t[d] - spec.lower[d]) / width))];
+        EXPECT_EQ(hits, std::vector<int>(n, 1)) << spec.names[d] << ", n = " << n;
+      }
+      Rng again(3);
+      EXPECT_EQ(sampleLatinHypercube(env->family(), n, again), tasks);
     }
   }
 }

@@ -75,6 +75,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.get("latent_dim", c.latent_dim, 0, 256);
   r.get("encoder_dims", c.encoder_dims);
   r.get("policy_dims", c.policy_dims);
+  r.getChoice("task_sampling", c.task_sampling, {"uniform", "stratified"});
   r.getChoice("encoder", c.encoder, {"product", "sequential", "mean"});
   r.get("context_next_obs", c.context_next_obs);
   r.get("context_obs_delta", c.context_obs_delta);

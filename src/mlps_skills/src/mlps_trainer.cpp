@@ -94,7 +94,12 @@ std::vector<mlps_sim::TaskParams> MlpsTrainer::sampleTasks(int n, std::uint64_t 
 
 void MlpsTrainer::initialize() {
   const MlpsConfig& m = cfg_.mlps;
-  train_tasks_ = sampleTasks(m.train_tasks, rng_());
+  if (m.task_sampling == "stratified") {
+    mlps_sim::Rng rng(rng_());
+    train_tasks_ = mlps_sim::sampleLatinHypercube(env_->family(), m.train_tasks, rng);
+  } else {
+    train_tasks_ = sampleTasks(m.train_tasks, rng_());
+  }
   for (int t = 0; t < m.train_tasks; ++t) collect(t, m.initial_steps, true, true);
   fitNormalizers();
   refreshPolicy();

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "mlps_skills/mlps_trainer.h"
@@ -42,12 +44,36 @@ std::string rngString(const std::mt19937_64& rng) {
   return os.str();
 }
 
-// The config keys that may change on resume (they do not alter the training trajectory).
-YAML::Node comparable(const YAML::Node& mlps) {
-  YAML::Node n = YAML::Clone(mlps);
-  if (n.IsMap())
-    for (const char* k : {"iterations", "checkpoint_every", "meta_test", "bounds"}) n.remove(k);
-  return n;
+// The mlps settings of a checkpoint or config as key -> value, without the keys that may change
+// on resume (they do not alter the training trajectory). Keyed by name, so the order of the keys
+// in a config file does not matter.
+std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps) {
+  std::map<std::string, std::string> out;
+  if (!mlps.IsMap()) return out;
+  static const std::set<std::string> may_change{"iterations", "checkpoint_every", "meta_test",
+                                                "bounds"};
+  for (const auto& kv : mlps) {
+    const std::string key = kv.first.as<std::string>();
+    if (may_change.count(key)) continue;
+    YAML::Emitter e;
+    e << YAML::Flow << kv.second;
+    out[key] = e.c_str();
+  }
+  return out;
+}
+
+// "key: checkpoint value -> config value" for every setting that differs ("(unset)" if absent).
+std::string settingsDifference(const YAML::Node& checkpoint, const YAML::Node& config) {
+  const auto a = comparableSettings(checkpoint), b = comparableSettings(config);
+  std::map<std::string, std::pair<std::string, std::string>> diff;
+  for (const auto& [k, v] : a)
+    if (!b.count(k) || b.at(k) != v) diff[k] = {v, b.count(k) ? b.at(k) : "(unset)"};
+  for (const auto& [k, v] : b)
+    if (!a.count(k)) diff[k] = {"(unset)", v};
+  std::string out;
+  for (const auto& [k, v] : diff)
+    out += (out.empty() ? "" : "; ") + k + ": " + v.first + " -> " + v.second;
+  return out;
 }
 
 }  // namespace
@@ -116,11 +142,13 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
   if (!fs::exists(dir / "state.yaml"))
     throw std::runtime_error("no checkpoint in '" + dir_in + "' (missing state.yaml)");
   YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
-  if (YAML::Dump(comparable(st["mlps"])) != YAML::Dump(comparable(cfg_.mlps_node)))
+  const std::string difference = settingsDifference(st["mlps"], cfg_.mlps_node);
+  if (!difference.empty())
     throw std::runtime_error(
-        "checkpoint '" + dir.string() +
-        "' was written with different mlps settings; resume needs the same "
-        "config (only iterations, checkpoint_every, meta_test, bounds may change)");
+        "checkpoint '" + dir.string() + "' was written with different mlps settings (" +
+        difference +
+        "); resume needs the same config (only iterations, checkpoint_every, meta_test, bounds "
+        "may change)");
   iteration_ = st["iteration"].as<int>();
   env_steps_ = st["env_steps"].as<long>();
   train_steps_ = st["train_steps"].as<long>();

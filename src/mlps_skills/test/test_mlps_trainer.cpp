@@ -92,8 +92,19 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
     other.loadCheckpoint((dir / "checkpoint").string());
     ADD_FAILURE() << "expected a refusal";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("different mlps settings"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("different mlps settings"), std::string::npos) << what;
+    EXPECT_NE(what.find("alpha: (unset) -> 3"), std::string::npos) << "must name the key: " << what;
   }
+  // The same settings in another key order (a reformatted config file) resume.
+  YAML::Node top = YAML::Load(tinyConfig(""));
+  YAML::Node reordered;
+  std::vector<std::string> keys;
+  for (const auto& kv : top["mlps"]) keys.push_back(kv.first.as<std::string>());
+  for (auto k = keys.rbegin(); k != keys.rend(); ++k) reordered[*k] = top["mlps"][*k];
+  top["mlps"] = reordered;
+  MlpsTrainer same(readSkillTrainConfigString(YAML::Dump(top)));
+  EXPECT_EQ(same.loadCheckpoint((dir / "checkpoint").string()), 0);
   fs::remove_all(dir);
 }
 
@@ -153,6 +164,37 @@ TEST(MlpsTrainer, OwnStepScaleWithoutAClampIsRefusedNamingTheKey) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("context_clip"), std::string::npos) << e.what();
   }
+}
+
+// task_sampling: stratified puts one training door in each of the train_tasks equal stretches of
+// the door range (uniform draws of 8 doors with this seed leave some stretches empty); resume
+// keeps them (expectResumeIdentical compares the whole run).
+TEST(MlpsTrainer, StratifiedTaskSamplingCoversTheDoorRangeEvenly) {
+  torch::set_num_threads(1);
+  auto strataHit = [](const MlpsTrainer& t) {
+    std::vector<int> hits(8, 0);
+    for (const auto& task : t.trainTasks())
+      ++hits[std::min(7, static_cast<int>((task[0] + 10.0) / 2.5))];
+    return hits;
+  };
+  const std::string sizes = "train_tasks: 8, initial_steps: 0, iterations: 0";
+  MlpsTrainer uniform(readSkillTrainConfigString(tinyConfig("{" + sizes + "}")));
+  uniform.initialize();
+  EXPECT_NE(strataHit(uniform), std::vector<int>(8, 1)) << "the seed no longer shows the gap";
+  MlpsTrainer stratified(
+      readSkillTrainConfigString(tinyConfig("{" + sizes + ", task_sampling: stratified}")));
+  stratified.initialize();
+  EXPECT_EQ(strataHit(stratified), std::vector<int>(8, 1));
+  try {
+    readSkillTrainConfigString(tinyConfig("{task_sampling: sobol}"));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("task_sampling"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MlpsTrainer, ResumeIdenticalWithStratifiedTasks) {
+  expectResumeIdentical("{task_sampling: stratified}");
 }
 
 // mlps_train --set: overrides land after the profile, nested keys work, and the section is

@@ -74,6 +74,13 @@ class TaskFamily {
   virtual std::unique_ptr<Task> makeTask(const TaskParams& params) const = 0;
 };
 
+// n tasks from a Latin hypercube over the family's parameter ranges: each parameter's range is
+// cut into n equal strata and every stratum holds exactly one task (the strata of different
+// parameters are paired by independent random permutations). Few training tasks then cover the
+// range evenly, where n independent uniform draws leave gaps (16 uniform doors in [-10, 10] can
+// leave a 4 m stretch with one door or none).
+std::vector<TaskParams> sampleLatinHypercube(const TaskFamily& family, int n, Rng& rng);
+
 using TaskFamilyRegistry = Registry<TaskFamily, const ConfigReader&>;
 // The registry with every built-in family registered.
 TaskFamilyRegistry& taskFamilyRegistry();

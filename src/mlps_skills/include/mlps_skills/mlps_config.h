@@ -50,6 +50,11 @@ struct MlpsConfig {
   // must be among them (the context is built from the same stored observations).
   std::vector<std::string> policy_dims;
   // Ours / PEARL's.
+  // How the training tasks are drawn: "uniform" = independent draws from the family (the
+  // paper's); "stratified" = a Latin hypercube over the parameter ranges (each range cut into
+  // train_tasks strata with one task each), so a few tasks still cover the whole range.
+  // Meta-test tasks are always uniform draws.
+  std::string task_sampling = "uniform";
   std::string encoder = "product";  // product | mean (Algorithm 1) | sequential (Algorithm 2)
   bool context_next_obs = false;    // add s'[encoder_dims] to each context transition
   bool context_obs_delta = false;   // add s'[encoder_dims] - s[encoder_dims] to each transition
