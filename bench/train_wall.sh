@@ -10,7 +10,9 @@
 #                         trained the policy `make demo` runs); train.stepscale.<method>.wall_s
 #                         over the skills with the step-scaled goal encoder
 #                         (docs/results/hps_10b3c_learned_stepscale/ and, for the 10k-call
-#                         comparisons, docs/results/hps_10b3c_learned_stepscale_cmp/)
+#                         comparisons, docs/results/hps_10b3c_learned_stepscale_cmp/);
+#                         train.goal600.<method>.wall_s over the 600-iteration goal skill
+#                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -34,6 +36,8 @@ hps_wall docs/results/hps_10b3c_comparisons ""
 hps_wall docs/results/hps_10b3c_learned_comparisons "learned."  # over the MLPS skills
 hps_wall docs/results/hps_10b3c_learned_stepscale "stepscale."  # over the retrained goal skill
 hps_wall docs/results/hps_10b3c_learned_stepscale_cmp "stepscale."
+hps_wall docs/results/hps_10b3c_goal600 "goal600."  # over the 600-iteration goal skill
+hps_wall docs/results/hps_10b3c_goal600_cmp "goal600."
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'

@@ -132,10 +132,14 @@ def spearman(a, b):
 
 
 def embedding(results, figures):
-    # the shipped goal skills (beta 1 and 0) and the smoothness experiment's beta-5 one (section 5)
+    # the shipped goal skills (beta 1 and 0, 300 and 600 iterations) and the smoothness
+    # experiment's beta-5 one (section 5)
     sources = {"goal": os.path.join(results, "skills", "goal"),
                "goal_opml": os.path.join(results, "skills", "goal_opml"),
-               "goal_b5": os.path.join(results, "smoothness_stepscale", "goal_b5")}
+               "goal_600": os.path.join(results, "skills", "goal_600"),  # the same runs, 600 iterations
+               "goal_opml_600": os.path.join(results, "skills", "goal_opml_600"),
+               "goal_b5": os.path.join(results, "smoothness_stepscale", "goal_b5"),
+               "goal_b5_600": os.path.join(results, "smoothness_goal600", "goal_b5")}
     pairs = [s for s, d in sources.items() if os.path.exists(os.path.join(d, "z_collected.csv"))]
     if not pairs:
         return
@@ -178,6 +182,11 @@ def main():
                 "MLPS skills, step-scaled goal encoder")
     comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale_cmp", "hps10stepscalecmp",
                 "MLPS skills, step-scaled goal encoder, 10k calls")
+    # over the goal skills trained 600 iterations (the shipped ones since then)
+    comparisons(a.results, a.figures, "hps_10b3c_goal600", "hps10goal600",
+                "MLPS skills, goal skill of 600 iterations")
+    comparisons(a.results, a.figures, "hps_10b3c_goal600_cmp", "hps10goal600cmp",
+                "MLPS skills, goal skill of 600 iterations, 10k calls")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     print("figures in %s" % a.figures)

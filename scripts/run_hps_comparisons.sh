@@ -9,8 +9,11 @@
 # A killed run resumes from its checkpoint when the script is started again; finished runs are
 # skipped. RESULTS=DIR copies the results there instead (e.g. runs over retrained skills, kept
 # beside the earlier ones). A run that kept a best policy (artifact_best/) also gets it evaluated
-# on 20 episodes (<method>_s<seed>_best_eval20.txt).
-# Usage: [SKILLS=learned] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+# on 20 episodes (<method>_s<seed>_best_eval20.txt). With SKILLS=learned, GOAL_SUFFIX=S runs the
+# experiments over artifacts/point/goal<S> and goal_opml<S> in place of goal and goal_opml (e.g.
+# _600: the goal skills trained 600 iterations); each config is then copied into RUN_DIR with
+# those two artifact paths made absolute.
+# Usage: [SKILLS=learned [GOAL_SUFFIX=_600]] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
@@ -37,11 +40,24 @@ config_of() {
     *) echo "config/hps/point_course_10b3c_${SKILLS}_$1.yaml" ;;
   esac
 }
+GOAL_SUFFIX=${GOAL_SUFFIX:-}
+# The experiment file of method $1: the shipped config, or its copy over the GOAL_SUFFIX skills.
+experiment_of() {
+  local cfg
+  cfg=$(config_of "$1")
+  [ -f "$cfg" ] || { echo "unknown method '$1': no $cfg" >&2; exit 2; }
+  if [ -z "$GOAL_SUFFIX" ]; then echo "$cfg"; return; fi
+  local out="$RUNS/$(basename "$cfg" .yaml)$GOAL_SUFFIX.yaml"
+  sed -e "s#artifact: ../../artifacts/point/goal,#artifact: $PWD/artifacts/point/goal$GOAL_SUFFIX,#" \
+      -e "s#artifact: ../../artifacts/point/goal_opml,#artifact: $PWD/artifacts/point/goal_opml$GOAL_SUFFIX,#" \
+      "$cfg" > "$out"
+  grep -q "artifacts/point/goal\(_opml\)\?$GOAL_SUFFIX," "$out" || { echo "no goal artifact to replace in $cfg" >&2; exit 2; }
+  echo "$out"
+}
 # Seeds outermost: every method gets its first seed before any gets its second.
 for s in $SEEDS; do
   for m in $METHODS; do
-    cfg=$(config_of "$m")
-    [ -f "$cfg" ] || { echo "unknown method '$m': no $cfg" >&2; exit 2; }
+    cfg=$(experiment_of "$m")
     out="$RUNS/${m}_s$s"
     if [ ! -f "$out/done" ]; then
       resume=()

@@ -1,14 +1,16 @@
 #!/bin/bash
 # The smoothness experiment (issue 7, item 6; the paper's Sec. 5 ablation): goal skills trained
 # with different weights beta of the DTW smoothness loss (all else equal: config/skills/
-# point_goal.yaml, fast profile, 300 iterations, seed 0), each used by HPS on the point course
-# 10b-3c in place of the shipped goal skill (bridge, gather, box stay the shipped MLPS skills).
+# point_goal.yaml, fast profile, ITERATIONS (default 600, the shipped goal skills'; the results
+# in docs/results/smoothness*/ before it were at 300, with the 300-iteration shipped skills of
+# commit 39a0ca9), seed 0), each used by HPS on the point course 10b-3c in place of the shipped
+# goal skill (bridge, gather, box stay the shipped MLPS skills).
 # beta 1 and 0 are the shipped artifacts/point/goal and goal_opml; other betas are trained into
 # RUN_DIR/goal_b<beta>. Per (beta, seed): RUN_DIR/hps_b<beta>_s<seed> (hps_train, then hps_eval
 # over 20 episodes); mlps_eval (meta-test, z-sweep) per skill; copies to docs/results/smoothness/.
 # Finished parts are skipped; a killed hps_train resumes from its checkpoint. RESULTS=DIR copies
 # the results there instead (runs over retrained skills, kept beside the earlier ones).
-# Usage: [RESULTS=DIR] scripts/run_smoothness.sh [RUN_DIR (default runs/smoothness)] [BETAS (default "0 1 5")]
+# Usage: [RESULTS=DIR] [ITERATIONS=N] scripts/run_smoothness.sh [RUN_DIR (default runs/smoothness)] [BETAS (default "0 1 5")]
 #        [SEEDS (default "0 1 2")]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +19,7 @@ RUNS=${1:-runs/smoothness}
 BETAS=${2:-0 1 5}
 SEEDS=${3:-0 1 2}
 RESULTS=${RESULTS:-docs/results/smoothness}
+ITERATIONS=${ITERATIONS:-600}
 mkdir -p "$RUNS" "$RESULTS"
 skill_of() {
   case "$1" in
@@ -30,9 +33,9 @@ for b in $BETAS; do
   if [ ! -f "$art/skill.yaml" ]; then
     resume=()
     [ -d "$RUNS/goal_b$b/checkpoint" ] && resume=(--resume)
-    echo "== goal beta $b: mlps_train --config config/skills/point_goal.yaml --profile fast --iterations 300 --beta $b"
+    echo "== goal beta $b: mlps_train --config config/skills/point_goal.yaml --profile fast --iterations $ITERATIONS --beta $b"
     devel/lib/mlps_skills/mlps_train --config config/skills/point_goal.yaml --profile fast \
-      --iterations 300 --beta "$b" --out "$RUNS/goal_b$b" --quiet "${resume[@]}"
+      --iterations "$ITERATIONS" --beta "$b" --out "$RUNS/goal_b$b" --quiet "${resume[@]}"
   fi
   [ -f "$RESULTS/goal_b${b}_eval.txt" ] ||
     devel/lib/mlps_skills/mlps_eval --artifact "$art" --tasks 20 --sweep 5 | grep -E "^(meta-test|z-sweep)" > "$RESULTS/goal_b${b}_eval.txt"

@@ -97,14 +97,13 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
   }
 }
 
-// The paper's embedding claim as a check on the shipped goal skill: the posterior mean that the
+// The paper's embedding claim as a check on a shipped goal skill: the posterior mean that the
 // encoder infers from two context episodes of an unseen task orders the tasks by door position,
-// and the skill then passes the door and reaches the goal on most of them. mlps_eval's protocol
-// and tasks (`mlps_eval --artifact artifacts/point/goal --tasks 20`: measured best z dim
-// |Spearman(door_x, z)| 0.89 and success 0.70; deterministic for this artifact; the goal skill
-// trained with the context's floor scaling gave 0.71 and 0.10).
-TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasksAndSolvesThem) {
-  const Artifact a = loadArtifact((root() / "artifacts" / "point" / "goal").string());
+// and the skill then passes the door and reaches the goal. mlps_eval's protocol and tasks
+// (`mlps_eval --artifact artifacts/point/<dir> --tasks 20`), deterministic for an artifact.
+void expectGoalPosteriorOrdersAndSolves(const std::string& dir, double min_rho,
+                                        double min_success) {
+  const Artifact a = loadArtifact((root() / "artifacts" / "point" / dir).string());
   auto env = makeArtifactEnv(a.meta);
   const MlpsConfig m = artifactMlpsConfig(a.meta);
   EigenTanhGaussianPolicy policy(a.weights);
@@ -117,11 +116,22 @@ TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasksAndSolvesThem) {
                                     a.meta.policyIndices());
   const double rho = test::bestDimSpearman(r);
   std::printf(
-      "[ embedding ] shipped goal skill, 20 unseen tasks: best z dim |Spearman(door_x, z)| = "
-      "%.2f\n",
-      rho);
-  EXPECT_GE(rho, 0.5) << "the posterior z no longer orders the doors";
-  EXPECT_GE(r.success_rate, 0.5) << "meta-test success of the shipped goal skill";
+      "[ embedding ] shipped %s, 20 unseen tasks: best z dim |Spearman(door_x, z)| = %.2f, "
+      "success %.2f\n",
+      dir.c_str(), rho, r.success_rate);
+  EXPECT_GE(rho, min_rho) << "the posterior z no longer orders the doors";
+  EXPECT_GE(r.success_rate, min_success) << "meta-test success of " << dir;
+}
+
+// The goal skill the course experiments and `make demo` use (300 iterations): measured 0.89 and
+// 0.70 (the goal skill trained with the context's floor scaling gave 0.71 and 0.10).
+TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasksAndSolvesThem) {
+  expectGoalPosteriorOrdersAndSolves("goal", 0.5, 0.5);
+}
+
+// The same run continued to 600 iterations meets issue 7's 90% target: measured 0.99 and 1.00.
+TEST(ShippedArtifacts, Goal600MeetsTheNinetyPercentTarget) {
+  expectGoalPosteriorOrdersAndSolves("goal_600", 0.9, 0.9);
 }
 
 }  // namespace
