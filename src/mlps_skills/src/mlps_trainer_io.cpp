@@ -44,9 +44,23 @@ std::string rngString(const std::mt19937_64& rng) {
   return os.str();
 }
 
+// Flattens `node` into out["a.b.c"] = value, so the order of keys at any depth does not matter.
+void flattenSettings(const YAML::Node& node, const std::string& prefix,
+                     std::map<std::string, std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node)
+      flattenSettings(kv.second, prefix + (prefix.empty() ? "" : ".") + kv.first.as<std::string>(),
+                      out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  out[prefix] = e.c_str();
+}
+
 // The mlps settings of a checkpoint or config as key -> value, without the keys that may change
-// on resume (they do not alter the training trajectory). Keyed by name, so the order of the keys
-// in a config file does not matter.
+// on resume (they do not alter the training trajectory). Keyed by name, so a reformatted config
+// file with the same settings still resumes.
 std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps) {
   std::map<std::string, std::string> out;
   if (!mlps.IsMap()) return out;
@@ -54,10 +68,7 @@ std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps) {
                                                 "bounds"};
   for (const auto& kv : mlps) {
     const std::string key = kv.first.as<std::string>();
-    if (may_change.count(key)) continue;
-    YAML::Emitter e;
-    e << YAML::Flow << kv.second;
-    out[key] = e.c_str();
+    if (!may_change.count(key)) flattenSettings(kv.second, key, out);
   }
   return out;
 }
