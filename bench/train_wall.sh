@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # How long the shipped results took on this machine, read from the runs' own logs, and the demo:
 #   train.<skill>.wall_s  sum of the `seconds` column of docs/results/skills/<skill>/metrics.csv
-#                         (mlps_train's per-iteration wall time; the shipped fast-profile runs)
+#                         (mlps_train's per-iteration wall time; the shipped fast-profile runs);
+#                         train.gather_<run>.wall_s the gather variants of docs/results/gather_tasks/
 #   train.hps.wall_s      mean wall time of the HPS 10b-3c runs (docs/results/
 #                         hps_10b3c_comparisons/hps_s*_wall.txt, written by
 #                         scripts/run_hps_comparisons.sh); train.<method>.wall_s for the others;
@@ -19,9 +20,10 @@
 # not across machines. Needs a sourced devel/setup.bash for the demo.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-for m in docs/results/skills/*/metrics.csv; do
+for m in docs/results/skills/*/metrics.csv docs/results/gather_tasks/*/metrics.csv; do
   [ -f "$m" ] || continue
   s=$(basename "$(dirname "$m")")
+  case "$m" in */gather_tasks/*) s=gather_$s ;; esac  # the gather variants (not shipped)
   awk -F, -v s="$s" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "seconds") c = i; next }
        c { t += $c } END { if (c) printf "BENCH train.%s.wall_s %.0f s\n", s, t }' "$m"
 done

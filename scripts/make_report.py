@@ -31,7 +31,8 @@ LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": 
           "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
           "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
           "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes",
-          "epsgreedy_h20_twin": "the same HPS, twin critic"}
+          "epsgreedy_h20_twin": "the same HPS, twin critic",
+          "epsgreedy_h20_g90": "the same HPS, gamma 0.9"}
 LATE_STEP = 10000  # "late" evaluations of the 30k-call runs: how well a run keeps what it learned
 
 
@@ -169,6 +170,36 @@ def embedding(results, figures):
     plt.close(fig)
 
 
+def gather_tasks(results):
+    """The gather variants of docs/mlps_training.md ("gather with more training tasks"): meta-test
+    on 400 held-out tasks, z-sweep coverage, and from the collected z of the training tasks how
+    often coin 1 / both coins / the goal were reached and how well the posterior orders the coins."""
+    d = os.path.join(results, "gather_tasks")
+    for run in sorted(os.listdir(d)) if os.path.isdir(d) else []:
+        mt = os.path.join(d, run, "meta_test_400.txt")
+        if os.path.exists(mt):
+            rates = [float(re.search(r"success rate ([0-9.]+)", line).group(1)) for line in open(mt)]
+            report("gather.%s.meta_test_400" % run, "%.3f" % np.mean(rates))
+        sw = os.path.join(d, run, "sweep_100.txt")
+        if os.path.exists(sw):
+            report("gather.%s.sweep_coverage_100" % run, re.search(r"coverage ([0-9.]+)", open(sw).read()).group(1))
+        zc = os.path.join(d, run, "z_collected.csv")
+        if run == "shipped":  # artifacts/point/gather's run keeps its CSVs with the other skills'
+            zc = os.path.join(results, "skills", "gather", "z_collected.csv")
+        if not os.path.exists(zc):
+            continue
+        r = rows(zc)
+        ret = np.array([float(x["return"]) for x in r])
+        z = np.array([[float(x["z0"]), float(x["z1"])] for x in r])
+        # returns: coin 1 is +10 plus ~5 of progress, both coins +20 plus ~11
+        report("gather.%s.collected_coin1_both_success" % run, "%.2f, %.2f, %.2f" % (
+            np.mean(ret > 12), np.mean(ret > 30), np.mean([float(x["success"]) for x in r])))
+        for c in ("coin1_x", "coin2_x"):
+            v = np.array([float(x[c]) for x in r])
+            report("gather.%s.best_dim_abs_spearman_%s" % (run, c),
+                   "%.2f" % max(abs(spearman(v, z[:, 0])), abs(spearman(v, z[:, 1]))))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -189,6 +220,7 @@ def main():
                 "MLPS skills, goal skill of 600 iterations, 10k calls")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
+    gather_tasks(a.results)
     print("figures in %s" % a.figures)
 
 

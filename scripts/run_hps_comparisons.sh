@@ -11,9 +11,10 @@
 # beside the earlier ones). A run that kept a best policy (artifact_best/) also gets it evaluated
 # on 20 episodes (<method>_s<seed>_best_eval20.txt). With SKILLS=learned, GOAL_SUFFIX=S runs the
 # experiments over artifacts/point/goal<S> and goal_opml<S> in place of goal and goal_opml (e.g.
-# _600: the goal skills trained 600 iterations); each config is then copied into RUN_DIR with
-# those two artifact paths made absolute.
-# Usage: [SKILLS=learned [GOAL_SUFFIX=_600]] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+# _600: the goal skills trained 600 iterations), and GATHER_SUFFIX=S over artifacts/point/gather<S>
+# in place of gather; each config is then copied into RUN_DIR with its artifact paths made
+# absolute.
+# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64]] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
@@ -41,17 +42,27 @@ config_of() {
   esac
 }
 GOAL_SUFFIX=${GOAL_SUFFIX:-}
-# The experiment file of method $1: the shipped config, or its copy over the GOAL_SUFFIX skills.
+GATHER_SUFFIX=${GATHER_SUFFIX:-}
+# The experiment file of method $1: the shipped config, or its copy over the suffixed skills.
 experiment_of() {
   local cfg
   cfg=$(config_of "$1")
   [ -f "$cfg" ] || { echo "unknown method '$1': no $cfg" >&2; exit 2; }
-  if [ -z "$GOAL_SUFFIX" ]; then echo "$cfg"; return; fi
-  local out="$RUNS/$(basename "$cfg" .yaml)$GOAL_SUFFIX.yaml"
-  sed -e "s#artifact: ../../artifacts/point/goal,#artifact: $PWD/artifacts/point/goal$GOAL_SUFFIX,#" \
-      -e "s#artifact: ../../artifacts/point/goal_opml,#artifact: $PWD/artifacts/point/goal_opml$GOAL_SUFFIX,#" \
-      "$cfg" > "$out"
-  grep -q "artifacts/point/goal\(_opml\)\?$GOAL_SUFFIX," "$out" || { echo "no goal artifact to replace in $cfg" >&2; exit 2; }
+  if [ -z "$GOAL_SUFFIX$GATHER_SUFFIX" ]; then echo "$cfg"; return; fi
+  local out="$RUNS/$(basename "$cfg" .yaml)$GOAL_SUFFIX$GATHER_SUFFIX.yaml" sed_args=() skill
+  for skill in goal goal_opml gather; do
+    local suffix=$GOAL_SUFFIX
+    [ "$skill" = gather ] && suffix=$GATHER_SUFFIX
+    [ -n "$suffix" ] && sed_args+=(-e "s#artifact: ../../artifacts/point/$skill,#artifact: $PWD/artifacts/point/$skill$suffix,#")
+  done
+  # every other artifact path absolute too, so RUN_DIR may be at any depth
+  sed "${sed_args[@]}" -e "s#artifact: \.\./\.\./artifacts/#artifact: $PWD/artifacts/#" "$cfg" > "$out"
+  if [ -n "$GOAL_SUFFIX" ] && ! grep -q "artifacts/point/goal\(_opml\)\?$GOAL_SUFFIX," "$out"; then
+    echo "no goal artifact to replace in $cfg" >&2; exit 2
+  fi
+  if [ -n "$GATHER_SUFFIX" ] && ! grep -q "artifacts/point/gather$GATHER_SUFFIX," "$out"; then
+    echo "no gather artifact to replace in $cfg" >&2; exit 2
+  fi
   echo "$out"
 }
 # Seeds outermost: every method gets its first seed before any gets its second.
