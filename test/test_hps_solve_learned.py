@@ -44,8 +44,9 @@ class HpsSolveLearnedTest(unittest.TestCase):
         self.assertEqual([d.skill for d in ds], ["goal", "bridge"])  # the learned skills, by name
         for d in ds:
             self.assertEqual(SKILLS[d.k], d.skill)
-        # The first call passed barrier 0 (+5). Whether hps_node canceled it at the subtask's end
-        # or the skill ended there itself first is a race, so subtask_done is not checked.
+        # The first call passed barrier 0 (+5) and ended there, whether hps_node canceled it at
+        # the subtask's end or the skill server ended it there itself first.
+        self.assertTrue(ds[0].subtask_done, ds[0])
         self.assertAlmostEqual(ds[0].reward, 5.0)
         self.assertEqual(ds[0].outcome_name, "SUCCEEDED")
         self.assertFalse(ds[0].done)

@@ -14,7 +14,7 @@ uint8 NO_RESULT=255
 uint8 outcome
 string outcome_name
 string message
-bool subtask_done         # the call ended at its subtask's end (hps_node canceled it there)
+bool subtask_done         # the call ended at its subtask's end (hps_node canceled it, or the server ended it there)
 float64 reward            # sum of the env's rewards over the call
 uint32 low_level_steps
 bool done                 # the episode ended during the call

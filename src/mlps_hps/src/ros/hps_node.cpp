@@ -250,7 +250,10 @@ CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start,
     const int obs_size = policy_->layout().size();
     res = [&] {
       CallResult r = ros_conv::callResultFromMsg(*pending->result, obs_size);
-      r.subtask_done = res.subtask_done;
+      // The server also ends a call on its subtask's end, and its result can arrive before the
+      // observation topic shows that end: the final observation decides too, not only our cancel.
+      r.subtask_done = res.subtask_done || pending->result->final_observation.subtask_done ||
+                       (r.have_obs && policy_->subtaskSignature(r.obs) != start_sig);
       return r;
     }();
     if (res.have_obs && last) *last = pending->result->final_observation;
