@@ -218,6 +218,12 @@ def main():
                 "MLPS skills, goal skill of 600 iterations")
     comparisons(a.results, a.figures, "hps_10b3c_goal600_cmp", "hps10goal600cmp",
                 "MLPS skills, goal skill of 600 iterations, 10k calls")
+    # the paper's Ant-mix version of the course: gather-one-coin barriers (COURSE=10b3c_one_coin),
+    # over the shipped skills and with the gather skill trained on gather-one-coin
+    comparisons(a.results, a.figures, "hps_10b3c_one_coin_learned_comparisons", "hps10onecoin",
+                "gather-one-coin barriers, MLPS skills")
+    comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c", "hps10onecoingather1c",
+                "gather-one-coin barriers, MLPS skills, gather-one-coin skill")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)

@@ -13,17 +13,20 @@
 # experiments over artifacts/point/goal<S> and goal_opml<S> in place of goal and goal_opml (e.g.
 # _600: the goal skills trained 600 iterations), and GATHER_SUFFIX=S over artifacts/point/gather<S>
 # in place of gather; each config is then copied into RUN_DIR with its artifact paths made
-# absolute.
-# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64]] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+# absolute. COURSE=C runs config/hps/point_course_<C>_<SKILLS>_<method>.yaml instead (default
+# 10b3c; e.g. COURSE=10b3c_one_coin, the paper's Ant-mix gather-one-coin barriers), and the
+# default RUN_DIR and results directory name C in place of 10b3c.
+# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64]] [COURSE=10b3c_one_coin] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 SKILLS=${SKILLS:-scripted}
+COURSE=${COURSE:-10b3c}
 case "$SKILLS" in
-  scripted) default_results=docs/results/hps_10b3c_comparisons; default_runs=runs/hps_10b3c ;;
-  learned) default_results=docs/results/hps_10b3c_learned_comparisons; default_runs=runs/hps_10b3c_learned_cmp ;;
+  scripted) default_results=docs/results/hps_${COURSE}_comparisons; default_runs=runs/hps_$COURSE ;;
+  learned) default_results=docs/results/hps_${COURSE}_learned_comparisons; default_runs=runs/hps_${COURSE}_learned_cmp ;;
   *) echo "SKILLS must be scripted or learned, not '$SKILLS'" >&2; exit 2 ;;
 esac
 RESULTS=${RESULTS:-$default_results}
@@ -36,9 +39,9 @@ EVAL=devel/lib/mlps_hps/hps_eval
 mkdir -p "$RUNS" "$RESULTS"
 config_of() {
   case "$1" in
-    hps) echo "config/hps/point_course_10b3c_$SKILLS.yaml" ;;
-    flat_sac) echo config/hps/point_course_10b3c_flat_sac.yaml ;;
-    *) echo "config/hps/point_course_10b3c_${SKILLS}_$1.yaml" ;;
+    hps) echo "config/hps/point_course_${COURSE}_$SKILLS.yaml" ;;
+    flat_sac) echo "config/hps/point_course_${COURSE}_flat_sac.yaml" ;;
+    *) echo "config/hps/point_course_${COURSE}_${SKILLS}_$1.yaml" ;;
   esac
 }
 GOAL_SUFFIX=${GOAL_SUFFIX:-}

@@ -292,5 +292,32 @@ TEST(MlpsConfig, ProfileOverridesOnlyItsKeys) {
   EXPECT_EQ(c.mlps.meta_test.context_episodes, 2);
 }
 
+TEST(MlpsConfig, EveryShippedSkillConfigLoadsAndBuildsItsTrainerUnderEachProfile) {
+  // A typo or an observation entry the family lacks in config/skills/*.yaml is an error here,
+  // not minutes into a training run. The full-size sections are only parsed (their replay
+  // buffers are large); each profile also builds its trainer (env, layout, nets).
+  torch::set_num_threads(1);
+  const fs::path dir = (fs::path(__FILE__).parent_path() / ".." / ".." / ".." / "config" / "skills")
+                           .lexically_normal();
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    ++files;
+    const SkillTrainConfig full = readSkillTrainConfig(e.path().string());
+    EXPECT_FALSE(full.name.empty());
+    const YAML::Node profiles = YAML::LoadFile(e.path().string())["profiles"];
+    for (const auto& kv : profiles) {
+      const std::string profile = kv.first.as<std::string>();
+      SCOPED_TRACE(profile);
+      const SkillTrainConfig cfg = readSkillTrainConfig(e.path().string(), profile);
+      EXPECT_EQ(cfg.name, full.name);
+      MlpsTrainer t(cfg);
+      EXPECT_GT(t.layout().size(), 0);
+    }
+  }
+  EXPECT_GE(files, 8);
+}
+
 }  // namespace
 }  // namespace mlps_skills
