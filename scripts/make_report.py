@@ -51,7 +51,8 @@ def report(name, value):
     print("REPORT %s %s" % (name, value))
 
 
-def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills"):
+def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills",
+                course="10b-3c"):
     d = os.path.join(results, name)
     runs = {}
     for p in sorted(glob.glob(os.path.join(d, "*_s*_eval.csv"))):
@@ -65,7 +66,7 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
         groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order]
         out = os.path.join(figures, "%s_%s.png" % (name, "success" if metric == "success_rate" else "barriers"))
         subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), *groups, "--metric", metric,
-                        "--out", out, "--title", "point course 10b-3c, " + skills],
+                        "--out", out, "--title", "point course %s, %s" % (course, skills)],
                        check=True, stdout=subprocess.DEVNULL)
     for m in order:
         finals = {"success_rate": [], "mean_barriers": [], "mean_decisions": []}
@@ -224,6 +225,8 @@ def main():
                 "gather-one-coin barriers, MLPS skills")
     comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c", "hps10onecoingather1c",
                 "gather-one-coin barriers, MLPS skills, gather-one-coin skill")
+    comparisons(a.results, a.figures, "hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
+                "gather-one-coin barriers, MLPS skills", course="15b-4c")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)
