@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The demo of `make demo`: launches launch/solve.launch headless on a private roscore port:
-# sim_node (point robot, the paper's obstacle course 10b-3c), skill_server (the shipped MLPS
-# skills, artifacts/point/) and hps_node (the shipped HPS policy trained over them,
-# artifacts/hps/point_course_10b3c_learned_epsgreedy_h20) as separate ROS nodes. Prints each
-# high-level decision (skill, z, Q, outcome) and the result, and exits 0 only if the course was
-# solved. Needs a sourced devel/setup.bash. Extra arguments go to roslaunch (e.g. headless:=false
-# for rviz). DEMO=10b3c_scripted runs the same course over the scripted course skills
-# (artifacts/hps/point_course_10b3c_scripted); DEMO=2b the 2-barrier course with the rostest's
+# sim_node (point robot, the paper's obstacle course 10b-3c, whose coin barriers are
+# gather-one-coin), skill_server (the shipped MLPS skills, artifacts/point/) and hps_node (the
+# shipped HPS policy trained over them, artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90)
+# as separate ROS nodes. Prints each high-level decision (skill, z, Q, outcome) and the result,
+# and exits 0 only if the course was solved. Needs a sourced devel/setup.bash. Extra arguments go
+# to roslaunch (e.g. headless:=false for rviz). DEMO=10b3c_two_coin runs our two-coin variant of
+# the course (artifacts/hps/point_course_10b3c_learned_epsgreedy_h20); DEMO=10b3c_scripted that
+# one over the scripted course skills (artifacts/hps/point_course_10b3c_scripted); DEMO=2b the 2-barrier course with the rostest's
 # fixture artifact (solve.launch's defaults); DEMO=2b_learned the 2-barrier course with the
 # shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned).
 set -uo pipefail
@@ -20,7 +21,10 @@ log=$(mktemp /tmp/mlps_demo.XXXXXX.log)
 trap 'rm -f "$log"' EXIT
 course=()
 case "${DEMO:-10b3c}" in
-  10b3c) course=("artifact:=$here/artifacts/hps/point_course_10b3c_learned_epsgreedy_h20"
+  10b3c) course=("artifact:=$here/artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"
+                 "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
+                 "sim_config:=$here/config/hps/solve/point_course_10b3c_one_coin_sim.yaml" "max_decisions:=10") ;;
+  10b3c_two_coin) course=("artifact:=$here/artifacts/hps/point_course_10b3c_learned_epsgreedy_h20"
                  "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10") ;;
   10b3c_scripted) course=("artifact:=$here/artifacts/hps/point_course_10b3c_scripted"
@@ -28,7 +32,7 @@ case "${DEMO:-10b3c}" in
   2b_learned) course=("artifact:=$here/artifacts/hps/point_course_2b_learned"
                       "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml" "max_decisions:=4") ;;
   2b) ;;
-  *) echo "demo: DEMO must be 10b3c, 10b3c_scripted, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
+  *) echo "demo: DEMO must be 10b3c, 10b3c_two_coin, 10b3c_scripted, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch launch/solve.launch solve_on_start:=true ${course[*]#$here/} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.

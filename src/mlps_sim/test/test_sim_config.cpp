@@ -16,7 +16,9 @@ std::string simConfigDir() {
   return here.substr(0, here.rfind("/src/mlps_sim/test/")) + "/config/sim";
 }
 
-SimConfig fromYaml(const std::string& yaml) { return readSimConfig(ConfigReader::fromString(yaml)); }
+SimConfig fromYaml(const std::string& yaml) {
+  return readSimConfig(ConfigReader::fromString(yaml));
+}
 
 // The ConfigError message of loading `yaml`, or "" when it loads.
 std::string errorOf(const std::string& yaml) {
@@ -30,7 +32,8 @@ std::string errorOf(const std::string& yaml) {
 
 void expectMentions(const std::string& msg, const std::vector<std::string>& parts) {
   ASSERT_FALSE(msg.empty()) << "expected a ConfigError";
-  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  for (const auto& p : parts)
+    EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 TEST(SimConfig, DefaultsArePointGoalLockstep) {
@@ -48,7 +51,8 @@ TEST(SimConfig, EveryExampleFileLoadsAndItsEnvSteps) {
   ASSERT_NE(dir, nullptr) << simConfigDir();
   while (dirent* e = readdir(dir)) {
     std::string n = e->d_name;
-    if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml") files.push_back(simConfigDir() + "/" + n);
+    if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
+      files.push_back(simConfigDir() + "/" + n);
   }
   closedir(dir);
   ASSERT_GE(files.size(), 3u);
@@ -56,6 +60,30 @@ TEST(SimConfig, EveryExampleFileLoadsAndItsEnvSteps) {
     SCOPED_TRACE(f);
     SimConfig c = loadSimConfigFile(f);
     auto env = makeSimEnv(c);
+    env->reset(initialTaskParams(c, env->family()), c.seed);
+    auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
+    EXPECT_FALSE(r.done) << r.reason;
+  }
+}
+
+TEST(SimConfig, EverySolveLaunchSimFileLoadsAndItsEnvSteps) {
+  // config/hps/solve/*_sim.yaml: the sim_node configs of launch/solve.launch and make demo, whose
+  // relative paths resolve against config/sim (solve.launch's sim_config_dir).
+  const std::string solve_dir = simConfigDir() + "/../hps/solve";
+  std::vector<std::string> files;
+  DIR* dir = opendir(solve_dir.c_str());
+  ASSERT_NE(dir, nullptr) << solve_dir;
+  while (dirent* e = readdir(dir)) {
+    std::string n = e->d_name;
+    if (n.size() > 9 && n.substr(n.size() - 9) == "_sim.yaml") files.push_back(solve_dir + "/" + n);
+  }
+  closedir(dir);
+  ASSERT_GE(files.size(), 3u);
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    SimConfig c = readSimConfig(ConfigReader::fromFile(f), simConfigDir());
+    auto env = makeSimEnv(c);
+    EXPECT_EQ(env->family().name(), "course");
     env->reset(initialTaskParams(c, env->family()), c.seed);
     auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
     EXPECT_FALSE(r.done) << r.reason;
@@ -95,7 +123,8 @@ TEST(SimConfig, RobotSectionIsValidatedWithItsPath) {
 }
 
 TEST(SimConfig, FamilySectionIsValidatedWithItsPath) {
-  expectMentions(errorOf("{family: {name: goal, config: {horizon: 0}}}"), {"family.config.horizon", "0"});
+  expectMentions(errorOf("{family: {name: goal, config: {horizon: 0}}}"),
+                 {"family.config.horizon", "0"});
 }
 
 TEST(SimConfig, OutOfRangeAndBadChoices) {
@@ -127,7 +156,7 @@ TEST(SimConfig, ConfigFileIsTheSectionWithInlineKeysOnTop) {
       ConfigReader::fromString("{family: {name: goal, config_file: ../families/goal.yaml, "
                                "config: {horizon: 77}}}"),
       dir);
-  EXPECT_EQ(c.family_config["horizon"].as<int>(), 77);              // inline wins
+  EXPECT_EQ(c.family_config["horizon"].as<int>(), 77);                // inline wins
   EXPECT_DOUBLE_EQ(c.family_config["door_width"].as<double>(), 3.0);  // from the file
   EXPECT_EQ(makeSimEnv(c)->horizon(), 77);
   // config_dir replaces the base directory (the node's path: rosparam has no file location).
@@ -140,15 +169,17 @@ TEST(SimConfig, ConfigFileErrorsNameTheKeyAndFile) {
   expectMentions(errorOf("{robot: {name: point, config_file: ../robots/point.yaml}}"),
                  {"robot.config_file", "../robots/point.yaml", "config_dir"});
   try {
-    readSimConfig(ConfigReader::fromString("{robot: {name: point, config_file: nope.yaml}}"), "/tmp");
+    readSimConfig(ConfigReader::fromString("{robot: {name: point, config_file: nope.yaml}}"),
+                  "/tmp");
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     expectMentions(e.what(), {"robot.config_file", "nope.yaml", "/tmp/nope.yaml"});
   }
   // A robot file for the wrong robot: the robot's own key check, naming both sources.
   try {
-    readSimConfig(ConfigReader::fromString("{robot: {name: point, config_file: ../robots/ant.yaml}}"),
-                  simConfigDir());
+    readSimConfig(
+        ConfigReader::fromString("{robot: {name: point, config_file: ../robots/ant.yaml}}"),
+        simConfigDir());
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     expectMentions(e.what(), {"robot.config.frame_skip", "robot.config_file"});
