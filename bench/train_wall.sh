@@ -13,7 +13,8 @@
 #                         (docs/results/hps_10b3c_learned_stepscale/ and, for the 10k-call
 #                         comparisons, docs/results/hps_10b3c_learned_stepscale_cmp/);
 #                         train.goal600.<method>.wall_s over the 600-iteration goal skill
-#                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/)
+#                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/);
+#                         train.onecoin[_gather1c|15].<method>.wall_s on the one-coin courses
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -40,6 +41,9 @@ hps_wall docs/results/hps_10b3c_learned_stepscale "stepscale."  # over the retra
 hps_wall docs/results/hps_10b3c_learned_stepscale_cmp "stepscale."
 hps_wall docs/results/hps_10b3c_goal600 "goal600."  # over the 600-iteration goal skill
 hps_wall docs/results/hps_10b3c_goal600_cmp "goal600."
+hps_wall docs/results/hps_10b3c_one_coin_learned_comparisons "onecoin."  # the paper's one-coin course
+hps_wall docs/results/hps_10b3c_one_coin_gather1c "onecoin_gather1c."    # over the gather-one-coin skill
+hps_wall docs/results/hps_15b4c_one_coin_learned_comparisons "onecoin15."
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'
