@@ -227,6 +227,8 @@ def main():
                 "gather-one-coin barriers, MLPS skills, gather-one-coin skill")
     comparisons(a.results, a.figures, "hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
                 "gather-one-coin barriers, MLPS skills", course="15b-4c")
+    comparisons(a.results, a.figures, "hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
+                "gather-one-coin barriers, MLPS skills, gather-one-coin skill", course="15b-4c")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)
