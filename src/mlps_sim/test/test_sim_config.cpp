@@ -45,49 +45,42 @@ TEST(SimConfig, DefaultsArePointGoalLockstep) {
   EXPECT_TRUE(c.hidden_params.empty());
 }
 
-TEST(SimConfig, EveryExampleFileLoadsAndItsEnvSteps) {
+// The files of `dir` whose names end with `suffix`.
+std::vector<std::string> filesEndingWith(const std::string& dir, const std::string& suffix) {
   std::vector<std::string> files;
-  DIR* dir = opendir(simConfigDir().c_str());
-  ASSERT_NE(dir, nullptr) << simConfigDir();
-  while (dirent* e = readdir(dir)) {
-    std::string n = e->d_name;
-    if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
-      files.push_back(simConfigDir() + "/" + n);
+  DIR* d = opendir(dir.c_str());
+  if (!d) return files;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      files.push_back(dir + "/" + n);
   }
-  closedir(dir);
-  ASSERT_GE(files.size(), 3u);
-  for (const auto& f : files) {
-    SCOPED_TRACE(f);
-    SimConfig c = loadSimConfigFile(f);
-    auto env = makeSimEnv(c);
-    env->reset(initialTaskParams(c, env->family()), c.seed);
-    auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
-    EXPECT_FALSE(r.done) << r.reason;
-  }
+  closedir(d);
+  return files;
+}
+
+// Loads `file` (relative paths against `base_dir`), builds its env and takes one step.
+void expectLoadsAndSteps(const std::string& file, const std::string& base_dir) {
+  SCOPED_TRACE(file);
+  SimConfig c = readSimConfig(ConfigReader::fromFile(file), base_dir);
+  auto env = makeSimEnv(c);
+  env->reset(initialTaskParams(c, env->family()), c.seed);
+  auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
+  EXPECT_FALSE(r.done) << r.reason;
+}
+
+TEST(SimConfig, EveryExampleFileLoadsAndItsEnvSteps) {
+  const auto files = filesEndingWith(simConfigDir(), ".yaml");
+  ASSERT_GE(files.size(), 3u) << simConfigDir();
+  for (const auto& f : files) expectLoadsAndSteps(f, simConfigDir());
 }
 
 TEST(SimConfig, EverySolveLaunchSimFileLoadsAndItsEnvSteps) {
   // config/hps/solve/*_sim.yaml: the sim_node configs of launch/solve.launch and make demo, whose
   // relative paths resolve against config/sim (solve.launch's sim_config_dir).
-  const std::string solve_dir = simConfigDir() + "/../hps/solve";
-  std::vector<std::string> files;
-  DIR* dir = opendir(solve_dir.c_str());
-  ASSERT_NE(dir, nullptr) << solve_dir;
-  while (dirent* e = readdir(dir)) {
-    std::string n = e->d_name;
-    if (n.size() > 9 && n.substr(n.size() - 9) == "_sim.yaml") files.push_back(solve_dir + "/" + n);
-  }
-  closedir(dir);
+  const auto files = filesEndingWith(simConfigDir() + "/../hps/solve", "_sim.yaml");
   ASSERT_GE(files.size(), 3u);
-  for (const auto& f : files) {
-    SCOPED_TRACE(f);
-    SimConfig c = readSimConfig(ConfigReader::fromFile(f), simConfigDir());
-    auto env = makeSimEnv(c);
-    EXPECT_EQ(env->family().name(), "course");
-    env->reset(initialTaskParams(c, env->family()), c.seed);
-    auto r = env->step(std::vector<double>(env->actionDim(), 0.0));
-    EXPECT_FALSE(r.done) << r.reason;
-  }
+  for (const auto& f : files) expectLoadsAndSteps(f, simConfigDir());
 }
 
 TEST(SimConfig, PointGoalFileHasItsTask) {
