@@ -1,5 +1,6 @@
 #include "mlps_sim/config_reader.h"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,7 +14,10 @@ std::string joinStrings(const std::vector<std::string>& items, const std::string
 }
 
 ConfigReader::ConfigReader(YAML::Node node, std::string path)
-    : node_(std::move(node)), path_(std::move(path)), seen_(std::make_shared<std::set<std::string>>()) {
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      seen_(std::make_shared<std::set<std::string>>()),
+      read_(std::make_shared<ReadLog>()) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     throw ConfigError("config '" + (path_.empty() ? std::string("<root>") : path_) +
                       "' must be a map of keys");
@@ -59,6 +63,22 @@ void ConfigReader::fail(const std::string& key, const std::string& value,
 }
 
 namespace {
+// Shortest text that reads back as the same double, so equal values always print alike.
+std::string text(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+std::string text(bool v) { return v ? "true" : "false"; }
+std::string text(const std::string& v) { return v; }
+std::string text(int v) { return std::to_string(v); }
+std::string text(unsigned long v) { return std::to_string(v); }
+template <class T>
+std::string text(const std::vector<T>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + text(v[i]);
+  return out + "]";
+}
+
 template <class T>
 T convert(const ConfigReader& r, const std::string& key, const YAML::Node& n, const char* type) {
   try {
@@ -71,66 +91,82 @@ T convert(const ConfigReader& r, const std::string& key, const YAML::Node& n, co
 }
 }  // namespace
 
+template <class T>
+void ConfigReader::noteRead(const std::string& key, const T& value) const {
+  read_->values[read_prefix_.empty() ? key : read_prefix_ + "." + key] = text(value);
+}
+
 void ConfigReader::get(const std::string& key, bool& value) const {
   auto n = lookup(key);
   if (n && !n.IsNull()) value = convert<bool>(*this, key, n, "true or false");
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, std::string& value) const {
   auto n = lookup(key);
   if (n && !n.IsNull()) value = convert<std::string>(*this, key, n, "a string");
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, int& value, int lo, int hi) const {
   auto n = lookup(key);
-  if (!n || n.IsNull()) return;
-  long v = convert<long>(*this, key, n, "an integer");
-  if (v < lo || v > hi) {
-    fail(key, std::to_string(v), "allowed: integer in [" + std::to_string(lo) + ", " +
-                                     std::to_string(hi) + "]");
+  if (n && !n.IsNull()) {
+    long v = convert<long>(*this, key, n, "an integer");
+    if (v < lo || v > hi) {
+      fail(key, std::to_string(v),
+           "allowed: integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    value = static_cast<int>(v);
   }
-  value = static_cast<int>(v);
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, unsigned long& value) const {
   auto n = lookup(key);
   if (n && !n.IsNull()) value = convert<unsigned long>(*this, key, n, "a non-negative integer");
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, double& value, double lo, double hi) const {
   auto n = lookup(key);
-  if (!n || n.IsNull()) return;
-  double v = convert<double>(*this, key, n, "a number");
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    std::stringstream ss;
-    ss << "allowed: number in [" << lo << ", " << hi << "]";
-    std::stringstream vs;
-    vs << v;
-    fail(key, vs.str(), ss.str());
+  if (n && !n.IsNull()) {
+    double v = convert<double>(*this, key, n, "a number");
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::stringstream ss;
+      ss << "allowed: number in [" << lo << ", " << hi << "]";
+      std::stringstream vs;
+      vs << v;
+      fail(key, vs.str(), ss.str());
+    }
+    value = v;
   }
-  value = v;
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, std::vector<double>& value) const {
   auto n = lookup(key);
-  if (!n || n.IsNull()) return;
-  if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of numbers");
-  std::vector<double> out;
-  for (const auto& e : n) {
-    double v = convert<double>(*this, key, e, "a list of numbers");
-    if (!std::isfinite(v)) fail(key, YAML::Dump(n), "expected finite numbers");
-    out.push_back(v);
+  if (n && !n.IsNull()) {
+    if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of numbers");
+    std::vector<double> out;
+    for (const auto& e : n) {
+      double v = convert<double>(*this, key, e, "a list of numbers");
+      if (!std::isfinite(v)) fail(key, YAML::Dump(n), "expected finite numbers");
+      out.push_back(v);
+    }
+    value = out;
   }
-  value = out;
+  noteRead(key, value);
 }
 
 void ConfigReader::get(const std::string& key, std::vector<std::string>& value) const {
   auto n = lookup(key);
-  if (!n || n.IsNull()) return;
-  if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of strings");
-  std::vector<std::string> out;
-  for (const auto& e : n) out.push_back(convert<std::string>(*this, key, e, "a list of strings"));
-  value = out;
+  if (n && !n.IsNull()) {
+    if (!n.IsSequence()) fail(key, YAML::Dump(n), "expected a list of strings");
+    std::vector<std::string> out;
+    for (const auto& e : n) out.push_back(convert<std::string>(*this, key, e, "a list of strings"));
+    value = out;
+  }
+  noteRead(key, value);
 }
 
 void ConfigReader::getChoice(const std::string& key, std::string& value,
@@ -149,7 +185,10 @@ void ConfigReader::getChoice(const std::string& key, std::string& value,
 ConfigReader ConfigReader::child(const std::string& key) const {
   auto n = lookup(key);
   if (n && !n.IsNull() && !n.IsMap()) fail(key, YAML::Dump(n), "expected a map of keys");
-  return ConfigReader(n && !n.IsNull() ? n : YAML::Node(YAML::NodeType::Map), keyPath(key));
+  ConfigReader c(n && !n.IsNull() ? n : YAML::Node(YAML::NodeType::Map), keyPath(key));
+  c.read_ = read_;
+  c.read_prefix_ = read_prefix_.empty() ? key : read_prefix_ + "." + key;
+  return c;
 }
 
 void ConfigReader::rejectUnknownKeys() const {

@@ -134,6 +134,34 @@ TEST(SimConfig, UnknownKeysAreRejectedEverywhere) {
   expectMentions(errorOf("{robot: {name: point, cfg: {}}}"), {"robot.cfg"});
 }
 
+// What a reader records of the keys it read: the value in effect (the file's or the default kept),
+// by path from the first reader. Checkpoint resume compares settings by these values, so a config
+// that spells out a default reads the same as one that leaves it out.
+TEST(ConfigReader, ValuesReadAreTheValuesInEffectWithDefaults) {
+  const auto read = [](const std::string& yaml) {
+    ConfigReader r = ConfigReader::fromString(yaml, "top");
+    double lr = 0.001;
+    int layers = 2;
+    std::string mode = "fast";
+    std::vector<double> scale{1.0, 0.5};
+    r.get("lr", lr, 0.0, 1.0);
+    r.get("layers", layers, 1, 8);
+    r.getChoice("mode", mode, {"fast", "exact"});
+    ConfigReader sub = r.child("sub");
+    sub.get("scale", scale);
+    return r.valuesRead();
+  };
+  const auto defaults = read("{}");
+  EXPECT_EQ(defaults.at("lr"), "0.001");
+  EXPECT_EQ(defaults.at("layers"), "2");
+  EXPECT_EQ(defaults.at("mode"), "fast");
+  EXPECT_EQ(defaults.at("sub.scale"), "[1, 0.5]");
+  EXPECT_EQ(read("{lr: 1.0e-3, mode: fast, sub: {scale: [1.0, 0.50]}}"), defaults);
+  const auto changed = read("{layers: 3, sub: {scale: [2]}}");
+  EXPECT_EQ(changed.at("layers"), "3");
+  EXPECT_EQ(changed.at("sub.scale"), "[2]");
+}
+
 TEST(SimConfig, HiddenParamsAreCheckedAgainstTheFamily) {
   expectMentions(errorOf("{task: {hidden_params: [11]}}"),
                  {"task.hidden_params", "11", "door_x", "[-10, 10]"});

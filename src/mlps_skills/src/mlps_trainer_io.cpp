@@ -60,22 +60,39 @@ void flattenSettings(const YAML::Node& node, const std::string& prefix,
 
 // The mlps settings of a checkpoint or config as key -> value, without the keys that may change
 // on resume (they do not alter the training trajectory). Keyed by name, so a reformatted config
-// file with the same settings still resumes.
-std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps) {
+// file with the same settings still resumes. `in_effect`: the values readMlpsConfig uses,
+// defaults included, so spelling out a default (or dropping one) does not block a resume
+// either; otherwise the values as written. Throws ConfigError (in_effect) for invalid settings.
+std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps, bool in_effect) {
+  const YAML::Node map = mlps && mlps.IsMap() ? mlps : YAML::Node(YAML::NodeType::Map);
   std::map<std::string, std::string> out;
-  if (!mlps.IsMap()) return out;
+  if (in_effect) {
+    mlps_sim::ConfigReader r(map, "");
+    readMlpsConfig(r);
+    out = r.valuesRead();
+  } else {
+    for (const auto& kv : map) flattenSettings(kv.second, kv.first.as<std::string>(), out);
+  }
   static const std::set<std::string> may_change{"iterations", "checkpoint_every", "meta_test",
                                                 "bounds"};
-  for (const auto& kv : mlps) {
-    const std::string key = kv.first.as<std::string>();
-    if (!may_change.count(key)) flattenSettings(kv.second, key, out);
+  for (auto it = out.begin(); it != out.end();) {
+    const std::string top = it->first.substr(0, it->first.find('.'));
+    it = may_change.count(top) ? out.erase(it) : std::next(it);
   }
   return out;
 }
 
 // "key: checkpoint value -> config value" for every setting that differs ("(unset)" if absent).
 std::string settingsDifference(const YAML::Node& checkpoint, const YAML::Node& config) {
-  const auto a = comparableSettings(checkpoint), b = comparableSettings(config);
+  std::map<std::string, std::string> a, b;
+  try {
+    a = comparableSettings(checkpoint, true);
+    b = comparableSettings(config, true);
+  } catch (const mlps_sim::ConfigError&) {
+    // Settings this version no longer reads (an older checkpoint): compare them as written.
+    a = comparableSettings(checkpoint, false);
+    b = comparableSettings(config, false);
+  }
   std::map<std::string, std::pair<std::string, std::string>> diff;
   for (const auto& [k, v] : a)
     if (!b.count(k) || b.at(k) != v) diff[k] = {v, b.count(k) ? b.at(k) : "(unset)"};

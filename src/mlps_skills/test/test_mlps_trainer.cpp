@@ -94,7 +94,8 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("different mlps settings"), std::string::npos) << what;
-    EXPECT_NE(what.find("alpha: (unset) -> 3"), std::string::npos) << "must name the key: " << what;
+    // the checkpoint's alpha is the default in effect (10), not "(unset)"
+    EXPECT_NE(what.find("alpha: 10 -> 3"), std::string::npos) << "must name the key: " << what;
   }
   // The same settings in another key order (a reformatted config file) resume.
   YAML::Node top = YAML::Load(tinyConfig(""));
@@ -105,6 +106,10 @@ TEST(MlpsTrainer, CheckpointWithOtherSettingsIsRefused) {
   top["mlps"] = reordered;
   MlpsTrainer same(readSkillTrainConfigString(YAML::Dump(top)));
   EXPECT_EQ(same.loadCheckpoint((dir / "checkpoint").string()), 0);
+  // Spelling out defaults the checkpoint's config left out (alpha 10, meta_test as in effect) is
+  // the same training, so it resumes too.
+  MlpsTrainer spelled_out(readSkillTrainConfigString(tinyConfig("{alpha: 10.0, beta: 1}")));
+  EXPECT_EQ(spelled_out.loadCheckpoint((dir / "checkpoint").string()), 0);
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -47,15 +48,30 @@ class ConfigReader {
   // Throws naming every key that was present but never read, with the keys that are known.
   void rejectUnknownKeys() const;
 
+  // Every key read so far through the reader the others were taken from (child() shares it) or
+  // its children, by path from that reader (e.g. "meta_test.tasks"), with the value in effect after
+  // the read: the config's, or the default the caller kept. Two configs that differ only in
+  // spelling out a default read the same.
+  const std::map<std::string, std::string>& valuesRead() const { return read_->values; }
+
   [[noreturn]] void fail(const std::string& key, const std::string& value,
                          const std::string& allowed) const;
 
  private:
   YAML::Node lookup(const std::string& key) const;
+  template <class T>
+  void noteRead(const std::string& key, const T& value) const;
+
+  // Shared by a reader and its children.
+  struct ReadLog {
+    std::map<std::string, std::string> values;
+  };
 
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> seen_;
+  std::shared_ptr<ReadLog> read_;
+  std::string read_prefix_;  // this reader's path inside the log's root reader
 };
 
 std::string joinStrings(const std::vector<std::string>& items, const std::string& sep = ", ");
