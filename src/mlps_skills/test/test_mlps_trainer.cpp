@@ -10,6 +10,7 @@
 
 #include "mlps_skills/mlps_trainer.h"
 #include "mlps_skills/torch_weights.h"
+#include "repo_root.h"
 
 namespace mlps_skills {
 namespace {
@@ -302,8 +303,7 @@ TEST(MlpsConfig, EveryShippedSkillConfigLoadsAndBuildsItsTrainerUnderEachProfile
   // not minutes into a training run. The full-size sections are only parsed (their replay
   // buffers are large); each profile also builds its trainer (env, layout, nets).
   torch::set_num_threads(1);
-  const fs::path dir = (fs::path(__FILE__).parent_path() / ".." / ".." / ".." / "config" / "skills")
-                           .lexically_normal();
+  const fs::path dir = test::kRepoRoot / "config" / "skills";
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".yaml") continue;

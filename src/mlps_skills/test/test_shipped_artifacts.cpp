@@ -15,20 +15,16 @@
 #include "mlps_skills/learned_skill.h"
 #include "mlps_skills/mlps_config.h"
 #include "rank_correlation.h"
+#include "repo_root.h"
 
 namespace fs = std::filesystem;
 
 namespace mlps_skills {
 namespace {
 
-fs::path root() {
-  // test -> src/mlps_skills -> src -> workspace root
-  return (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
-}
-
 std::vector<fs::path> shippedArtifacts() {
   std::vector<fs::path> out;
-  const fs::path dir = root() / "artifacts" / "point";
+  const fs::path dir = test::kRepoRoot / "artifacts" / "point";
   if (!fs::is_directory(dir)) return out;
   for (const auto& e : fs::directory_iterator(dir))
     if (fs::exists(e.path() / "skill.yaml")) out.push_back(e.path());
@@ -47,7 +43,8 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
   for (const fs::path& dir : shippedArtifacts()) {
     SCOPED_TRACE(dir.string());
     const Artifact a = loadArtifact(dir.string());
-    const fs::path cfg_file = root() / "config" / "skills" / ("point_" + a.meta.name + ".yaml");
+    const fs::path cfg_file =
+        test::kRepoRoot / "config" / "skills" / ("point_" + a.meta.name + ".yaml");
     ASSERT_TRUE(fs::exists(cfg_file)) << cfg_file;
     const SkillTrainConfig cfg = readSkillTrainConfig(cfg_file.string(), "fast");
     EXPECT_EQ(a.meta.robot, cfg.robot);
@@ -103,7 +100,7 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
 // (`mlps_eval --artifact artifacts/point/<dir> --tasks 20`), deterministic for an artifact.
 void expectGoalPosteriorOrdersAndSolves(const std::string& dir, double min_rho,
                                         double min_success) {
-  const Artifact a = loadArtifact((root() / "artifacts" / "point" / dir).string());
+  const Artifact a = loadArtifact((test::kRepoRoot / "artifacts" / "point" / dir).string());
   auto env = makeArtifactEnv(a.meta);
   const MlpsConfig m = artifactMlpsConfig(a.meta);
   EigenTanhGaussianPolicy policy(a.weights);

@@ -9,6 +9,7 @@
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/mlps_config.h"
 #include "mlps_skills/z_sweep.h"
+#include "repo_root.h"
 
 namespace fs = std::filesystem;
 
@@ -47,7 +48,7 @@ TEST(ZGrid, RejectsAnEmptyOrHugeGrid) {
 }
 
 TEST(ZSweep, IsAMaximumOverTheGridOfTheShippedGoalSkill) {
-  const fs::path root = (fs::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+  const fs::path root = test::kRepoRoot;
   const fs::path dir = root / "artifacts" / "point" / "goal";
   ASSERT_TRUE(fs::exists(dir / "skill.yaml")) << dir;
   const Artifact a = loadArtifact(dir.string());
