@@ -32,7 +32,12 @@ LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": 
           "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
           "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes",
           "epsgreedy_h20_twin": "the same HPS, twin critic",
-          "epsgreedy_h20_g90": "the same HPS, gamma 0.9"}
+          "epsgreedy_h20_g90": "the same HPS, gamma 0.9",
+          "opml_epsgreedy_h20_g90": "OPML+HPS, the same HPS", "pdqn_h20_g90": "P-DQN, the same episodes and gamma",
+          "hyar_h20_g90": "HyAR, the same episodes and gamma",
+          "hhqn_epsgreedy_h20_g90": "HHQN (two critics), the same HPS otherwise"}
+# Counted in primitive steps, not skill calls: reported, but kept out of the call-axis figures.
+PRIMITIVE_STEP_METHODS = {"flat_sac"}
 LATE_STEP = 10000  # "late" evaluations of the 30k-call runs: how well a run keeps what it learned
 
 
@@ -63,7 +68,8 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
         return
     order = [m for m in LABELS if m in runs] + [m for m in runs if m not in LABELS]
     for metric in ("success_rate", "mean_barriers"):
-        groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order]
+        groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order
+                  if m not in PRIMITIVE_STEP_METHODS]
         out = os.path.join(figures, "%s_%s.png" % (name, "success" if metric == "success_rate" else "barriers"))
         subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), *groups, "--metric", metric,
                         "--out", out, "--title", "point course %s, %s" % (course, skills)],
