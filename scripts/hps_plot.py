@@ -82,8 +82,8 @@ def main():
               (label, len(dirs), args.metric, mean[-1], std[-1], int(grid[-1])))
     ax.set_xlabel("high-level steps")
     ax.set_ylabel(args.metric.replace("_", " "))
-    if args.title:
-        ax.set_title(args.title)
+    if args.title:  # over the whole figure: centred over the axes it runs off the left edge
+        fig.suptitle(args.title, fontsize="medium")
     ax.grid(alpha=0.3)
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")  # beside the curves
     fig.tight_layout()

@@ -32,10 +32,10 @@ LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": 
           "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
           "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes",
           "epsgreedy_h20_twin": "the same HPS, twin critic",
-          "epsgreedy_h20_g90": "the same HPS, gamma 0.9",
-          "opml_epsgreedy_h20_g90": "OPML+HPS, the same HPS", "pdqn_h20_g90": "P-DQN, the same episodes and gamma",
-          "hyar_h20_g90": "HyAR, the same episodes and gamma",
-          "hhqn_epsgreedy_h20_g90": "HHQN (two critics), the same HPS otherwise"}
+          "epsgreedy_h20_g90": "HPS: eps-greedy k, uniform z, 20-call episodes, gamma 0.9",
+          "opml_epsgreedy_h20_g90": "OPML+HPS (that HPS)", "pdqn_h20_g90": "P-DQN (20-call episodes, gamma 0.9)",
+          "hyar_h20_g90": "HyAR (20-call episodes, gamma 0.9)",
+          "hhqn_epsgreedy_h20_g90": "HHQN: that HPS with two critics"}
 # Counted in primitive steps, not skill calls: reported, but kept out of the call-axis figures.
 PRIMITIVE_STEP_METHODS = {"flat_sac"}
 LATE_STEP = 10000  # "late" evaluations of the 30k-call runs: how well a run keeps what it learned
@@ -231,6 +231,8 @@ def main():
                 "gather-one-coin barriers, MLPS skills")
     comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c", "hps10onecoingather1c",
                 "gather-one-coin barriers, MLPS skills, gather-one-coin skill")
+    comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c_goal600", "hps10onecoingather1cgoal600",
+                "gather-one-coin barriers and skill, goal skills of 600 iterations")
     comparisons(a.results, a.figures, "hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
                 "gather-one-coin barriers, MLPS skills", course="15b-4c")
     comparisons(a.results, a.figures, "hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
