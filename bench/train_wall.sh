@@ -14,7 +14,7 @@
 #                         comparisons, docs/results/hps_10b3c_learned_stepscale_cmp/);
 #                         train.goal600.<method>.wall_s over the 600-iteration goal skill
 #                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/);
-#                         train.onecoin[_gather1c|15].<method>.wall_s on the one-coin courses
+#                         train.onecoin[_gather1c[_goal600]|15].<method>.wall_s on the one-coin courses
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -43,6 +43,7 @@ hps_wall docs/results/hps_10b3c_goal600 "goal600."  # over the 600-iteration goa
 hps_wall docs/results/hps_10b3c_goal600_cmp "goal600."
 hps_wall docs/results/hps_10b3c_one_coin_learned_comparisons "onecoin."  # the paper's one-coin course
 hps_wall docs/results/hps_10b3c_one_coin_gather1c "onecoin_gather1c."    # over the gather-one-coin skill
+hps_wall docs/results/hps_10b3c_one_coin_gather1c_goal600 "onecoin_gather1c_goal600."  # and goal_600 / goal_opml_600
 hps_wall docs/results/hps_15b4c_one_coin_learned_comparisons "onecoin15."
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
