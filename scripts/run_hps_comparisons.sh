@@ -11,12 +11,12 @@
 # beside the earlier ones). A run that kept a best policy (artifact_best/) also gets it evaluated
 # on 20 episodes (<method>_s<seed>_best_eval20.txt). With SKILLS=learned, GOAL_SUFFIX=S runs the
 # experiments over artifacts/point/goal<S> and goal_opml<S> in place of goal and goal_opml (e.g.
-# _600: the goal skills trained 600 iterations), and GATHER_SUFFIX=S over artifacts/point/gather<S>
-# in place of gather; each config is then copied into RUN_DIR with its artifact paths made
+# _600: the goal skills trained 600 iterations), GATHER_SUFFIX=S over artifacts/point/gather<S>
+# in place of gather and BOX_SUFFIX=S over artifacts/point/box<S> in place of box; each config is then copied into RUN_DIR with its artifact paths made
 # absolute. COURSE=C runs config/hps/point_course_<C>_<SKILLS>_<method>.yaml instead (default
 # 10b3c; e.g. COURSE=10b3c_one_coin, the paper's Ant-mix gather-one-coin barriers), and the
 # default RUN_DIR and results directory name C in place of 10b3c.
-# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64]] [COURSE=10b3c_one_coin] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64] [BOX_SUFFIX=_300]] [COURSE=10b3c_one_coin] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
@@ -46,16 +46,18 @@ config_of() {
 }
 GOAL_SUFFIX=${GOAL_SUFFIX:-}
 GATHER_SUFFIX=${GATHER_SUFFIX:-}
+BOX_SUFFIX=${BOX_SUFFIX:-}
 # The experiment file of method $1: the shipped config, or its copy over the suffixed skills.
 experiment_of() {
   local cfg
   cfg=$(config_of "$1")
   [ -f "$cfg" ] || { echo "unknown method '$1': no $cfg" >&2; exit 2; }
-  if [ -z "$GOAL_SUFFIX$GATHER_SUFFIX" ]; then echo "$cfg"; return; fi
-  local out="$RUNS/$(basename "$cfg" .yaml)$GOAL_SUFFIX$GATHER_SUFFIX.yaml" sed_args=() skill
-  for skill in goal goal_opml gather; do
+  if [ -z "$GOAL_SUFFIX$GATHER_SUFFIX$BOX_SUFFIX" ]; then echo "$cfg"; return; fi
+  local out="$RUNS/$(basename "$cfg" .yaml)$GOAL_SUFFIX$GATHER_SUFFIX$BOX_SUFFIX.yaml" sed_args=() skill
+  for skill in goal goal_opml gather box; do
     local suffix=$GOAL_SUFFIX
     [ "$skill" = gather ] && suffix=$GATHER_SUFFIX
+    [ "$skill" = box ] && suffix=$BOX_SUFFIX
     [ -n "$suffix" ] && sed_args+=(-e "s#artifact: ../../artifacts/point/$skill,#artifact: $PWD/artifacts/point/$skill$suffix,#")
   done
   # every other artifact path absolute too, so RUN_DIR may be at any depth
@@ -65,6 +67,9 @@ experiment_of() {
   fi
   if [ -n "$GATHER_SUFFIX" ] && ! grep -q "artifacts/point/gather$GATHER_SUFFIX," "$out"; then
     echo "no gather artifact to replace in $cfg" >&2; exit 2
+  fi
+  if [ -n "$BOX_SUFFIX" ] && ! grep -q "artifacts/point/box$BOX_SUFFIX," "$out"; then
+    echo "no box artifact to replace in $cfg" >&2; exit 2
   fi
   echo "$out"
 }

@@ -5,7 +5,9 @@
 # Usage: [ITERATIONS=N] scripts/train_point_skills.sh [RUN_DIR (default runs/skills)] [skill ...]
 # ITERATIONS overrides the profile's outer iterations (mlps_train --iterations; recorded in the
 # artifact's provenance and config_effective.yaml).
-# Skills: goal goal_opml bridge gather box (default: all). One process each after the other
+# Skills: goal goal_opml bridge gather box (default: all), and the variants gather_one_coin
+# (config/skills/point_gather_one_coin.yaml) and box_gentle (point_box.yaml with
+# --set action_scale=0.75: the robot pushes at 3/4 force; docs/mlps_training.md). One process each after the other
 # (~4 min of one core each); a killed run resumes from its checkpoint when started again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +22,7 @@ for s in "${SKILLS[@]}"; do
   base=${s%_opml}
   extra=()
   [ "$s" != "$base" ] && extra=(--beta 0)   # OPML: the same config without the smoothness loss
+  if [ "$s" = box_gentle ]; then base=box; extra=(--set action_scale=0.75); fi
   [ -n "${ITERATIONS:-}" ] && extra+=(--iterations "$ITERATIONS")
   out="$RUNS/$s"
   resume=()

@@ -64,6 +64,9 @@ mlps:
                           # MLPS. Fast profile, 80 iterations: 5 -> meta-test 0.0-0.3 and an
                           # actor that stays near-uniform (log pi ~ -1.1), 50 -> z collapses
                           # (posterior var 0.01), 20 -> 0.3 (docs/mlps_training.md)
+  # action_scale: 1.0     # the env receives action_scale * the policy's tanh action (in (0, 1]);
+                          # the box skill uses 0.75: at full force the robot lifts the box over
+                          # the gap (docs/mlps_training.md). Stored in the artifact's weights.
   policy_mean_reg: 1.0e-3 # actor pre-tanh mean L2 (rlkit/PEARL)
   policy_std_reg: 1.0e-3  # actor log-std L2 (rlkit/PEARL)
   batch_size: 256         # RL transitions per task in each gradient step

@@ -109,7 +109,7 @@ void LearnedSkill::act(const std::vector<double>& obs, std::vector<double>& acti
   for (size_t i = 0; i < obs_idx_.size(); ++i) in_[i] = static_cast<float>(obs.at(obs_idx_[i]));
   const Eigen::VectorXf& a = policy_->act(in_.data(), z_.data(), cfg_.deterministic, rng_);
   action.resize(static_cast<size_t>(a.size()));
-  for (int i = 0; i < a.size(); ++i) action[i] = a[i];
+  for (int i = 0; i < a.size(); ++i) action[i] = policy_->actionScale() * a[i];
 }
 
 void LearnedSkill::stageReload() {

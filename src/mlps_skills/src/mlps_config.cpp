@@ -92,6 +92,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   r.get("discount", c.sac.discount, 0.0, 1.0);
   r.get("tau", c.sac.tau, 0.0, 1.0);
   r.get("reward_scale", c.sac.reward_scale, 1e-6, 1e6);
+  r.get("action_scale", c.action_scale, 0.01, 1.0);
   r.get("policy_mean_reg", c.sac.policy_mean_reg, 0.0, 1e3);
   r.get("policy_std_reg", c.sac.policy_std_reg, 0.0, 1e3);
   r.get("batch_size", c.batch_size, 1, 100000);

@@ -108,6 +108,7 @@ void MlpsTrainer::initialize() {
 void MlpsTrainer::refreshPolicy() {
   WeightFile w;
   exportModule(*sac_->actor, "actor.", w);
+  setActionScale(w, cfg_.mlps.action_scale);
   policy_ = std::make_unique<EigenTanhGaussianPolicy>(w);
 }
 

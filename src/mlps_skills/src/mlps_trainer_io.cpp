@@ -32,6 +32,7 @@ void MlpsTrainer::describeInputs(SkillMeta& meta) const {
 WeightFile MlpsTrainer::exportWeights() const {
   WeightFile w;
   exportModule(*sac_->actor, "actor.", w);
+  setActionScale(w, cfg_.mlps.action_scale);
   if (encoder_) exportModule(*encoder_, "encoder.", w);
   return w;
 }

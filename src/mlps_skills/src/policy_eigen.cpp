@@ -122,6 +122,12 @@ EigenTanhGaussianPolicy::EigenTanhGaussianPolicy(const WeightFile& weights,
   Eigen::VectorXf hb(2 * act_dim_);
   hb << mean.second, log_std.second;
   head_ = pack(hw, hb);
+  if (weights.has(prefix + "action_scale")) {
+    action_scale_ = weights.get(prefix + "action_scale", {1}).data[0];
+    if (!(action_scale_ > 0.0f && action_scale_ <= 1.0f))
+      throw WeightFileError("weight tensor '" + prefix + "action_scale' is " +
+                            std::to_string(action_scale_) + "; must be in (0, 1]");
+  }
 
   __builtin_cpu_init();
   avx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
@@ -201,6 +207,11 @@ const Eigen::VectorXf& EigenTanhGaussianPolicy::act(const Eigen::VectorXf& obs,
                                 ", expected " + std::to_string(obs_dim_) + " and " +
                                 std::to_string(z_dim_));
   return act(obs.data(), z.data(), deterministic, rng);
+}
+
+void setActionScale(WeightFile& w, double scale, const std::string& prefix) {
+  if (scale == 1.0) return;
+  w.set(prefix + "action_scale", {1}, std::vector<float>{static_cast<float>(scale)});
 }
 
 }  // namespace mlps_skills

@@ -31,7 +31,7 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
   for (int t = 0; t < limit; ++t) {
     Eigen::VectorXf ov = Eigen::Map<const Eigen::VectorXf>(cur.data(), e.obs_dim);
     const Eigen::VectorXf& a = policy.act(ov, zv, deterministic, rng);
-    for (int i = 0; i < e.act_dim; ++i) act[i] = a[i];
+    for (int i = 0; i < e.act_dim; ++i) act[i] = policy.actionScale() * a[i];
     mlps_sim::StepResult r = env.step(act);
     const std::vector<double>& o = env.observation();
     e.obs.insert(e.obs.end(), cur.begin(), cur.end());

@@ -68,6 +68,26 @@ TEST(LearnedSkill, LoadsThroughTheRegistryAndActsAsTheArtifactSays) {
   EXPECT_NEAR(a[1], std::tanh(0.5 * -1.0), 1e-5);
 }
 
+// A skill trained with action_scale (the box skill) sends the scaled action to the robot.
+TEST(LearnedSkill, AppliesTheArtifactsActionScale) {
+  auto env = pointGoal();
+  env->resetSampled(3);
+  TmpDir tmp;
+  Artifact a = makeSyntheticArtifact(spec(*env, 0.3));
+  setActionScale(a.weights, 0.5);
+  saveArtifact((tmp.path / "push").string(), a.meta, a.weights);
+  LearnedSkillConfig lc;
+  lc.artifact = (tmp.path / "push").string();
+  LearnedSkill skill(lc);
+  skill.bind(env->layout());
+  skill.begin({0.4, -1.0});
+  std::vector<double> act;
+  skill.act(env->observation(), act);
+  ASSERT_EQ(act.size(), 2u);
+  EXPECT_NEAR(act[0], 0.5 * std::tanh(0.3 + 0.5 * 0.4), 1e-5);
+  EXPECT_NEAR(act[1], 0.5 * std::tanh(0.5 * -1.0), 1e-5);
+}
+
 TEST(LearnedSkill, MissingArtifactAndUnknownKeysNameTheProblem) {
   try {
     SkillLibrary::fromString("[{name: a, kind: learned, artifact: /nonexistent/skill}]");

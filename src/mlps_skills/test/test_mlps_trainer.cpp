@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "mlps_skills/mlps_trainer.h"
+#include "mlps_skills/rollout.h"
 #include "mlps_skills/torch_weights.h"
 #include "repo_root.h"
 
@@ -249,6 +250,43 @@ TEST(MlpsTrainer, PolicyDimsRestrictWhatTheActorAndTheArtifactRead) {
   EXPECT_EQ(meta.policy_inputs, (std::vector<std::string>{"x", "y", "proprio", "coins"}));
   EXPECT_EQ(meta.policyLayout(), t.layout());
   EXPECT_EQ(meta.encoder_inputs, (std::vector<std::string>{"x", "y"}));
+}
+
+// action_scale: the replay keeps the policy's tanh actions (what SAC's losses are about) while
+// the env receives the scaled ones, and the exported weights carry the scale to every runtime.
+TEST(MlpsTrainer, ActionScaleReachesTheEnvAndTheArtifactButNotTheReplay) {
+  torch::set_num_threads(1);
+  MlpsTrainer t(readSkillTrainConfigString(tinyConfig("{action_scale: 0.25}")));
+  t.initialize();
+  t.iterate();
+  const WeightFile w = t.exportWeights();
+  ASSERT_TRUE(w.has("actor.action_scale"));
+  EXPECT_FLOAT_EQ(w.get("actor.action_scale").data[0], 0.25f);
+  EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(w).actionScale(), 0.25f);
+  EXPECT_FALSE(MlpsTrainer(readSkillTrainConfigString(tinyConfig("")))
+                   .exportWeights()
+                   .has("actor.action_scale"));
+
+  // The same policy with and without the scale, from the same state and noise: the same stored
+  // action, a quarter of the first step's displacement.
+  WeightFile unscaled = w;
+  unscaled.erase("actor.action_scale");
+  EigenTanhGaussianPolicy scaled_policy(w), full_policy(unscaled);
+  auto env =
+      mlps_sim::makeEnv("point", mlps_sim::ConfigReader(YAML::Load("{reset_noise: 0.0}"), "robot"),
+                        "goal", mlps_sim::ConfigReader(YAML::Load("{horizon: 5}"), "family"));
+  mlps_sim::Rng task_rng(3);
+  const mlps_sim::TaskParams task = env->family().sample(task_rng);
+  std::mt19937_64 rng_a(5), rng_b(5);
+  const Episode a = rollout(*env, task, 1, scaled_policy, {0.0f, 0.0f}, false, rng_a, 5, {});
+  const Episode b = rollout(*env, task, 1, full_policy, {0.0f, 0.0f}, false, rng_b, 5, {});
+  ASSERT_GE(a.steps, 1);
+  EXPECT_EQ(a.action[0], b.action[0]);
+  EXPECT_EQ(a.action[1], b.action[1]);
+  const double da = std::hypot(a.next_obs[0] - a.obs[0], a.next_obs[1] - a.obs[1]);
+  const double db = std::hypot(b.next_obs[0] - b.obs[0], b.next_obs[1] - b.obs[1]);
+  ASSERT_GT(db, 1e-6);
+  EXPECT_NEAR(da / db, 0.25, 0.05);
 }
 
 TEST(MlpsConfig, PolicyDimsMustHoldTheEncoderAndDtwDims) {

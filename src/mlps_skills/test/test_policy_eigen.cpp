@@ -61,7 +61,8 @@ Reference reference(const WeightFile& w, const std::vector<double>& obs,
     }
     return out;
   };
-  for (int i = 0; i < layers; ++i) x = lin("actor.trunk." + std::to_string(i * index_step), x, true);
+  for (int i = 0; i < layers; ++i)
+    x = lin("actor.trunk." + std::to_string(i * index_step), x, true);
   Reference r{lin("actor.mean", x, false), lin("actor.log_std", x, false)};
   for (auto& l : r.log_std) l = std::min(2.0, std::max(-20.0, l));
   return r;
@@ -167,6 +168,24 @@ TEST(EigenPolicy, RejectsInconsistentWeightsNamingTheTensor) {
   bad.set("actor.mean.weight", {2, 10}, std::vector<float>(20, 0.0f));
   expectError(bad, "actor.mean.bias");
   expectError(WeightFile(), "actor.trunk.0.weight");
+}
+
+TEST(EigenPolicy, ActionScaleComesFromTheWeightsAndDefaultsToOne) {
+  auto w = randomActor(5, 2, {10}, 2, 4);
+  EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(w).actionScale(), 1.0f);
+  setActionScale(w, 1.0);
+  EXPECT_FALSE(w.has("actor.action_scale")) << "a scale of 1 must leave the weights as they were";
+  setActionScale(w, 0.75);
+  EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(w).actionScale(), 0.75f);
+  for (float bad : {0.0f, -0.5f, 1.5f}) {
+    w.set("actor.action_scale", {1}, std::vector<float>{bad});
+    try {
+      EigenTanhGaussianPolicy p(w);
+      ADD_FAILURE() << "accepted action_scale " << bad;
+    } catch (const WeightFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("actor.action_scale"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(EigenPolicy, AvxAndGenericKernelsAgree) {

@@ -68,6 +68,10 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
       ASSERT_TRUE(a.meta.hyperparameters["beta"]) << "beta not recorded";
       EXPECT_EQ(a.meta.hyperparameters["beta"].as<double>() == 0.0, opml || cfg.mlps.beta == 0.0);
     }
+    // The env-side action scale in the weights is the one the training ran with.
+    const YAML::Node scale = a.meta.hyperparameters["action_scale"];
+    EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(a.weights).actionScale(),
+                    scale ? scale.as<float>() : 1.0f);
     EXPECT_FALSE(a.meta.provenance.git_commit.empty());
     EXPECT_EQ(a.meta.provenance.metrics.count("meta_test_success"), 1u);
 

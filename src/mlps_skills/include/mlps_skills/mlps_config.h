@@ -50,6 +50,10 @@ struct MlpsConfig {
   // must be among them (the context is built from the same stored observations).
   std::vector<std::string> policy_dims;
   // Ours / PEARL's.
+  // The env receives action_scale * the policy's tanh action (SAC itself works in [-1, 1]).
+  // Below 1 for a skill whose task punishes full force (the box is lifted over the gap when
+  // pushed at full force); recorded in the artifact's weights, so every runtime applies it.
+  double action_scale = 1.0;
   // How the training tasks are drawn: "uniform" = independent draws from the family (the
   // paper's); "stratified" = a Latin hypercube over the parameter ranges (each range cut into
   // train_tasks strata with one task each), so a few tasks still cover the whole range.

@@ -31,6 +31,9 @@ class EigenTanhGaussianPolicy {
   int obsDim() const { return obs_dim_; }
   int zDim() const { return z_dim_; }
   int actionDim() const { return act_dim_; }
+  // What the env receives is actionScale() * act(...): the optional tensor
+  // "<prefix>action_scale" (shape [1], in (0, 1]); 1 when absent (artifacts before it).
+  float actionScale() const { return action_scale_; }
   int numHidden() const { return static_cast<int>(layers_.size()); }
 
   // Deterministic: tanh(mean). Stochastic: tanh(mean + exp(log_std) * eps), eps ~ N(0, I) drawn
@@ -68,10 +71,15 @@ class EigenTanhGaussianPolicy {
   std::vector<Layer> layers_;
   Layer head_;  // mean and log_std stacked: rows [0, act) mean, [act, 2 act) log_std
   Eigen::VectorXf obs_mean_, obs_inv_std_;
+  float action_scale_ = 1.0f;
   std::vector<float> x_;               // padded input
   std::vector<std::vector<float>> h_;  // padded hidden activations
   std::vector<float> head_out_;
   Eigen::VectorXf mean_, log_std_, action_;
 };
+
+// Records the env-side action scale (see actionScale()) in `w`; a scale of 1 writes nothing, so
+// the weights of every skill trained without it stay as they were.
+void setActionScale(WeightFile& w, double scale, const std::string& prefix = "actor.");
 
 }  // namespace mlps_skills
