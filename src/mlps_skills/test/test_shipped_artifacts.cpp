@@ -135,5 +135,36 @@ TEST(ShippedArtifacts, Goal600MeetsTheNinetyPercentTarget) {
   expectGoalPosteriorOrdersAndSolves("goal_600", 0.9, 0.9);
 }
 
+// The box skill 15b-4c uses, trained at 3/4 force (action_scale 0.75), through the runtime the
+// skill servers and HPS use (LearnedSkill): measured 0.975 on mlps_eval's 200 tasks; the box
+// skill trained at full force 0.915.
+TEST(ShippedArtifacts, BoxGentleCrossesTheGapAtThreeQuartersForce) {
+  const std::string dir = (test::kRepoRoot / "artifacts" / "point" / "box_gentle").string();
+  const Artifact a = loadArtifact(dir);
+  EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(a.weights).actionScale(), 0.75f);
+  auto env = makeArtifactEnv(a.meta);
+  LearnedSkillConfig lc;
+  lc.artifact = dir;
+  LearnedSkill skill(lc);
+  skill.bind(env->layout());
+  mlps_sim::Rng rng(12345);
+  const int episodes = 40;
+  int successes = 0;
+  std::vector<double> action;
+  for (int ep = 0; ep < episodes; ++ep) {
+    env->reset(env->family().sample(rng), 1000 + ep);
+    skill.begin({});
+    mlps_sim::StepResult r;
+    do {
+      skill.act(env->observation(), action);
+      for (double v : action) ASSERT_LE(std::abs(v), 0.75 + 1e-6);
+      r = env->step(action);
+    } while (!r.done);
+    successes += r.success ? 1 : 0;
+  }
+  std::printf("[ box ] shipped box_gentle: %d of %d episodes cross the gap\n", successes, episodes);
+  EXPECT_GE(successes, 36) << "box_gentle success below 0.9";
+}
+
 }  // namespace
 }  // namespace mlps_skills
