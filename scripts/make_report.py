@@ -109,6 +109,13 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
                     vals.setdefault(k, []).append(float(kv[k]))
             for k, v in vals.items():
                 report("%s.%s.best_eval20_%s_per_seed" % (prefix, m, k), ",".join("%g" % x for x in v))
+        # the final policies evaluated with a longer high-level horizon (30 calls instead of the
+        # course's tpamdp.max_decisions), where a run kept such an evaluation
+        longer = [p.replace("_eval.csv", "_eval20_horizon30.txt") for p in runs[m]]
+        if all(os.path.exists(b) for b in longer):
+            for k in ("success_rate", "mean_barriers", "mean_decisions"):
+                report("%s.%s.eval20_horizon30_%s_per_seed" % (prefix, m, k),
+                       ",".join("%g" % float(key_values(b)[k]) for b in longer))
 
 
 def meta_test(results, figures):
@@ -207,6 +214,22 @@ def gather_tasks(results):
                    "%.2f" % max(abs(spearman(v, z[:, 0])), abs(spearman(v, z[:, 1]))))
 
 
+def box_action_scale(results):
+    """The box skill at full and at 3/4 force, per seed (scripts/box_action_scale.sh): mlps_eval's
+    success on 200 tasks of the selection seed and of the default (reported) seed."""
+    d = os.path.join(results, "box_action_scale")
+    if not os.path.isdir(d):
+        return
+    for variant in ("full", "gentle"):
+        for split in ("select", "test"):
+            files = sorted(glob.glob(os.path.join(d, "%s_s*_%s.txt" % (variant, split))),
+                           key=lambda f: int(re.search(r"_s([0-9]+)_", f).group(1)))
+            rates = [float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1)) for f in files]
+            if rates:
+                report("box.%s.%s_200" % (variant, split), ", ".join("%.3f" % r for r in rates))
+                report("box.%s.%s_200_mean" % (variant, split), "%.3f" % np.mean(rates))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -237,9 +260,15 @@ def main():
                 "gather-one-coin barriers, MLPS skills", course="15b-4c")
     comparisons(a.results, a.figures, "hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
                 "gather-one-coin barriers, MLPS skills, gather-one-coin skill", course="15b-4c")
+    # and with the box skill trained at 3/4 force (artifacts/point/box_gentle), 30k and 60k calls
+    comparisons(a.results, a.figures, "hps_15b4c_one_coin_box_gentle", "hps15onecoinboxgentle",
+                "gather-one-coin barriers and skill, box at 3/4 force", course="15b-4c")
+    comparisons(a.results, a.figures, "hps_15b4c_one_coin_box_gentle_60k", "hps15onecoinboxgentle60k",
+                "gather-one-coin barriers and skill, box at 3/4 force, 60k calls", course="15b-4c")
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)
+    box_action_scale(a.results)
     print("figures in %s" % a.figures)
 
 

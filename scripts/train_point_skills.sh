@@ -7,7 +7,7 @@
 # artifact's provenance and config_effective.yaml).
 # Skills: goal goal_opml bridge gather box (default: all), and the variants gather_one_coin
 # (config/skills/point_gather_one_coin.yaml) and box_gentle (point_box.yaml with
-# --set action_scale=0.75: the robot pushes at 3/4 force; docs/mlps_training.md). One process each after the other
+# --set action_scale=0.75 --seed 2: the robot pushes at 3/4 force; docs/mlps_training.md). One process each after the other
 # (~4 min of one core each); a killed run resumes from its checkpoint when started again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +22,8 @@ for s in "${SKILLS[@]}"; do
   base=${s%_opml}
   extra=()
   [ "$s" != "$base" ] && extra=(--beta 0)   # OPML: the same config without the smoothness loss
-  if [ "$s" = box_gentle ]; then base=box; extra=(--set action_scale=0.75); fi
+  # box_gentle: seed 2, the best of seeds 0-5 on a selection seed (scripts/box_action_scale.sh)
+  if [ "$s" = box_gentle ]; then base=box; extra=(--set action_scale=0.75 --seed 2); fi
   [ -n "${ITERATIONS:-}" ] && extra+=(--iterations "$ITERATIONS")
   out="$RUNS/$s"
   resume=()
