@@ -106,10 +106,7 @@ void MlpsTrainer::initialize() {
 }
 
 void MlpsTrainer::refreshPolicy() {
-  WeightFile w;
-  exportModule(*sac_->actor, "actor.", w);
-  setActionScale(w, cfg_.mlps.action_scale);
-  policy_ = std::make_unique<EigenTanhGaussianPolicy>(w);
+  policy_ = std::make_unique<EigenTanhGaussianPolicy>(actorWeights());
 }
 
 void MlpsTrainer::fitNormalizers() {

@@ -29,10 +29,15 @@ void MlpsTrainer::describeInputs(SkillMeta& meta) const {
   if (cfg_.mlps.latent_dim > 0) meta.encoder_inputs = cfg_.mlps.encoder_dims;
 }
 
-WeightFile MlpsTrainer::exportWeights() const {
+WeightFile MlpsTrainer::actorWeights() const {
   WeightFile w;
   exportModule(*sac_->actor, "actor.", w);
   setActionScale(w, cfg_.mlps.action_scale);
+  return w;
+}
+
+WeightFile MlpsTrainer::exportWeights() const {
+  WeightFile w = actorWeights();
   if (encoder_) exportModule(*encoder_, "encoder.", w);
   return w;
 }

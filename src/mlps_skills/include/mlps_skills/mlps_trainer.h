@@ -94,6 +94,8 @@ class MlpsTrainer {
   };
   void collect(int task, int steps, bool prior, bool to_encoder);
   void refreshPolicy();
+  // actor.* with the env-side action scale: what the collection policy and the artifact load.
+  WeightFile actorWeights() const;
   void fitNormalizers();
   torch::Tensor trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const;
   std::vector<float> priorSample(at::Generator& gen) const;
