@@ -3,14 +3,14 @@
 #include <filesystem>
 #include <stdexcept>
 
-
 namespace mlps_hps {
 
-int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainConfig& t, bool& pretrained,
-                           Losses* sum) {
+int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainConfig& t,
+                           bool& pretrained, Losses* sum) {
   if (replay.size() < t.start_steps || replay.size() < 1) return 0;
   if (!pretrained) {
-    for (int i = 0; i < agent.pretrainSteps(); ++i) agent.pretrain(replay.sample(t.batch_size, agent.generator()));
+    for (int i = 0; i < agent.pretrainSteps(); ++i)
+      agent.pretrain(replay.sample(t.batch_size, agent.generator()));
     pretrained = true;
   }
   for (int u = 0; u < t.updates_per_step; ++u) {
@@ -24,7 +24,8 @@ int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainC
 HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   HpsTrainerNodeConfig c;
   r.get("experiment", c.experiment);
-  if (c.experiment.empty()) r.fail("experiment", "''", "an HPS experiment file (config/hps/*.yaml)");
+  if (c.experiment.empty())
+    r.fail("experiment", "''", "an HPS experiment file (config/hps/*.yaml)");
   r.get("topics", c.topics);
   r.get("out_dir", c.out_dir);
   if (c.out_dir.empty()) r.fail("out_dir", "''", "a directory");
@@ -34,7 +35,8 @@ HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   return c;
 }
 
-ArtifactMeta artifactMeta(const Experiment& e, int state_dim, const std::vector<mlps_skills::SkillInfo>& skills) {
+ArtifactMeta artifactMeta(const Experiment& e, int state_dim,
+                          const std::vector<mlps_skills::SkillInfo>& skills) {
   ArtifactMeta m;
   m.algorithm = e.algorithm;
   m.state = e.tpamdp.state;
@@ -55,18 +57,24 @@ HpsStreamTrainer::HpsStreamTrainer(const Experiment& e, std::string out_dir, int
   std::filesystem::create_directories(out_);
 }
 
-std::string HpsStreamTrainer::artifactDir() const { return (std::filesystem::path(out_) / "artifact").string(); }
+std::string HpsStreamTrainer::artifactDir() const {
+  return (std::filesystem::path(out_) / "artifact").string();
+}
 
 bool HpsStreamTrainer::add(const HighLevelTransition& t) {
-  auto bad = [](const std::string& what) { throw std::invalid_argument("HPS transition refused: " + what); };
-  if (static_cast<int>(t.state.size()) != state_dim_ || static_cast<int>(t.next_state.size()) != state_dim_)
-    bad("state dims " + std::to_string(t.state.size()) + " / " + std::to_string(t.next_state.size()) +
-        ", the experiment's high-level state has " + std::to_string(state_dim_));
+  auto bad = [](const std::string& what) {
+    throw std::invalid_argument("HPS transition refused: " + what);
+  };
+  if (static_cast<int>(t.state.size()) != state_dim_ ||
+      static_cast<int>(t.next_state.size()) != state_dim_)
+    bad("state dims " + std::to_string(t.state.size()) + " / " +
+        std::to_string(t.next_state.size()) + ", the experiment's high-level state has " +
+        std::to_string(state_dim_));
   if (t.k < 0 || t.k >= static_cast<int>(skills_.size()))
     bad("k = " + std::to_string(t.k) + " outside 0.." + std::to_string(skills_.size() - 1));
   if (static_cast<int>(t.stored.size()) != agent_->storedZDim())
-    bad("z_stored has " + std::to_string(t.stored.size()) + " entries; " + e_.algorithm + " stores " +
-        std::to_string(agent_->storedZDim()));
+    bad("z_stored has " + std::to_string(t.stored.size()) + " entries; " + e_.algorithm +
+        " stores " + std::to_string(agent_->storedZDim()));
   replay_->add(t.state, t.k, t.stored, t.reward, t.next_state, t.terminal);
   agent_->onEnvStep();
   ++transitions_;
@@ -76,6 +84,8 @@ bool HpsStreamTrainer::add(const HighLevelTransition& t) {
   return true;
 }
 
-void HpsStreamTrainer::writeArtifact() { saveArtifact(artifactDir(), artifactMeta(e_, state_dim_, skills_), *agent_); }
+void HpsStreamTrainer::writeArtifact() {
+  saveArtifact(artifactDir(), artifactMeta(e_, state_dim_, skills_), *agent_);
+}
 
 }  // namespace mlps_hps

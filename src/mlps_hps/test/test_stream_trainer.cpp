@@ -107,9 +107,10 @@ TEST(HpsTrainerNodeConfig, NeedsAnExperimentAndRefusesUnknownKeys) {
     return std::string();
   };
   EXPECT_NE(error("{out_dir: /tmp/x}").find("experiment"), std::string::npos);
-  EXPECT_NE(error("{experiment: a.yaml, artifact_evry: 3}").find("artifact_evry"), std::string::npos);
-  HpsTrainerNodeConfig c = readHpsTrainerNodeConfig(
-      mlps_sim::ConfigReader(YAML::Load("{experiment: a.yaml, topics: [/a, /b], artifact_every: 7}"), ""));
+  EXPECT_NE(error("{experiment: a.yaml, artifact_evry: 3}").find("artifact_evry"),
+            std::string::npos);
+  HpsTrainerNodeConfig c = readHpsTrainerNodeConfig(mlps_sim::ConfigReader(
+      YAML::Load("{experiment: a.yaml, topics: [/a, /b], artifact_every: 7}"), ""));
   EXPECT_EQ(c.topics, (std::vector<std::string>{"/a", "/b"}));
   EXPECT_EQ(c.artifact_every, 7);
 }

@@ -18,18 +18,19 @@ namespace mlps_hps {
 // The updates due after one new transition (hps_train's schedule): nothing before start_steps,
 // then the agent's pre-training once, then updates_per_step updates. Returns how many updates
 // ran; their losses are added to *sum when given.
-int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainConfig& t, bool& pretrained,
-                           Losses* sum = nullptr);
+int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainConfig& t,
+                           bool& pretrained, Losses* sum = nullptr);
 // The artifact description of an agent trained on experiment e.
-ArtifactMeta artifactMeta(const Experiment& e, int state_dim, const std::vector<mlps_skills::SkillInfo>& skills);
+ArtifactMeta artifactMeta(const Experiment& e, int state_dim,
+                          const std::vector<mlps_skills::SkillInfo>& skills);
 
 // hps_trainer_node's parameters.
 struct HpsTrainerNodeConfig {
-  std::string experiment;                       // config/hps/<experiment>.yaml: agent, skills, train
+  std::string experiment;  // config/hps/<experiment>.yaml: agent, skills, train
   std::vector<std::string> topics{"/hps_node/transition"};
-  std::string out_dir = "/tmp/hps_trainer";     // <out_dir>/artifact (what hps_node loads)
-  int artifact_every = 100;                     // transitions between artifact writes
-  int max_transitions = 0;                      // stop (writing the artifact) after this many; 0 = never
+  std::string out_dir = "/tmp/hps_trainer";  // <out_dir>/artifact (what hps_node loads)
+  int artifact_every = 100;                  // transitions between artifact writes
+  int max_transitions = 0;  // stop (writing the artifact) after this many; 0 = never
 };
 // Keys: the fields above. Throws ConfigError naming key, value and what is allowed.
 HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r);
