@@ -230,41 +230,55 @@ def box_action_scale(results):
                 report("box.%s.%s_200_mean" % (variant, split), "%.3f" % np.mean(rates))
 
 
+# The HPS comparison directories under docs/results (scripts/run_hps_comparisons.sh writes them):
+# (directory, REPORT prefix, skills in the figure title, course).
+COMPARISONS = [
+    ("hps_10b3c_comparisons", "hps10", "scripted skills", "10b-3c"),
+    ("hps_10b3c_learned_comparisons", "hps10learned", "MLPS skills", "10b-3c"),
+    # the same experiments over the skills retrained with context_step_scale: own (goal, goal_opml)
+    ("hps_10b3c_learned_stepscale", "hps10stepscale", "MLPS skills, step-scaled goal encoder", "10b-3c"),
+    ("hps_10b3c_learned_stepscale_cmp", "hps10stepscalecmp",
+     "MLPS skills, step-scaled goal encoder, 10k calls", "10b-3c"),
+    # over the goal skills trained 600 iterations (the shipped ones since then)
+    ("hps_10b3c_goal600", "hps10goal600", "MLPS skills, goal skill of 600 iterations", "10b-3c"),
+    ("hps_10b3c_goal600_cmp", "hps10goal600cmp",
+     "MLPS skills, goal skill of 600 iterations, 10k calls", "10b-3c"),
+    # the paper's Ant-mix version of the course: gather-one-coin barriers (COURSE=10b3c_one_coin),
+    # over the shipped skills and with the gather skill trained on gather-one-coin
+    ("hps_10b3c_one_coin_learned_comparisons", "hps10onecoin",
+     "gather-one-coin barriers, MLPS skills", "10b-3c"),
+    ("hps_10b3c_one_coin_gather1c", "hps10onecoingather1c",
+     "gather-one-coin barriers, MLPS skills, gather-one-coin skill", "10b-3c"),
+    ("hps_10b3c_one_coin_gather1c_goal600", "hps10onecoingather1cgoal600",
+     "gather-one-coin barriers and skill, goal skills of 600 iterations", "10b-3c"),
+    ("hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
+     "gather-one-coin barriers, MLPS skills", "15b-4c"),
+    ("hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
+     "gather-one-coin barriers, MLPS skills, gather-one-coin skill", "15b-4c"),
+    # and with the box skill trained at 3/4 force (artifacts/point/box_gentle), 30k and 60k calls
+    ("hps_15b4c_one_coin_box_gentle", "hps15onecoinboxgentle",
+     "gather-one-coin barriers and skill, box at 3/4 force", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_60k", "hps15onecoinboxgentle60k",
+     "gather-one-coin barriers and skill, box at 3/4 force, 60k calls", "15b-4c"),
+    # the same with calls made so far in the state (15-call training episodes), and with a
+    # penalty on calls that pass nothing (30-call training episodes)
+    ("hps_15b4c_one_coin_box_gentle_time", "hps15onecoinboxgentletime",
+     "box at 3/4 force, calls made in the state", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_time_60k", "hps15onecoinboxgentletime60k",
+     "box at 3/4 force, calls made in the state, 60k calls", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle5", "hps15onecoinboxgentleidle5",
+     "box at 3/4 force, idle-call penalty 5", "15b-4c"),
+]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
     ap.add_argument("--figures", default="docs/figures")
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
-    comparisons(a.results, a.figures)
-    comparisons(a.results, a.figures, "hps_10b3c_learned_comparisons", "hps10learned", "MLPS skills")
-    # the same experiments over the skills retrained with context_step_scale: own (goal, goal_opml)
-    comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale", "hps10stepscale",
-                "MLPS skills, step-scaled goal encoder")
-    comparisons(a.results, a.figures, "hps_10b3c_learned_stepscale_cmp", "hps10stepscalecmp",
-                "MLPS skills, step-scaled goal encoder, 10k calls")
-    # over the goal skills trained 600 iterations (the shipped ones since then)
-    comparisons(a.results, a.figures, "hps_10b3c_goal600", "hps10goal600",
-                "MLPS skills, goal skill of 600 iterations")
-    comparisons(a.results, a.figures, "hps_10b3c_goal600_cmp", "hps10goal600cmp",
-                "MLPS skills, goal skill of 600 iterations, 10k calls")
-    # the paper's Ant-mix version of the course: gather-one-coin barriers (COURSE=10b3c_one_coin),
-    # over the shipped skills and with the gather skill trained on gather-one-coin
-    comparisons(a.results, a.figures, "hps_10b3c_one_coin_learned_comparisons", "hps10onecoin",
-                "gather-one-coin barriers, MLPS skills")
-    comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c", "hps10onecoingather1c",
-                "gather-one-coin barriers, MLPS skills, gather-one-coin skill")
-    comparisons(a.results, a.figures, "hps_10b3c_one_coin_gather1c_goal600", "hps10onecoingather1cgoal600",
-                "gather-one-coin barriers and skill, goal skills of 600 iterations")
-    comparisons(a.results, a.figures, "hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
-                "gather-one-coin barriers, MLPS skills", course="15b-4c")
-    comparisons(a.results, a.figures, "hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
-                "gather-one-coin barriers, MLPS skills, gather-one-coin skill", course="15b-4c")
-    # and with the box skill trained at 3/4 force (artifacts/point/box_gentle), 30k and 60k calls
-    comparisons(a.results, a.figures, "hps_15b4c_one_coin_box_gentle", "hps15onecoinboxgentle",
-                "gather-one-coin barriers and skill, box at 3/4 force", course="15b-4c")
-    comparisons(a.results, a.figures, "hps_15b4c_one_coin_box_gentle_60k", "hps15onecoinboxgentle60k",
-                "gather-one-coin barriers and skill, box at 3/4 force, 60k calls", course="15b-4c")
+    for name, prefix, skills, course in COMPARISONS:
+        comparisons(a.results, a.figures, name, prefix, skills, course)
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)

@@ -15,8 +15,10 @@
 # in place of gather and BOX_SUFFIX=S over artifacts/point/box<S> in place of box; each config is then copied into RUN_DIR with its artifact paths made
 # absolute. COURSE=C runs config/hps/point_course_<C>_<SKILLS>_<method>.yaml instead (default
 # 10b3c; e.g. COURSE=10b3c_one_coin, the paper's Ant-mix gather-one-coin barriers), and the
-# default RUN_DIR and results directory name C in place of 10b3c.
-# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64] [BOX_SUFFIX=_300]] [COURSE=10b3c_one_coin] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
+# default RUN_DIR and results directory name C in place of 10b3c. EVAL_HORIZON=D also evaluates
+# each policy with D calls allowed (hps_eval --max-decisions; <method>_s<seed>_eval20_horizon<D>.txt
+# and _best_eval20_horizon<D>.txt): how many calls a policy needs beyond the experiment's horizon.
+# Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64] [BOX_SUFFIX=_300]] [COURSE=10b3c_one_coin] [EVAL_HORIZON=30] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
@@ -47,6 +49,7 @@ config_of() {
 GOAL_SUFFIX=${GOAL_SUFFIX:-}
 GATHER_SUFFIX=${GATHER_SUFFIX:-}
 BOX_SUFFIX=${BOX_SUFFIX:-}
+EVAL_HORIZON=${EVAL_HORIZON:-}
 # The experiment file of method $1: the shipped config, or its copy over the suffixed skills.
 experiment_of() {
   local cfg
@@ -89,6 +92,16 @@ for s in $SEEDS; do
       if [ -d "$out/artifact_best" ]; then
         "$EVAL" --config "$cfg" --artifact "$out/artifact_best" --episodes 20 > "$out/best_eval20.txt"
       fi
+    fi
+    if [ -n "$EVAL_HORIZON" ]; then
+      for policy in artifact artifact_best; do
+        [ -d "$out/$policy" ] || continue
+        prefix=$([ "$policy" = artifact ] && echo eval20 || echo best_eval20)
+        file="${prefix}_horizon$EVAL_HORIZON.txt"
+        [ -f "$out/$file" ] || "$EVAL" --config "$cfg" --artifact "$out/$policy" --episodes 20 \
+          --max-decisions "$EVAL_HORIZON" > "$out/$file"
+        cp "$out/$file" "$RESULTS/${m}_s${s}_$file"
+      done
     fi
     [ -f "$out/best_eval20.txt" ] && cp "$out/best_eval20.txt" "$RESULTS/${m}_s${s}_best_eval20.txt"
     cp "$out/eval.csv" "$RESULTS/${m}_s${s}_eval.csv"

@@ -60,6 +60,7 @@ Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) 
     tr.get("checkpoint_every", t.checkpoint_every, 0, 1000000000);
     tr.get("progress", t.progress);
     tr.get("max_decisions", t.max_decisions, 0, 1000000);
+    tr.get("idle_call_penalty", t.idle_call_penalty, 0.0, 1000.0);
     tr.rejectUnknownKeys();
   }
   r.rejectUnknownKeys();
@@ -111,8 +112,12 @@ mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFam
 }
 
 ExperimentRun openExperiment(const std::string& file) {
+  return openExperiment(loadExperiment(file));
+}
+
+ExperimentRun openExperiment(Experiment e) {
   ExperimentRun run;
-  run.experiment = loadExperiment(file);
+  run.experiment = std::move(e);
   run.tpamdp = makeTpamdp(run.experiment);
   run.task = experimentTask(run.experiment, run.tpamdp->env().family());
   return run;

@@ -21,6 +21,10 @@ int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainC
   return t.updates_per_step;
 }
 
+double storedReward(double env_reward, const TrainConfig& t) {
+  return env_reward <= 0.0 ? env_reward - t.idle_call_penalty : env_reward;
+}
+
 HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   HpsTrainerNodeConfig c;
   r.get("experiment", c.experiment);
@@ -75,7 +79,7 @@ bool HpsStreamTrainer::add(const HighLevelTransition& t) {
   if (static_cast<int>(t.stored.size()) != agent_->storedZDim())
     bad("z_stored has " + std::to_string(t.stored.size()) + " entries; " + e_.algorithm +
         " stores " + std::to_string(agent_->storedZDim()));
-  replay_->add(t.state, t.k, t.stored, t.reward, t.next_state, t.terminal);
+  replay_->add(t.state, t.k, t.stored, storedReward(t.reward, e_.train), t.next_state, t.terminal);
   agent_->onEnvStep();
   ++transitions_;
   updates_ += updatesAfterTransition(*agent_, *replay_, e_.train, pretrained_);

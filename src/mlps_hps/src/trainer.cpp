@@ -133,7 +133,7 @@ EvalResult Trainer::run(int stop_after) {
       Decision d = agent_->act(s, true);
       agent_->onEnvStep();
       h = tp.step(d.k, d.z);
-      replay_->add(s, d.k, d.stored, h.reward, h.state, h.terminal);
+      replay_->add(s, d.k, d.stored, storedReward(h.reward, t), h.state, h.terminal);
       ret += h.reward;
       s = h.state;
       ++steps_;

@@ -47,6 +47,19 @@ TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirec
   fs::current_path(cwd);
 }
 
+TEST(ExperimentFile, AnEditedHorizonIsTheOneTheOpenedRunEndsAt) {
+  // hps_eval --max-decisions: a 15-call experiment evaluated with 30 calls allowed.
+  Experiment e = loadExperiment(
+      (kRoot / "config" / "hps" / "point_course_15b4c_one_coin_learned_epsgreedy_h30_g90.yaml")
+          .string());
+  ASSERT_EQ(e.tpamdp.max_decisions, 15);
+  e.tpamdp.max_decisions = 30;
+  const ExperimentRun run = openExperiment(std::move(e));
+  EXPECT_EQ(run.tpamdp->config().max_decisions, 30);
+  EXPECT_EQ(run.experiment.tpamdp.max_decisions, 30);
+  EXPECT_EQ(run.task, openExperiment(run.experiment).task);  // the same fixed task
+}
+
 TEST(ExperimentFile, EveryShippedExperimentBuildsItsTaskAndAgent) {
   // A typo in any key of config/hps/*.yaml is a ConfigError here, not after a long run starts.
   int files = 0;

@@ -97,6 +97,27 @@ TEST_F(StreamTrainer, RefusesTransitionsOfOtherDimsNamingThem) {
   EXPECT_EQ(tr.transitions(), 1);
 }
 
+TEST(IdleCallPenalty, ChargesOnlyCallsThatGainNothingAndIsValidatedOnLoad) {
+  TrainConfig t;
+  EXPECT_EQ(storedReward(0.0, t), 0.0);  // default: the paper's reward
+  t.idle_call_penalty = 2.0;
+  EXPECT_EQ(storedReward(0.0, t), -2.0);   // passed no barrier (sparse course reward)
+  EXPECT_EQ(storedReward(-1.0, t), -3.0);  // a dense reward that lost ground
+  EXPECT_EQ(storedReward(5.0, t), 5.0);    // passed a barrier: unchanged
+  EXPECT_EQ(storedReward(105.0, t), 105.0);
+  const std::string skills = "skills: [{name: box, controller: box}], ";
+  EXPECT_EQ(parseExperiment(YAML::Load("{" + skills + "train: {idle_call_penalty: 2.5}}"), "exp")
+                .train.idle_call_penalty,
+            2.5);
+  try {
+    parseExperiment(YAML::Load("{" + skills + "train: {idle_call_penalty: -1}}"), "exp");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const mlps_sim::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("train.idle_call_penalty"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(HpsTrainerNodeConfig, NeedsAnExperimentAndRefusesUnknownKeys) {
   auto error = [](const std::string& yaml) {
     try {

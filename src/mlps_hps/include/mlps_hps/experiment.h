@@ -28,6 +28,11 @@ struct TrainConfig {
   // artifact) always use tpamdp.max_decisions. Larger: a failed call still leaves calls to try
   // the barrier again, so exploration reaches the frontier barrier more than once per episode.
   int max_decisions = 0;
+  // Subtracted from the reward the learner stores for a call whose env reward is <= 0 (with the
+  // sparse course reward: a call that passes no barrier). 0 = the paper's reward. A shaping for
+  // a tight horizon: when training episodes allow more calls than the evaluation, a wasted call
+  // otherwise costs only one discount factor. Logged returns and evaluations stay unshaped.
+  double idle_call_penalty = 0.0;
   bool progress = true;  // progress bar on stderr
 };
 
@@ -64,5 +69,7 @@ struct ExperimentRun {
   mlps_sim::TaskParams task;
 };
 ExperimentRun openExperiment(const std::string& file);
+// The same from a parsed experiment, e.g. one whose tpamdp.max_decisions an evaluation overrides.
+ExperimentRun openExperiment(Experiment e);
 
 }  // namespace mlps_hps

@@ -20,6 +20,8 @@ namespace mlps_hps {
 // ran; their losses are added to *sum when given.
 int updatesAfterTransition(PamdpAgent& agent, const Replay& replay, const TrainConfig& t,
                            bool& pretrained, Losses* sum = nullptr);
+// The reward a learner stores for a call with this env reward (train.idle_call_penalty).
+double storedReward(double env_reward, const TrainConfig& t);
 // The artifact description of an agent trained on experiment e.
 ArtifactMeta artifactMeta(const Experiment& e, int state_dim,
                           const std::vector<mlps_skills::SkillInfo>& skills);
