@@ -14,7 +14,7 @@
 #                         comparisons, docs/results/hps_10b3c_learned_stepscale_cmp/);
 #                         train.goal600.<method>.wall_s over the 600-iteration goal skill
 #                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/);
-#                         train.onecoin[_gather1c[_goal600]|15[_boxgentle[_60k|_time[_60k]|_idle5]]].<method>.wall_s on
+#                         train.onecoin[_gather1c[_goal600]|15[_boxgentle[_60k|_time[_60k]|_idle5[_60k]]]].<method>.wall_s on
 #                         the one-coin courses (60k: the wall time of the extension from 30k)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
@@ -51,6 +51,7 @@ hps_wall docs/results/hps_15b4c_one_coin_box_gentle_60k "onecoin15_boxgentle_60k
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_time "onecoin15_boxgentle_time."  # calls made in the state
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_time_60k "onecoin15_boxgentle_time_60k."  # the same, 30k -> 60k
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5 "onecoin15_boxgentle_idle5."  # idle-call penalty 5
+hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_60k "onecoin15_boxgentle_idle5_60k."  # the same, 30k -> 60k
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'

@@ -268,6 +268,8 @@ COMPARISONS = [
      "box at 3/4 force, calls made in the state, 60k calls", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle5", "hps15onecoinboxgentleidle5",
      "box at 3/4 force, idle-call penalty 5", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle5_60k", "hps15onecoinboxgentleidle560k",
+     "box at 3/4 force, idle-call penalty 5, 60k calls", "15b-4c"),
 ]
 
 
