@@ -84,6 +84,7 @@ for s in $SEEDS; do
     if [ ! -f "$out/done" ]; then
       resume=()
       [ -d "$out/checkpoint" ] && resume=(--resume)
+      rm -f "$out"/*_horizon*.txt  # evaluations of an earlier policy of this run
       echo "== $m seed $s: $TRAIN --config $cfg --seed $s --out $out ${resume[*]}"
       start=$(date +%s)
       "$TRAIN" --config "$cfg" --seed "$s" --out "$out" "${resume[@]}" 2>&1 | tr '\r' '\n' | tail -2
