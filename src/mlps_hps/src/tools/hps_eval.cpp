@@ -6,7 +6,6 @@
 // tpamdp.max_decisions (0 = only the env's horizon), e.g. how many calls a policy needs.
 #include <torch/torch.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -14,6 +13,7 @@
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/trainer.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
 
 int main(int argc, char** argv) {
@@ -22,30 +22,17 @@ int main(int argc, char** argv) {
   unsigned long long seed = 12345;
   bool explore = false;
   int max_decisions = -1;  // -1: the experiment's
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc)
-      config = argv[++i];
-    else if (a == "--artifact" && i + 1 < argc)
-      artifact = argv[++i];
-    else if (a == "--episodes" && i + 1 < argc)
-      episodes = std::atoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc)
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--explore")
-      explore = true;
-    else if (a == "--max-decisions" && i + 1 < argc)
-      max_decisions = std::atoi(argv[++i]);
-    else {
-      config.clear();
-      break;
-    }
-  }
-  if (config.empty() || artifact.empty() || episodes < 1 || max_decisions < -1) {
-    std::cerr << "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N] "
-                 "[--seed S] [--explore] [--max-decisions D >= 0]\n";
-    return 2;
-  }
+  mlps_skills::CommandLine cli(
+      "hps_eval",
+      "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N >= 1] "
+      "[--seed S] [--explore] [--max-decisions D >= 0]");
+  cli.text("--config", &config, /*required=*/true);
+  cli.text("--artifact", &artifact, /*required=*/true);
+  cli.number("--episodes", &episodes, 1);
+  cli.number("--seed", &seed);
+  cli.flag("--explore", &explore);
+  cli.number("--max-decisions", &max_decisions, 0);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::Experiment experiment = mlps_hps::loadExperiment(config);

@@ -6,13 +6,13 @@
 // (mlps_hps/skill_probe.h). Example: can the bridge skill pass barrier 1 of the 2-barrier course
 // after the goal skill passed barrier 0 with z_unit (-0.5, 0)?
 //   hps_probe --config config/hps/point_course_2b_learned.yaml --call 0:-0.5,0 --skill 1
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
 
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/skill_probe.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
 
 namespace {
@@ -21,15 +21,16 @@ mlps_hps::ProbeCall parseCall(const std::string& s) {
   const auto colon = s.find(':');
   mlps_hps::ProbeCall c;
   try {
-    c.k = std::stoi(s.substr(0, colon));
+    c.k = mlps_skills::parseNumber("--call", s.substr(0, colon), 0, 1000);
     if (colon != std::string::npos) {
       std::stringstream ss(s.substr(colon + 1));
       std::string v;
       while (std::getline(ss, v, ','))
-        if (!v.empty()) c.z_unit.push_back(std::stod(v));
+        c.z_unit.push_back(mlps_skills::parseNumber("--call", v, -1.0, 1.0));
     }
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--call '" + s + "': expected k or k:u0,u1,... (numbers)");
+  } catch (const mlps_skills::UsageError&) {
+    throw mlps_skills::UsageError("--call '" + s +
+                                  "': expected k or k:u0,u1,... (skill index, unit z in [-1, 1])");
   }
   return c;
 }
@@ -46,34 +47,26 @@ int main(int argc, char** argv) {
   int skill = -1, grid = 5;
   unsigned long long seed = 12345;  // hps_eval's default
   std::vector<std::string> calls;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc)
-      config = argv[++i];
-    else if (a == "--skill" && i + 1 < argc)
-      skill = std::atoi(argv[++i]);
-    else if (a == "--grid" && i + 1 < argc)
-      grid = std::atoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc)
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--call" && i + 1 < argc)
-      calls.push_back(argv[++i]);
-    else {
-      config.clear();
-      break;
-    }
-  }
-  if (config.empty() || skill < 0) {
-    std::cerr << "usage: hps_probe --config <experiment.yaml> --skill K [--grid N] [--seed S] "
-                 "[--call k:u0,u1 ...]\n";
+  mlps_skills::CommandLine cli("hps_probe",
+                               "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
+                               "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...]");
+  cli.text("--config", &config, /*required=*/true);
+  cli.number("--skill", &skill, 0, 1000, /*required=*/true);
+  cli.number("--grid", &grid, 1, 1000);
+  cli.number("--seed", &seed);
+  cli.texts("--call", &calls);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
+  std::vector<mlps_hps::ProbeCall> prefix;
+  try {
+    for (const auto& c : calls) prefix.push_back(parseCall(c));
+  } catch (const mlps_skills::UsageError& e) {
+    std::cerr << "hps_probe: " << e.what() << "\n" << cli.usage() << "\n";
     return 2;
   }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
     auto& tp = run.tpamdp;
-    std::vector<mlps_hps::ProbeCall> prefix;
-    for (const auto& c : calls) prefix.push_back(parseCall(c));
     const mlps_hps::ProbeResult r = mlps_hps::probeSkill(*tp, run.task, seed, prefix, skill, grid);
     std::cout << "prefix " << prefix.size() << " calls, barriers " << r.barriers_before;
     printVec("state", r.after_prefix.state);

@@ -3,7 +3,6 @@
 // Runs a trained policy for one episode (deterministic unless --explore; seed S as the first
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
 // --geometry also writes the task's layout. Draw both with scripts/plot_course.py.
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -12,6 +11,7 @@
 #include "mlps_hps/episode_trace.h"
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/trainer.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
 
 namespace {
@@ -28,30 +28,17 @@ int main(int argc, char** argv) {
   std::string config, artifact, out_file, geometry;
   unsigned long long seed = 12345;  // hps_eval's default
   bool explore = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc)
-      config = argv[++i];
-    else if (a == "--artifact" && i + 1 < argc)
-      artifact = argv[++i];
-    else if (a == "--out" && i + 1 < argc)
-      out_file = argv[++i];
-    else if (a == "--geometry" && i + 1 < argc)
-      geometry = argv[++i];
-    else if (a == "--seed" && i + 1 < argc)
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--explore")
-      explore = true;
-    else {
-      config.clear();
-      break;
-    }
-  }
-  if (config.empty() || artifact.empty() || out_file.empty()) {
-    std::cerr << "usage: hps_trace --config <experiment.yaml> --artifact <dir> --out <trace.csv> "
-                 "[--seed S] [--geometry <layout.csv>] [--explore]\n";
-    return 2;
-  }
+  mlps_skills::CommandLine cli(
+      "hps_trace",
+      "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
+      "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore]");
+  cli.text("--config", &config, /*required=*/true);
+  cli.text("--artifact", &artifact, /*required=*/true);
+  cli.text("--out", &out_file, /*required=*/true);
+  cli.text("--geometry", &geometry);
+  cli.number("--seed", &seed);
+  cli.flag("--explore", &explore);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);

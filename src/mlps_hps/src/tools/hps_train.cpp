@@ -5,35 +5,27 @@
 // resets; the task stays the file's) and is recorded in <out>/config.yaml.
 #include <torch/torch.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "mlps_hps/trainer.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
 
 int main(int argc, char** argv) {
   std::string config, out;
   bool resume = false;
-  int steps = -1;
-  long long seed = -1;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) config = argv[++i];
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (a == "--resume") resume = true;
-    else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) seed = std::atoll(argv[++i]);
-    else {
-      config.clear();
-      break;
-    }
-  }
-  if (config.empty() || out.empty() || (seed < -1)) {
-    std::cerr << "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] [--steps N] "
-                 "[--seed S]\n";
-    return 2;
-  }
+  int steps = -1;       // -1: the experiment's train.steps
+  long long seed = -1;  // -1: the experiment's seed
+  mlps_skills::CommandLine cli("hps_train",
+                               "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] "
+                               "[--steps N >= 1] [--seed S >= 0]");
+  cli.text("--config", &config, /*required=*/true);
+  cli.text("--out", &out, /*required=*/true);
+  cli.flag("--resume", &resume);
+  cli.number("--steps", &steps, 1);
+  cli.number("--seed", &seed, 0LL);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::Experiment e = mlps_hps::loadExperiment(config);

@@ -22,6 +22,7 @@
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/artifact_tools.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/distance_cv.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/mlps_config.h"
@@ -50,40 +51,17 @@ int main(int argc, char** argv) {
   int n_tasks = 5, episodes = 5;
   bool all_episodes = false;
   long seed = 12345;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "missing value after %s\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--artifact")
-      dir = next();
-    else if (a == "--config")
-      config = next();
-    else if (a == "--tasks")
-      n_tasks = std::stoi(next());
-    else if (a == "--episodes")
-      episodes = std::stoi(next());
-    else if (a == "--seed")
-      seed = std::stol(next());
-    else if (a == "--out")
-      out = next();
-    else if (a == "--all-episodes")
-      all_episodes = true;
-    else {
-      dir.clear();
-      break;
-    }
-  }
-  if (dir.empty() || n_tasks < 2 || episodes < 2) {
-    std::fprintf(stderr,
-                 "usage: dtw_cv --artifact DIR [--config skill.yaml] [--tasks N >= 2] "
-                 "[--episodes M >= 2] [--seed S] [--out pairs.csv] [--all-episodes]\n");
-    return 2;
-  }
+  CommandLine cli("dtw_cv",
+                  "usage: dtw_cv --artifact DIR [--config skill.yaml] [--tasks N >= 2] "
+                  "[--episodes M >= 2] [--seed S >= 0] [--out pairs.csv] [--all-episodes]");
+  cli.text("--artifact", &dir, /*required=*/true);
+  cli.text("--config", &config);
+  cli.number("--tasks", &n_tasks, 2);
+  cli.number("--episodes", &episodes, 2);
+  cli.number("--seed", &seed, 0L);
+  cli.text("--out", &out);
+  cli.flag("--all-episodes", &all_episodes);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   try {
     Artifact art = loadArtifact(dir);
     const SkillMeta& meta = art.meta;

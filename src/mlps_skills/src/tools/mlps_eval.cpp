@@ -17,6 +17,7 @@
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/artifact_tools.h"
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/threads.h"
 #include "mlps_skills/z_sweep.h"
@@ -30,47 +31,23 @@ int main(int argc, char** argv) {
   double percent = -1;
   long seed = 12345;
   bool bounds = false, write_bounds = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "missing value after %s\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--artifact")
-      dir = next();
-    else if (a == "--tasks")
-      tasks = std::stoi(next());
-    else if (a == "--seed")
-      seed = std::stol(next());
-    else if (a == "--episodes")
-      episodes = std::stoi(next());
-    else if (a == "--bounds")
-      bounds = true;
-    else if (a == "--repeats")
-      repeats = std::stoi(next());
-    else if (a == "--percent")
-      percent = std::stod(next());
-    else if (a == "--z-csv")
-      zcsv = next();
-    else if (a == "--write-bounds")
-      bounds = write_bounds = true;
-    else if (a == "--sweep")
-      sweep = std::stoi(next());
-    else {
-      std::fprintf(stderr,
-                   "usage: mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] "
-                   "[--bounds] [--repeats R] [--percent T] [--z-csv FILE] [--write-bounds] "
-                   "[--sweep G]\n");
-      return 2;
-    }
-  }
-  if (dir.empty()) {
-    std::fprintf(stderr, "mlps_eval: --artifact DIR is required\n");
-    return 2;
-  }
+  CommandLine cli("mlps_eval",
+                  "usage: mlps_eval --artifact DIR [--tasks N >= 0] [--seed S >= 0] "
+                  "[--episodes K >= 1] [--bounds] [--repeats R >= 1] [--percent T in [1, 100]] "
+                  "[--z-csv FILE] [--write-bounds] [--sweep G >= 0]\n"
+                  "  --tasks 0: as many as the run's training tasks");
+  cli.text("--artifact", &dir, /*required=*/true);
+  cli.number("--tasks", &tasks, 0);
+  cli.number("--seed", &seed, 0L);
+  cli.number("--episodes", &episodes, 1);
+  cli.flag("--bounds", &bounds);
+  cli.number("--repeats", &repeats, 1);
+  cli.number("--percent", &percent, 1.0, 100.0);
+  cli.text("--z-csv", &zcsv);
+  cli.flag("--write-bounds", &write_bounds);
+  cli.number("--sweep", &sweep, 0);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
+  bounds = bounds || write_bounds;
   try {
     Artifact art = loadArtifact(dir);
     const SkillMeta& meta = art.meta;

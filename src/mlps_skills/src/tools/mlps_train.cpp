@@ -13,68 +13,43 @@
 #include <string>
 #include <vector>
 
+#include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
 #include "mlps_skills/train_run.h"
-
-namespace {
-void usage() {
-  std::fprintf(stderr,
-               "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
-               "                  [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...]\n"
-               "                  [--quiet]\n"
-               "  --beta 0: the OPML baseline (same config without the smoothness loss)\n"
-               "  --set KEY=VALUE: override a key of the mlps section after the profile\n"
-               "                   (nested: meta_test.tasks=20); repeatable\n");
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   mlps_skills::configureComputeProcess();
   std::string config, profile;
   mlps_skills::TrainRunOptions opt;
-  // --set KEY=VALUE entries, then the --iterations / --seed / --beta shortcuts (so those win):
-  // all go through the same validated override of the mlps section.
-  std::vector<std::string> overrides, shortcuts;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--config")
-      config = next();
-    else if (a == "--out")
-      opt.out_dir = next();
-    else if (a == "--profile")
-      profile = next();
-    else if (a == "--resume")
-      opt.resume = true;
-    else if (a == "--iterations")
-      shortcuts.push_back("iterations=" + next());
-    else if (a == "--seed")
-      shortcuts.push_back("seed=" + next());
-    else if (a == "--beta")
-      shortcuts.push_back("beta=" + next());
-    else if (a == "--set")
-      overrides.push_back(next());
-    else if (a == "--quiet")
-      opt.progress = false;
-    else {
-      std::fprintf(stderr, "unknown argument '%s'\n", a.c_str());
-      usage();
-      return 2;
-    }
-  }
-  if (config.empty() || opt.out_dir.empty()) {
-    usage();
-    return 2;
-  }
+  std::vector<std::string> overrides;
+  std::string iterations, seed, beta;
+  mlps_skills::CommandLine cli(
+      "mlps_train",
+      "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
+      "                  [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...]\n"
+      "                  [--quiet]\n"
+      "  --beta 0: the OPML baseline (same config without the smoothness loss)\n"
+      "  --set KEY=VALUE: override a key of the mlps section after the profile\n"
+      "                   (nested: meta_test.tasks=20); repeatable");
+  cli.text("--config", &config, /*required=*/true);
+  cli.text("--out", &opt.out_dir, /*required=*/true);
+  cli.text("--profile", &profile);
+  cli.flag("--resume", &opt.resume);
+  // Shortcuts for --set: they go through the same validated override of the mlps section.
+  cli.text("--iterations", &iterations);
+  cli.text("--seed", &seed);
+  cli.text("--beta", &beta);
+  cli.texts("--set", &overrides);
+  bool quiet = false;
+  cli.flag("--quiet", &quiet);
+  if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
+  opt.progress = !quiet;
+  // The shortcuts after the --set entries, so that they win.
+  if (!iterations.empty()) overrides.push_back("iterations=" + iterations);
+  if (!seed.empty()) overrides.push_back("seed=" + seed);
+  if (!beta.empty()) overrides.push_back("beta=" + beta);
   try {
     mlps_skills::SkillTrainConfig cfg = mlps_skills::readSkillTrainConfig(config, profile);
-    overrides.insert(overrides.end(), shortcuts.begin(), shortcuts.end());
     mlps_skills::applyMlpsOverrides(cfg, overrides);  // recorded in the artifact's hyperparameters
     mlps_skills::TrainRunResult r = mlps_skills::runTraining(cfg, opt);
     std::printf("iterations %d, meta-test success %.3f, return %.2f\n", r.iterations,
