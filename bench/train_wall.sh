@@ -52,6 +52,7 @@ hps_wall docs/results/hps_15b4c_one_coin_box_gentle_time "onecoin15_boxgentle_ti
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_time_60k "onecoin15_boxgentle_time_60k."  # the same, 30k -> 60k
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5 "onecoin15_boxgentle_idle5."  # idle-call penalty 5
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_60k "onecoin15_boxgentle_idle5_60k."  # the same, 30k -> 60k
+hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_90k "onecoin15_boxgentle_idle5_90k."  # the same, 60k -> 90k
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'

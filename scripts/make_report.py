@@ -99,23 +99,19 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
             report("%s.%s.evals_from_%d_solved" % (prefix, m, LATE_STEP), "%d of %d" % (solved, len(late)))
             report("%s.%s.evals_from_%d_mean_barriers" % (prefix, m, LATE_STEP),
                    "%.2f" % np.mean([float(r["mean_barriers"]) for r in late]))
-        # hps_train's artifact_best (the best 5-episode evaluation), re-evaluated on 20 episodes
-        best = [p.replace("_eval.csv", "_best_eval20.txt") for p in runs[m]]
-        if all(os.path.exists(b) for b in best):
-            vals = {}
-            for b in best:
-                kv = key_values(b)
-                for k in ("success_rate", "mean_barriers"):
-                    vals.setdefault(k, []).append(float(kv[k]))
-            for k, v in vals.items():
-                report("%s.%s.best_eval20_%s_per_seed" % (prefix, m, k), ",".join("%g" % x for x in v))
-        # the final policies evaluated with a longer high-level horizon (30 calls instead of the
-        # course's tpamdp.max_decisions), where a run kept such an evaluation
-        longer = [p.replace("_eval.csv", "_eval20_horizon30.txt") for p in runs[m]]
-        if all(os.path.exists(b) for b in longer):
-            for k in ("success_rate", "mean_barriers", "mean_decisions"):
-                report("%s.%s.eval20_horizon30_%s_per_seed" % (prefix, m, k),
-                       ",".join("%g" % float(key_values(b)[k]) for b in longer))
+        # hps_train's artifact_best (the best 5-episode evaluation), re-evaluated on 20 episodes;
+        # the final policies with a longer high-level horizon (30 calls instead of the course's
+        # tpamdp.max_decisions); and both on 100 other episodes (hps_eval --seed 777), where the
+        # runs kept such evaluations
+        for label, keys in (("best_eval20", ("success_rate", "mean_barriers")),
+                            ("eval20_horizon30", ("success_rate", "mean_barriers", "mean_decisions")),
+                            ("eval100_seed777", ("success_rate", "mean_barriers")),
+                            ("best_eval100_seed777", ("success_rate", "mean_barriers"))):
+            files = [p.replace("_eval.csv", "_%s.txt" % label) for p in runs[m]]
+            if all(os.path.exists(f) for f in files):
+                for k in keys:
+                    report("%s.%s.%s_%s_per_seed" % (prefix, m, label, k),
+                           ",".join("%g" % float(key_values(f)[k]) for f in files))
 
 
 def meta_test(results, figures):
@@ -270,6 +266,8 @@ COMPARISONS = [
      "box at 3/4 force, idle-call penalty 5", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle5_60k", "hps15onecoinboxgentleidle560k",
      "box at 3/4 force, idle-call penalty 5, 60k calls", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle5_90k", "hps15onecoinboxgentleidle590k",
+     "box at 3/4 force, idle-call penalty 5, 90k calls", "15b-4c"),
 ]
 
 
