@@ -268,6 +268,10 @@ COMPARISONS = [
      "box at 3/4 force, idle-call penalty 5, 60k calls", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle5_90k", "hps15onecoinboxgentleidle590k",
      "box at 3/4 force, idle-call penalty 5, 90k calls", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle15", "hps15onecoinboxgentleidle15",
+     "box at 3/4 force, idle-call penalty 15", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle15_60k", "hps15onecoinboxgentleidle1560k",
+     "box at 3/4 force, idle-call penalty 15, 60k calls", "15b-4c"),
 ]
 
 

@@ -18,6 +18,8 @@
 # default RUN_DIR and results directory name C in place of 10b3c. EVAL_HORIZON=D also evaluates
 # each policy with D calls allowed (hps_eval --max-decisions; <method>_s<seed>_eval20_horizon<D>.txt
 # and _best_eval20_horizon<D>.txt): how many calls a policy needs beyond the experiment's horizon.
+# HPS_BIN=DIR takes hps_train / hps_eval from DIR (default devel/lib/mlps_hps), e.g. copies that a
+# rebuild of the workspace cannot overwrite under a running job.
 # Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64] [BOX_SUFFIX=_300]] [COURSE=10b3c_one_coin] [EVAL_HORIZON=30] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
 #        runs/hps_10b3c_learned_cmp)] [SEEDS (default "0 1 2")]
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
@@ -35,8 +37,8 @@ RESULTS=${RESULTS:-$default_results}
 RUNS=${1:-$default_runs}
 SEEDS=${2:-0 1 2}
 METHODS=${3:-hps pdqn hyar hhqn epsgreedy}
-TRAIN=devel/lib/mlps_hps/hps_train
-EVAL=devel/lib/mlps_hps/hps_eval
+TRAIN=${HPS_BIN:-devel/lib/mlps_hps}/hps_train
+EVAL=${HPS_BIN:-devel/lib/mlps_hps}/hps_eval
 [ -x "$TRAIN" ] || { echo "build first (make build): $TRAIN missing" >&2; exit 1; }
 mkdir -p "$RUNS" "$RESULTS"
 config_of() {

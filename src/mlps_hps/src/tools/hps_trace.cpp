@@ -2,10 +2,13 @@
 //           [--geometry <layout.csv>] [--explore]
 // Runs a trained policy for one episode (deterministic unless --explore; seed S as the first
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
-// --geometry also writes the task's layout. Draw both with scripts/plot_course.py.
+// --geometry also writes the task's layout. Draw both with scripts/plot_course.py. Prints the
+// episode's result and one line per call: the barrier it starts at (and its family, for a course),
+// skill, z, steps, reward, barriers passed after it and the env's reason.
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/episode_trace.h"
@@ -20,6 +23,17 @@ std::ofstream openOut(const std::string& file) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write '" + file + "'");
   return out;
+}
+
+// The family of each barrier of a corridor task, in order (empty for other tasks).
+std::vector<std::string> barrierFamilies(const std::vector<mlps_hps::GeometryRow>& layout) {
+  std::vector<std::string> families;
+  for (const auto& g : layout) {
+    if (g.kind != "segment" || g.barrier < 0) continue;
+    if (g.barrier >= static_cast<int>(families.size())) families.resize(g.barrier + 1);
+    families[g.barrier] = g.name;
+  }
+  return families;
 }
 
 }  // namespace
@@ -49,19 +63,31 @@ int main(int argc, char** argv) {
       std::ofstream out = openOut(out_file);
       mlps_hps::writeTraceCsv(out, t, tp->skills().maxZDim());
     }
+    // The scene of this task (the episode's reset compiled it; it does not change in-episode).
+    const std::vector<mlps_hps::GeometryRow> layout = mlps_hps::sceneGeometry(tp->env());
     if (!geometry.empty()) {
-      // The scene of this task (the episode's reset compiled it; it does not change in-episode).
       std::ofstream out = openOut(geometry);
-      mlps_hps::writeGeometryCsv(out, mlps_hps::sceneGeometry(tp->env()));
+      mlps_hps::writeGeometryCsv(out, layout);
     }
+    const std::vector<std::string> families = barrierFamilies(layout);
     std::cout << "steps " << t.rows.size() << "\ndecisions " << t.calls.size() << "\nreturn "
               << t.ret << "\nsuccess " << (t.success ? 1 : 0) << "\nreason " << t.reason << "\n";
+    if (!families.empty()) {
+      std::cout << "barrier_families";
+      for (const auto& f : families) std::cout << ' ' << f;
+      std::cout << "\n";
+    }
+    int passed = 0;  // barriers passed before the call: the one it starts at
     for (std::size_t i = 0; i < t.calls.size(); ++i) {
       const auto& c = t.calls[i];
-      std::cout << "call " << i << " skill " << tp->skills().info(c.k).name << " z";
+      std::cout << "call " << i << " at_barrier " << passed;
+      if (passed < static_cast<int>(families.size())) std::cout << " (" << families[passed] << ")";
+      std::cout << " skill " << tp->skills().info(c.k).name << " z";
       for (double v : c.step.z) std::cout << ' ' << v;
       std::cout << " low_steps " << c.step.low_steps << " reward " << c.step.reward << " barriers "
-                << c.step.subtasks_completed << "\n";
+                << c.step.subtasks_completed << " reason "
+                << (c.step.reason.empty() ? "-" : c.step.reason) << "\n";
+      passed = c.step.subtasks_completed;
     }
   } catch (const std::exception& ex) {
     std::cerr << "hps_trace: " << ex.what() << "\n";
