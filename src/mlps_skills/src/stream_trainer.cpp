@@ -119,22 +119,9 @@ IterationMetrics StreamTrainer::round() {
 
 void StreamTrainer::writeArtifact(const std::string& dir) const {
   const MlpsConfig& m = cfg_.mlps;
-  SkillMeta meta;
-  meta.name = cfg_.name;
-  meta.robot = cfg_.robot;
-  meta.family = cfg_.family;
-  meta.kind = m.latent_dim > 0 ? "parameterized" : "discrete";
-  meta.z_dim = m.latent_dim;
-  meta.action_dim = act_dim_;
-  meta.duration = cfg_.duration > 0 ? cfg_.duration : trainer_->horizon();
+  SkillMeta meta = trainerArtifactMeta(*trainer_);
   meta.bounds.lower.assign(m.latent_dim, -s_.bounds_sigma);
   meta.bounds.upper.assign(m.latent_dim, s_.bounds_sigma);
-  trainer_->describeInputs(meta);
-  meta.hyperparameters = YAML::Clone(cfg_.mlps_node);
-  meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg_.robot_config);
-  meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg_.family_config);
-  meta.provenance.git_commit = gitCommit();
-  meta.provenance.seed = m.seed;
   meta.provenance.steps = static_cast<std::uint64_t>(added_);
   meta.provenance.metrics = {{"rounds", static_cast<double>(rounds_)},
                              {"train_steps", static_cast<double>(trainer_->trainSteps())}};

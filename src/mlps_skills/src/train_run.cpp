@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "mlps_skills/artifact.h"
+#include "mlps_skills/bounds.h"
 #include "mlps_skills/meta_test.h"
 #include "mlps_skills/mlps_trainer.h"
 #include "mlps_skills/threads.h"
@@ -54,6 +56,49 @@ void progress(int it, int total, double elapsed, int done_here, double success) 
   std::fflush(stderr);
 }
 
+// Bounds: repeated meta-tests over every training task (own generators: the training's random
+// state is untouched, so writing an artifact mid-run keeps a resumed run identical).
+BoundsResult trainerBounds(MlpsTrainer& trainer) {
+  const MlpsConfig& m = trainer.config().mlps;
+  return collectBounds(trainer.env(), trainer.policy(), trainer.encoder(), trainer.contextSpec(),
+                       m.meta_test, m.bounds, trainer.zDim(), trainer.trainTasks(), m.seed + 31337,
+                       trainer.policyIndices());
+}
+
+void saveTrainerArtifact(MlpsTrainer& trainer, const BoundsResult& b,
+                         std::map<std::string, double> metrics, const std::string& dir) {
+  SkillMeta meta = trainerArtifactMeta(trainer);
+  meta.bounds = b.bounds;
+  meta.provenance.steps = static_cast<uint64_t>(trainer.envSteps());
+  metrics["bounds_success"] = b.success_rate;
+  metrics["train_steps"] = static_cast<double>(trainer.trainSteps());
+  meta.provenance.metrics = std::move(metrics);
+  saveArtifact(dir, meta, trainer.exportWeights());
+}
+
+// The best periodic meta-test so far (success, then return). A resumed run reads it back from the
+// best artifact's provenance.
+struct BestMetaTest {
+  bool valid = false;
+  double success = 0, ret = 0;
+
+  bool improvedBy(const MetaTestResult& r) const {
+    return !valid || r.success_rate > success || (r.success_rate == success && r.mean_return > ret);
+  }
+  static BestMetaTest read(const std::string& dir) {
+    BestMetaTest best;
+    if (!fs::exists(dir + "/skill.yaml")) return best;
+    const Artifact best_artifact = loadArtifact(dir);
+    const auto& metrics = best_artifact.meta.provenance.metrics;
+    const auto s = metrics.find("meta_test_success"), r = metrics.find("meta_test_return");
+    if (s == metrics.end() || r == metrics.end()) return best;
+    best.valid = true;
+    best.success = s->second;
+    best.ret = r->second;
+    return best;
+  }
+};
+
 }  // namespace
 
 std::string gitCommit() {
@@ -65,6 +110,27 @@ std::string gitCommit() {
   }
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out.empty() ? "unknown" : out;
+}
+
+SkillMeta trainerArtifactMeta(const MlpsTrainer& trainer) {
+  const SkillTrainConfig& cfg = trainer.config();
+  const MlpsConfig& m = cfg.mlps;
+  SkillMeta meta;
+  meta.name = cfg.name;
+  meta.robot = cfg.robot;
+  meta.family = cfg.family;
+  meta.kind = m.latent_dim > 0 ? "parameterized" : "discrete";
+  meta.z_dim = m.latent_dim;
+  meta.action_dim = trainer.actDim();
+  meta.duration = cfg.duration > 0 ? cfg.duration : trainer.horizon();
+  trainer.describeInputs(meta);
+  meta.hyperparameters = YAML::Clone(cfg.mlps_node);
+  // The env sections too, so mlps_eval rebuilds the same environment from the artifact alone.
+  meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg.robot_config);
+  meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg.family_config);
+  meta.provenance.git_commit = gitCommit();
+  meta.provenance.seed = m.seed;
+  return meta;
 }
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
@@ -94,6 +160,11 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   const auto test_tasks = m.meta_test.tasks > 0
                               ? trainer.sampleTasks(m.meta_test.tasks, m.seed + 1000003)
                               : trainer.trainTasks();
+  // Meta-test success swings by 0.3-0.6 between evaluations late in a run (gather_one_coin), so
+  // the best evaluated skill is kept beside the last one, as hps_train keeps artifact_best.
+  const std::string best_dir = opt.out_dir + "/skill_best";
+  BestMetaTest best = rows > 0 ? BestMetaTest::read(best_dir) : BestMetaTest{};
+  if (rows == 0) fs::remove_all(best_dir);
   TrainRunResult res;
   const auto t0 = std::chrono::steady_clock::now();
   int done_here = 0;
@@ -108,6 +179,15 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
       MetaTestResult r = trainer.metaTest(test_tasks, m.seed + 77 * im.iteration);
       meta_ret = r.mean_return;
       meta_succ = last_success = r.success_rate;
+      if (opt.write_artifact && best.improvedBy(r)) {
+        saveTrainerArtifact(trainer, trainerBounds(trainer),
+                            {{"meta_test_success", r.success_rate},
+                             {"meta_test_return", r.mean_return},
+                             {"meta_test_tasks", static_cast<double>(test_tasks.size())},
+                             {"iteration", static_cast<double>(im.iteration)}},
+                            best_dir);
+        best = {true, r.success_rate, r.mean_return};
+      }
     }
     std::ofstream f(csv, std::ios::app);
     f.precision(7);
@@ -134,37 +214,17 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   MetaTestResult final_mt = trainer.metaTest(test_tasks, m.seed + 4242);
   res.meta_test_success = final_mt.success_rate;
   res.meta_test_return = final_mt.mean_return;
-  // Bounds: repeated meta-tests over every training task.
-  BoundsResult b = collectBounds(trainer.env(), trainer.policy(), trainer.encoder(),
-                                 trainer.contextSpec(), m.meta_test, m.bounds, trainer.zDim(),
-                                 trainer.trainTasks(), m.seed + 31337, trainer.policyIndices());
+  BoundsResult b = trainerBounds(trainer);
   writeZCsv(opt.out_dir + "/z_collected.csv", b, trainer.env().family().paramSpec().names);
   if (opt.progress)
     std::fprintf(stderr, "final meta-test: success %.3f, return %.2f; bounds over %zu z\n",
                  res.meta_test_success, res.meta_test_return, b.samples.size());
   if (!opt.write_artifact) return res;
-  SkillMeta meta;
-  meta.name = cfg.name;
-  meta.robot = cfg.robot;
-  meta.family = cfg.family;
-  meta.kind = m.latent_dim > 0 ? "parameterized" : "discrete";
-  meta.z_dim = m.latent_dim;
-  meta.action_dim = trainer.actDim();
-  meta.duration = cfg.duration > 0 ? cfg.duration : trainer.horizon();
-  meta.bounds = b.bounds;
-  trainer.describeInputs(meta);
-  meta.hyperparameters = YAML::Clone(cfg.mlps_node);
-  // The env sections too, so mlps_eval rebuilds the same environment from the artifact alone.
-  meta.hyperparameters["env"]["robot_config"] = YAML::Clone(cfg.robot_config);
-  meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg.family_config);
-  meta.provenance.git_commit = gitCommit();
-  meta.provenance.seed = m.seed;
-  meta.provenance.steps = static_cast<uint64_t>(trainer.envSteps());
-  meta.provenance.metrics = {{"meta_test_success", res.meta_test_success},
-                             {"meta_test_return", res.meta_test_return},
-                             {"bounds_success", b.success_rate},
-                             {"train_steps", static_cast<double>(trainer.trainSteps())}};
-  saveArtifact(opt.out_dir + "/skill", meta, trainer.exportWeights());
+  saveTrainerArtifact(trainer, b,
+                      {{"meta_test_success", res.meta_test_success},
+                       {"meta_test_return", res.meta_test_return},
+                       {"iteration", static_cast<double>(trainer.iteration())}},
+                      opt.out_dir + "/skill");
   return res;
 }
 

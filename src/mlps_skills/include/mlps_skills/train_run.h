@@ -1,10 +1,12 @@
 // The mlps_train run loop as a library function (the CLI and tests share it): progress bar with
-// ETA on stderr, metrics.csv, periodic meta-test, checkpoints, and at the end the parameter
-// bounds, z_collected.csv and the skill artifact.
+// ETA on stderr, metrics.csv, periodic meta-test, checkpoints, the artifact skill_best at each
+// new best periodic meta-test, and at the end the parameter bounds, z_collected.csv and the skill
+// artifact.
 #pragma once
 
 #include <string>
 
+#include "mlps_skills/artifact.h"
 #include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {
@@ -12,9 +14,9 @@ namespace mlps_skills {
 struct TrainRunOptions {
   std::string out_dir;
   bool resume = false;
-  bool progress = true;       // progress bar on stderr
-  int stop_after = -1;        // stop (as if killed) after this many iterations of this process
-  bool write_artifact = true;
+  bool progress = true;        // progress bar on stderr
+  int stop_after = -1;         // stop (as if killed) after this many iterations of this process
+  bool write_artifact = true;  // skill and skill_best
 };
 
 struct TrainRunResult {
@@ -24,6 +26,12 @@ struct TrainRunResult {
 };
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt);
+
+class MlpsTrainer;
+// The metadata a trainer's policy ships with: names, kind, dims, duration, inputs, the effective
+// hyperparameters with the env sections, commit and seed. Bounds, steps and metrics are the
+// caller's.
+SkillMeta trainerArtifactMeta(const MlpsTrainer& trainer);
 
 // `git rev-parse HEAD` of the source tree, or "unknown".
 std::string gitCommit();

@@ -4,7 +4,8 @@
 // overrides any key of the effective mlps section (after the profile), e.g.
 // --set train_tasks=100 --set meta_test.tasks=20. All of them are recorded in the artifact.
 // Trains an MLPS (or plain SAC, for z dim 0) skill; writes <dir>/metrics.csv,
-// <dir>/checkpoint, <dir>/z_collected.csv and the artifact <dir>/skill.
+// <dir>/checkpoint, <dir>/z_collected.csv, the artifact <dir>/skill (the final policy) and
+// <dir>/skill_best (the policy of the best periodic meta-test; docs/mlps_training.md).
 #include <torch/torch.h>
 
 #include <cstdio>
