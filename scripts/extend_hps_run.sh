@@ -6,24 +6,28 @@
 # horizon and, with EVAL_HORIZON=D, with D calls allowed (the same files as run_hps_comparisons.sh
 # writes); EVAL100=1 also on 100 other episodes (hps_eval --episodes 100 --seed 777:
 # eval100_seed777.txt, best_eval100_seed777.txt), 20 episodes being coarse (0.05 per episode);
-# with RESULTS=DIR it copies them there. A killed run resumes when started again.
+# SKILL_DURATION=NAME=T each of them with skill NAME's calls of up to T low-level steps (the file
+# names: scripts/hps_eval_files.sh); with RESULTS=DIR it copies them there. A killed run resumes
+# when started again; a finished one only gets the evaluations it does not have yet.
 # HPS_BIN=DIR takes hps_train / hps_eval from DIR (default devel/lib/mlps_hps), e.g. copies that
 # a rebuild of the workspace cannot overwrite under a running job.
-# Usage: [EVAL_HORIZON=30] [EVAL100=1] [RESULTS=docs/results/X] scripts/extend_hps_run.sh SRC_RUN_DIR
+# Usage: [EVAL_HORIZON=30] [EVAL100=1] [SKILL_DURATION=box=500] [RESULTS=docs/results/X]
+#        scripts/extend_hps_run.sh SRC_RUN_DIR
 #        DST_RUN_DIR METHOD SEED STEPS
 #   e.g. scripts/extend_hps_run.sh runs/hps15i_s2 runs/hps15i60_s2 epsgreedy_h30_g90_idle5 2 60000
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
-[ $# -eq 5 ] || { sed -n '2,15p' "$0" >&2; exit 2; }
+[ $# -eq 5 ] || { sed -n '2,17p' "$0" >&2; exit 2; }
 src=$1 dst=$2 m=$3 s=$4 steps=$5
 BIN=${HPS_BIN:-devel/lib/mlps_hps}
-EVAL_HORIZON=${EVAL_HORIZON:-}
+EVAL=$BIN/hps_eval
+source scripts/hps_eval_files.sh
 [ -x "$BIN/hps_train" ] || { echo "build first (make build): $BIN/hps_train missing" >&2; exit 1; }
 [ -d "$src/${m}_s$s/checkpoint" ] || { echo "no run to extend: $src/${m}_s$s/checkpoint" >&2; exit 2; }
 if [ ! -d "$dst" ]; then
   cp -r "$src" "$dst"
-  rm -f "$dst/${m}_s$s/done" "$dst/${m}_s$s"/*eval20*.txt
+  rm -f "$dst/${m}_s$s/done" "$dst/${m}_s$s"/*eval20*.txt "$dst/${m}_s$s"/*eval100*.txt
 fi
 cfgs=("$dst"/*_"$m"*.yaml)
 [ ${#cfgs[@]} -eq 1 ] && [ -f "${cfgs[0]}" ] || { echo "expected one config copy *_$m*.yaml in $dst" >&2; exit 2; }
@@ -36,28 +40,6 @@ if [ ! -f "$out/done" ]; then
     tr '\r' '\n' | tail -2 | tee "$dst/train.log"
   echo "wall_s $(( $(date +%s) - start ))" > "$out/done"
 fi
-evaluate() {  # policy file episodes [more hps_eval options]
-  local policy=$1 file=$2 episodes=$3
-  shift 3
-  [ -d "$out/$policy" ] || return 0
-  [ -f "$out/$file" ] || "$BIN/hps_eval" --config "$cfg" --artifact "$out/$policy" --episodes "$episodes" "$@" > "$out/$file"
-}
-evaluate artifact eval20.txt 20
-evaluate artifact_best best_eval20.txt 20
-if [ -n "$EVAL_HORIZON" ]; then
-  evaluate artifact "eval20_horizon$EVAL_HORIZON.txt" 20 --max-decisions "$EVAL_HORIZON"
-  evaluate artifact_best "best_eval20_horizon$EVAL_HORIZON.txt" 20 --max-decisions "$EVAL_HORIZON"
-fi
-if [ -n "${EVAL100:-}" ]; then
-  evaluate artifact eval100_seed777.txt 100 --seed 777
-  evaluate artifact_best best_eval100_seed777.txt 100 --seed 777
-fi
-if [ -n "${RESULTS:-}" ]; then
-  mkdir -p "$RESULTS"
-  cp "$out/eval.csv" "$RESULTS/${m}_s${s}_eval.csv"
-  cp "$out/done" "$RESULTS/${m}_s${s}_wall.txt"
-  for f in "$out"/*eval20*.txt "$out"/*eval100*.txt; do
-    [ -f "$f" ] && cp "$f" "$RESULTS/${m}_s${s}_$(basename "$f")"
-  done
-fi
+evaluate_run "$out" "$cfg"
+[ -n "${RESULTS:-}" ] && copy_run_results "$out" "$RESULTS" "${m}_s${s}"
 echo "$m seed $s: $(tr '\n' ' ' < "$out/eval20.txt")"

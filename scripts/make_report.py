@@ -101,12 +101,19 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
                    "%.2f" % np.mean([float(r["mean_barriers"]) for r in late]))
         # hps_train's artifact_best (the best 5-episode evaluation), re-evaluated on 20 episodes;
         # the final policies with a longer high-level horizon (30 calls instead of the course's
-        # tpamdp.max_decisions); and both on 100 other episodes (hps_eval --seed 777), where the
-        # runs kept such evaluations
-        for label, keys in (("best_eval20", ("success_rate", "mean_barriers")),
-                            ("eval20_horizon30", ("success_rate", "mean_barriers", "mean_decisions")),
-                            ("eval100_seed777", ("success_rate", "mean_barriers")),
-                            ("best_eval100_seed777", ("success_rate", "mean_barriers"))):
+        # tpamdp.max_decisions); both on 100 other episodes (hps_eval --seed 777); and each with
+        # box calls of up to 500 steps instead of the trained 300 (--skill-duration box=500),
+        # where the runs kept such evaluations
+        labels = (("best_eval20", ("success_rate", "mean_barriers")),
+                  ("eval20_horizon30", ("success_rate", "mean_barriers", "mean_decisions")),
+                  ("eval100_seed777", ("success_rate", "mean_barriers")),
+                  ("best_eval100_seed777", ("success_rate", "mean_barriers")))
+        labels += (("eval20_box500", ("success_rate", "mean_barriers")),
+                   ("best_eval20_box500", ("success_rate", "mean_barriers")),
+                   ("eval20_horizon30_box500", ("success_rate", "mean_barriers", "mean_decisions")),
+                   ("eval100_seed777_box500", ("success_rate", "mean_barriers")),
+                   ("best_eval100_seed777_box500", ("success_rate", "mean_barriers")))
+        for label, keys in labels:
             files = [p.replace("_eval.csv", "_%s.txt" % label) for p in runs[m]]
             if all(os.path.exists(f) for f in files):
                 for k in keys:
@@ -210,6 +217,19 @@ def gather_tasks(results):
                    "%.2f" % max(abs(spearman(v, z[:, 0])), abs(spearman(v, z[:, 1]))))
 
 
+def gather_one_coin_900(results):
+    """gather_one_coin trained on to 900 iterations, 2 seeds (scripts/gather_one_coin_900.sh): each
+    policy's mlps_eval success on the selection seed (100 tasks) and on the 400 report tasks."""
+    d = os.path.join(results, "gather_one_coin_900")
+    for sel in sorted(glob.glob(os.path.join(d, "*_tasks100_seed1.txt"))):
+        name = os.path.basename(sel)[:-len("_tasks100_seed1.txt")]
+        rate = lambda f: float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1))
+        report("gather_one_coin_900.%s.select_100" % name, "%.3f" % rate(sel))
+        test = [os.path.join(d, "%s_tasks200_seed%d.txt" % (name, s)) for s in (2, 3)]
+        if all(os.path.exists(f) for f in test):
+            report("gather_one_coin_900.%s.meta_test_400" % name, "%.4f" % np.mean([rate(f) for f in test]))
+
+
 def box_action_scale(results):
     """The box skill at full and at 3/4 force, per seed (scripts/box_action_scale.sh): mlps_eval's
     success on 200 tasks of the selection seed and of the default (reported) seed."""
@@ -286,6 +306,7 @@ def main():
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     gather_tasks(a.results)
+    gather_one_coin_900(a.results)
     box_action_scale(a.results)
     print("figures in %s" % a.figures)
 

@@ -17,7 +17,9 @@
 # 10b3c; e.g. COURSE=10b3c_one_coin, the paper's Ant-mix gather-one-coin barriers), and the
 # default RUN_DIR and results directory name C in place of 10b3c. EVAL_HORIZON=D also evaluates
 # each policy with D calls allowed (hps_eval --max-decisions; <method>_s<seed>_eval20_horizon<D>.txt
-# and _best_eval20_horizon<D>.txt): how many calls a policy needs beyond the experiment's horizon.
+# and _best_eval20_horizon<D>.txt): how many calls a policy needs beyond the experiment's horizon;
+# EVAL100=1 also on 100 other episodes, SKILL_DURATION=NAME=T each with skill NAME's calls of up
+# to T steps (scripts/hps_eval_files.sh names the files).
 # HPS_BIN=DIR takes hps_train / hps_eval from DIR (default devel/lib/mlps_hps), e.g. copies that a
 # rebuild of the workspace cannot overwrite under a running job.
 # Usage: [SKILLS=learned [GOAL_SUFFIX=_600] [GATHER_SUFFIX=_t64] [BOX_SUFFIX=_300]] [COURSE=10b3c_one_coin] [EVAL_HORIZON=30] scripts/run_hps_comparisons.sh [RUN_DIR (default runs/hps_10b3c, or
@@ -39,6 +41,7 @@ SEEDS=${2:-0 1 2}
 METHODS=${3:-hps pdqn hyar hhqn epsgreedy}
 TRAIN=${HPS_BIN:-devel/lib/mlps_hps}/hps_train
 EVAL=${HPS_BIN:-devel/lib/mlps_hps}/hps_eval
+source scripts/hps_eval_files.sh
 [ -x "$TRAIN" ] || { echo "build first (make build): $TRAIN missing" >&2; exit 1; }
 mkdir -p "$RUNS" "$RESULTS"
 config_of() {
@@ -51,7 +54,6 @@ config_of() {
 GOAL_SUFFIX=${GOAL_SUFFIX:-}
 GATHER_SUFFIX=${GATHER_SUFFIX:-}
 BOX_SUFFIX=${BOX_SUFFIX:-}
-EVAL_HORIZON=${EVAL_HORIZON:-}
 # The experiment file of method $1: the shipped config, or its copy over the suffixed skills.
 experiment_of() {
   local cfg
@@ -86,30 +88,14 @@ for s in $SEEDS; do
     if [ ! -f "$out/done" ]; then
       resume=()
       [ -d "$out/checkpoint" ] && resume=(--resume)
-      rm -f "$out"/*_horizon*.txt  # evaluations of an earlier policy of this run
+      rm -f "$out"/*eval20*.txt "$out"/*eval100*.txt  # evaluations of an earlier policy of this run
       echo "== $m seed $s: $TRAIN --config $cfg --seed $s --out $out ${resume[*]}"
       start=$(date +%s)
       "$TRAIN" --config "$cfg" --seed "$s" --out "$out" "${resume[@]}" 2>&1 | tr '\r' '\n' | tail -2
       echo "wall_s $(( $(date +%s) - start ))" > "$out/done"
-      "$EVAL" --config "$cfg" --artifact "$out/artifact" --episodes 20 > "$out/eval20.txt"
-      if [ -d "$out/artifact_best" ]; then
-        "$EVAL" --config "$cfg" --artifact "$out/artifact_best" --episodes 20 > "$out/best_eval20.txt"
-      fi
     fi
-    if [ -n "$EVAL_HORIZON" ]; then
-      for policy in artifact artifact_best; do
-        [ -d "$out/$policy" ] || continue
-        prefix=$([ "$policy" = artifact ] && echo eval20 || echo best_eval20)
-        file="${prefix}_horizon$EVAL_HORIZON.txt"
-        [ -f "$out/$file" ] || "$EVAL" --config "$cfg" --artifact "$out/$policy" --episodes 20 \
-          --max-decisions "$EVAL_HORIZON" > "$out/$file"
-        cp "$out/$file" "$RESULTS/${m}_s${s}_$file"
-      done
-    fi
-    [ -f "$out/best_eval20.txt" ] && cp "$out/best_eval20.txt" "$RESULTS/${m}_s${s}_best_eval20.txt"
-    cp "$out/eval.csv" "$RESULTS/${m}_s${s}_eval.csv"
-    cp "$out/eval20.txt" "$RESULTS/${m}_s${s}_eval20.txt"
-    cp "$out/done" "$RESULTS/${m}_s${s}_wall.txt"
+    evaluate_run "$out" "$cfg"
+    copy_run_results "$out" "$RESULTS" "${m}_s${s}"
     echo "$m seed $s: $(tr '\n' ' ' < "$out/eval20.txt")"
   done
 done

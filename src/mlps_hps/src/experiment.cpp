@@ -1,6 +1,8 @@
 #include "mlps_hps/experiment.h"
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "mlps_hps/doors_course.h"
 
@@ -91,6 +93,34 @@ Experiment loadExperiment(const std::string& file) {
         if (a.is_relative()) s["artifact"] = (base / a).lexically_normal().string();
       }
   return e;
+}
+
+Experiment withSkillDurations(const Experiment& e,
+                              const std::vector<std::pair<std::string, int>>& durations) {
+  Experiment out = e;
+  // A copied Experiment shares its YAML nodes and assigning to a shared node writes through to
+  // every copy, so the clone is bound with reset().
+  out.skills.reset(YAML::Clone(e.skills));
+  for (const auto& [name, duration] : durations) {
+    if (duration < 1) {
+      throw mlps_sim::ConfigError("skill '" + name + "': duration " + std::to_string(duration) +
+                                  " is invalid; allowed: >= 1 low-level steps");
+    }
+    std::vector<std::string> names;
+    bool found = false;
+    for (YAML::Node s : out.skills) {
+      names.push_back(s["name"] ? s["name"].as<std::string>() : "");
+      if (names.back() == name) {
+        s["duration"] = duration;
+        found = true;
+      }
+    }
+    if (!found) {
+      throw mlps_sim::ConfigError(
+          "no skill '" + name + "' in the experiment; configured: " + mlps_sim::joinStrings(names));
+    }
+  }
+  return out;
 }
 
 std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e) {

@@ -60,6 +60,31 @@ TEST(ExperimentFile, AnEditedHorizonIsTheOneTheOpenedRunEndsAt) {
   EXPECT_EQ(run.task, openExperiment(run.experiment).task);  // the same fixed task
 }
 
+TEST(ExperimentFile, ASkillDurationOverrideReachesTheRunAndLeavesTheExperimentAlone) {
+  // hps_eval --skill-duration box=500: the same policy with box calls of up to 500 steps.
+  const Experiment e = loadExperiment(
+      (kRoot / "config" / "hps" / "point_course_15b4c_one_coin_learned_epsgreedy_h30_g90.yaml")
+          .string());
+  const ExperimentRun run = openExperiment(withSkillDurations(e, {{"box", 500}}));
+  const auto infos = run.tpamdp->skills().infos();
+  ASSERT_EQ(infos.size(), 4u);
+  EXPECT_EQ(infos[3].name, "box");
+  EXPECT_EQ(infos[3].duration, 500);
+  EXPECT_EQ(infos[0].duration, 200);                  // the others as configured
+  EXPECT_EQ(e.skills[3]["duration"].as<int>(), 300);  // the original is not edited through
+  EXPECT_EQ(openExperiment(e).tpamdp->skills().infos()[3].duration, 300);
+  try {
+    withSkillDurations(e, {{"box", 400}, {"boxx", 500}});
+    ADD_FAILURE() << "an unknown skill name was accepted";
+  } catch (const mlps_sim::ConfigError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("'boxx'"), std::string::npos) << ex.what();
+    EXPECT_NE(std::string(ex.what()).find("goal, bridge, gather, box"), std::string::npos)
+        << ex.what();
+  }
+  EXPECT_THROW(withSkillDurations(e, {{"box", 0}}), mlps_sim::ConfigError);
+  EXPECT_EQ(e.skills[3]["duration"].as<int>(), 300);
+}
+
 TEST(ExperimentFile, EveryShippedExperimentBuildsItsTaskAndAgent) {
   // A typo in any key of config/hps/*.yaml is a ConfigError here, not after a long run starts.
   int files = 0;

@@ -98,12 +98,13 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
   }
 }
 
-// The paper's embedding claim as a check on a shipped goal skill: the posterior mean that the
-// encoder infers from two context episodes of an unseen task orders the tasks by door position,
-// and the skill then passes the door and reaches the goal. mlps_eval's protocol and tasks
+// The paper's embedding claim as a check on a shipped skill: the posterior mean that the encoder
+// infers from two context episodes of an unseen task orders the tasks by the hidden parameter
+// (door position, coin position), and the skill then solves the task. mlps_eval's protocol and
+// tasks
 // (`mlps_eval --artifact artifacts/point/<dir> --tasks 20`), deterministic for an artifact.
-void expectGoalPosteriorOrdersAndSolves(const std::string& dir, double min_rho,
-                                        double min_success) {
+void expectPosteriorOrdersAndSolves(const std::string& dir, int n_tasks, double min_rho,
+                                    double min_success) {
   const Artifact a = loadArtifact((test::kRepoRoot / "artifacts" / "point" / dir).string());
   auto env = makeArtifactEnv(a.meta);
   const MlpsConfig m = artifactMlpsConfig(a.meta);
@@ -112,27 +113,34 @@ void expectGoalPosteriorOrdersAndSolves(const std::string& dir, double min_rho,
   const std::uint64_t seed = 12345;  // mlps_eval's default
   mlps_sim::Rng rng(seed);
   std::vector<mlps_sim::TaskParams> tasks;
-  for (int i = 0; i < 20; ++i) tasks.push_back(env->family().sample(rng));
+  for (int i = 0; i < n_tasks; ++i) tasks.push_back(env->family().sample(rng));
   const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks, seed,
                                     a.meta.policyIndices());
   const double rho = test::bestDimSpearman(r);
   std::printf(
-      "[ embedding ] shipped %s, 20 unseen tasks: best z dim |Spearman(door_x, z)| = %.2f, "
-      "success %.2f\n",
-      dir.c_str(), rho, r.success_rate);
-  EXPECT_GE(rho, min_rho) << "the posterior z no longer orders the doors";
+      "[ embedding ] shipped %s, %d unseen tasks: best z dim |Spearman(hidden parameter, z)| = "
+      "%.2f, success %.2f\n",
+      dir.c_str(), n_tasks, rho, r.success_rate);
+  EXPECT_GE(rho, min_rho) << "the posterior z no longer orders the tasks";
   EXPECT_GE(r.success_rate, min_success) << "meta-test success of " << dir;
 }
 
 // The goal skill the course experiments and `make demo` use (300 iterations): measured 0.89 and
 // 0.70 (the goal skill trained with the context's floor scaling gave 0.71 and 0.10).
 TEST(ShippedArtifacts, GoalPosteriorOrdersTheDoorsOfUnseenTasksAndSolvesThem) {
-  expectGoalPosteriorOrdersAndSolves("goal", 0.5, 0.5);
+  expectPosteriorOrdersAndSolves("goal", 20, 0.5, 0.5);
 }
 
 // The same run continued to 600 iterations meets issue 7's 90% target: measured 0.99 and 1.00.
 TEST(ShippedArtifacts, Goal600MeetsTheNinetyPercentTarget) {
-  expectGoalPosteriorOrdersAndSolves("goal_600", 0.9, 0.9);
+  expectPosteriorOrdersAndSolves("goal_600", 20, 0.9, 0.9);
+}
+
+// gather_one_coin continued to 900 iterations, that run's skill_best
+// (scripts/gather_one_coin_900.sh): measured 0.99 and 1.00 on mlps_eval's 200 tasks of seeds 2 and
+// 3; here on 50 tasks of the default seed 0.96, Spearman(coin1_x, z) 0.99.
+TEST(ShippedArtifacts, GatherOneCoin900MeetsTheNinetyPercentTarget) {
+  expectPosteriorOrdersAndSolves("gather_one_coin_900", 50, 0.9, 0.9);
 }
 
 // The box skill 15b-4c uses, trained at 3/4 force (action_scale 0.75), through the runtime the

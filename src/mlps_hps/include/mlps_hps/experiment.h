@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mlps_hps/agent.h"
@@ -71,5 +72,11 @@ struct ExperimentRun {
 ExperimentRun openExperiment(const std::string& file);
 // The same from a parsed experiment, e.g. one whose tpamdp.max_decisions an evaluation overrides.
 ExperimentRun openExperiment(Experiment e);
+
+// `e` with each named skill running up to its given number of low-level steps per call (hps_eval
+// --skill-duration: the same policy with longer or shorter calls). The skill list is cloned, so
+// `e` is unchanged. Throws ConfigError naming the skill and the configured ones, or the duration.
+Experiment withSkillDurations(const Experiment& e,
+                              const std::vector<std::pair<std::string, int>>& durations);
 
 }  // namespace mlps_hps

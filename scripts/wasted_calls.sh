@@ -1,0 +1,34 @@
+#!/bin/bash
+# Where an HPS policy's calls pass nothing: replays N episodes with hps_trace (seeds FIRST ..
+# FIRST+N-1) and counts, per barrier family and called skill, the calls that passed no barrier,
+# with how many of them ran the skill's whole duration (low_steps = the longest low_steps seen
+# for that skill). Prints the episodes solved and one line per (family, skill) with a wasted call.
+# Usage: [HPS_BIN=DIR] scripts/wasted_calls.sh CONFIG ARTIFACT [FIRST (default 100)] [N (default 40)]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+[ $# -ge 2 ] || { sed -n '2,6p' "$0" >&2; exit 2; }
+cfg=$1 artifact=$2 first=${3:-100} n=${4:-40}
+TRACE=${HPS_BIN:-devel/lib/mlps_hps}/hps_trace
+[ -x "$TRACE" ] || { echo "build first (make build): $TRACE missing" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for ((s = first; s < first + n; ++s)); do
+  "$TRACE" --config "$cfg" --artifact "$artifact" --out "$tmp/trace.csv" --seed "$s" > "$tmp/$s.txt"
+done
+echo "episodes $n solved $(cat "$tmp"/[0-9]*.txt | grep -c '^success 1' || true)"
+# call lines: call C at_barrier B (family) skill NAME [z ...] low_steps L reward R barriers P reason X
+cat "$tmp"/[0-9]*.txt | awk '
+  $1 == "call" {
+    for (i = 1; i <= NF; ++i) { if ($i == "low_steps") steps = $(i + 1); if ($i == "reward") r = $(i + 1) }
+    fam = $5; gsub(/[()]/, "", fam); key = fam " " $7
+    calls[key]++; if (steps > longest[$7]) longest[$7] = steps
+    if (r + 0 <= 0) { wasted[key]++; wsteps[key, wasted[key]] = steps }
+  }
+  END {
+    for (k in wasted) {
+      split(k, p, " "); full = 0
+      for (j = 1; j <= wasted[k]; ++j) if (wsteps[k, j] == longest[p[2]]) full++
+      printf "barrier %s skill %s: %d of %d calls passed nothing, %d of them ran %d steps\n", p[1], p[2], wasted[k], calls[k], full, longest[p[2]]
+    }
+  }' | sort
