@@ -4,6 +4,10 @@ SHELL := /bin/bash
 export PATH := /usr/bin:/bin:$(PATH)
 export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
+# OpenBLAS's AVX2 kernels on every CPU, so that runs and tests reproduce across machines (the
+# AVX-512 kernels sum in another order; scripts/compute_env.sh says more). Override on the command line.
+OPENBLAS_CORETYPE ?= Haswell
+export OPENBLAS_CORETYPE
 JOBS ?= 2
 BUILD_TYPE ?= Release
 CATKIN := catkin_make -j$(JOBS) -DPYTHON_EXECUTABLE=/usr/bin/python3 \

@@ -9,7 +9,7 @@
 # Usage: scripts/box_action_scale.sh [RUN_DIR (default runs/box_scale)] [SEEDS (default "0 1 2 3 4 5")]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 RUNS=${1:-runs/box_scale}
 SEEDS=${2:-0 1 2 3 4 5}
 TRAIN=devel/lib/mlps_skills/mlps_train

@@ -6,7 +6,7 @@
 # Skills: goal bridge gather (default: goal); artifacts/point/<skill>, config/skills/point_<skill>.yaml.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH OPENBLAS_NUM_THREADS=1
+source scripts/compute_env.sh
 OUT=${1:-runs/dtw_cv}
 shift || true
 SKILLS=("$@")

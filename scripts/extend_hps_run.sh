@@ -17,7 +17,7 @@
 #   e.g. scripts/extend_hps_run.sh runs/hps15i_s2 runs/hps15i60_s2 epsgreedy_h30_g90_idle5 2 60000
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 [ $# -eq 5 ] || { sed -n '2,17p' "$0" >&2; exit 2; }
 src=$1 dst=$2 m=$3 s=$4 steps=$5
 BIN=${HPS_BIN:-devel/lib/mlps_hps}

@@ -10,7 +10,7 @@
 # Usage: [BIN=DIR (mlps_train, mlps_eval; default devel/lib/mlps_skills)] scripts/gather_one_coin_900.sh [RUN_DIR (default runs/g1c)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 BIN=${BIN:-devel/lib/mlps_skills}
 RUNS=${1:-runs/g1c}
 OUT=docs/results/gather_one_coin_900

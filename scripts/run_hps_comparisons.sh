@@ -27,7 +27,7 @@
 #        [METHODS (default "hps pdqn hyar hhqn epsgreedy")]; flat SAC: METHODS=flat_sac
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 SKILLS=${SKILLS:-scripted}
 COURSE=${COURSE:-10b3c}
 case "$SKILLS" in

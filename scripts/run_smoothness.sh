@@ -14,7 +14,7 @@
 #        [SEEDS (default "0 1 2")]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 RUNS=${1:-runs/smoothness}
 BETAS=${2:-0 1 5}
 SEEDS=${3:-0 1 2}

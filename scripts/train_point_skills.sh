@@ -11,7 +11,7 @@
 # (~4 min of one core each); a killed run resumes from its checkpoint when started again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
+source scripts/compute_env.sh
 RUNS=${1:-runs/skills}
 shift || true
 SKILLS=("$@")

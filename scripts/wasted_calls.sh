@@ -3,18 +3,23 @@
 # FIRST+N-1) and counts, per barrier family and called skill, the calls that passed no barrier,
 # with how many of them ran the skill's whole duration (low_steps = the longest low_steps seen
 # for that skill). Prints the episodes solved and one line per (family, skill) with a wasted call.
-# Usage: [HPS_BIN=DIR] scripts/wasted_calls.sh CONFIG ARTIFACT [FIRST (default 100)] [N (default 40)]
+# SKILL_DURATION=NAME=T replays them with skill NAME's calls of up to T steps (hps_trace
+# --skill-duration; the policy as trained).
+# Usage: [HPS_BIN=DIR] [SKILL_DURATION=box=500] scripts/wasted_calls.sh CONFIG ARTIFACT
+#        [FIRST (default 100)] [N (default 40)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:/bin:$PATH
-[ $# -ge 2 ] || { sed -n '2,6p' "$0" >&2; exit 2; }
+source scripts/compute_env.sh
+[ $# -ge 2 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
 cfg=$1 artifact=$2 first=${3:-100} n=${4:-40}
 TRACE=${HPS_BIN:-devel/lib/mlps_hps}/hps_trace
 [ -x "$TRACE" ] || { echo "build first (make build): $TRACE missing" >&2; exit 1; }
+duration=()
+[ -n "${SKILL_DURATION:-}" ] && duration=(--skill-duration "$SKILL_DURATION")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for ((s = first; s < first + n; ++s)); do
-  "$TRACE" --config "$cfg" --artifact "$artifact" --out "$tmp/trace.csv" --seed "$s" > "$tmp/$s.txt"
+  "$TRACE" --config "$cfg" --artifact "$artifact" --out "$tmp/trace.csv" --seed "$s" "${duration[@]}" > "$tmp/$s.txt"
 done
 echo "episodes $n solved $(cat "$tmp"/[0-9]*.txt | grep -c '^success 1' || true)"
 # call lines: call C at_barrier B (family) skill NAME [z ...] low_steps L reward R barriers P reason X

@@ -82,6 +82,11 @@ void CommandLine::texts(const std::string& name, std::vector<std::string>* out) 
   add({name, true, false, true, [out](const std::string& v) { out->push_back(v); }});
 }
 
+void CommandLine::each(const std::string& name,
+                       std::function<void(const std::string& value)> parse) {
+  add({name, true, false, true, std::move(parse)});
+}
+
 void CommandLine::flag(const std::string& name, bool* out) {
   add({name, false, false, false, [out](const std::string&) { *out = true; }});
 }

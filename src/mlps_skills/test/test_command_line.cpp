@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mlps_skills/command_line.h"
@@ -105,6 +106,32 @@ TEST(CommandLine, HelpStopsBeforeAnyCheckAndExitsZero) {
   EXPECT_EQ(evalLine(&o).parseOrExitStatus(5, bad), 2);
   const char* good[] = {"tool", "--config", "a"};
   EXPECT_EQ(evalLine(&o).parseOrExitStatus(3, good), std::nullopt);
+}
+
+TEST(CommandLine, EachHandsEveryValueInOrderToItsParserWhoseErrorIsAUsageError) {
+  // hps_eval --skill-duration box=500 --skill-duration goal=250: a structured value per use.
+  std::vector<std::pair<std::string, int>> parsed;
+  auto line = [&parsed] {
+    CommandLine cli("tool", "usage: tool [--pair NAME=N ...]");
+    cli.each("--pair", [&parsed](const std::string& v) {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos) throw UsageError("--pair '" + v + "': expected NAME=N");
+      parsed.emplace_back(v.substr(0, eq), parseNumber<int>("--pair", v.substr(eq + 1), 1, 9));
+    });
+    return cli;
+  };
+  CommandLine cli = line();
+  ASSERT_TRUE(parse(cli, {"--pair", "a=1", "--pair", "b=2"}));
+  EXPECT_EQ(parsed, (std::vector<std::pair<std::string, int>>{{"a", 1}, {"b", 2}}));
+  CommandLine bad = line();
+  try {
+    parse(bad, {"--pair", "c"});
+    ADD_FAILURE() << "accepted";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--pair 'c': expected NAME=N");
+  }
+  const char* out_of_range[] = {"tool", "--pair", "d=10"};
+  EXPECT_EQ(line().parseOrExitStatus(3, out_of_range), 2);
 }
 
 }  // namespace

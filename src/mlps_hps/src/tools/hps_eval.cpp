@@ -11,11 +11,9 @@
 
 #include <iostream>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "mlps_hps/artifact.h"
-#include "mlps_hps/experiment.h"
+#include "mlps_hps/policy_run.h"
 #include "mlps_hps/trainer.h"
 #include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
@@ -25,8 +23,7 @@ int main(int argc, char** argv) {
   int episodes = 20;
   unsigned long long seed = 12345;
   bool explore = false;
-  int max_decisions = -1;  // -1: the experiment's
-  std::vector<std::string> durations;
+  mlps_hps::RunOverrides overrides;
   mlps_skills::CommandLine cli(
       "hps_eval",
       "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N >= 1] "
@@ -36,39 +33,18 @@ int main(int argc, char** argv) {
   cli.number("--episodes", &episodes, 1);
   cli.number("--seed", &seed);
   cli.flag("--explore", &explore);
-  cli.number("--max-decisions", &max_decisions, 0);
-  cli.texts("--skill-duration", &durations);
+  cli.number("--max-decisions", &overrides.max_decisions, 0);
+  cli.each("--skill-duration", [&overrides](const std::string& v) {
+    overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
+  });
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
-  std::vector<std::pair<std::string, int>> skill_durations;
-  for (const std::string& d : durations) {
-    const auto eq = d.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      std::cerr << "hps_eval: --skill-duration '" << d << "' is invalid; allowed: NAME=T\n";
-      return 2;
-    }
-    try {
-      skill_durations.emplace_back(
-          d.substr(0, eq), mlps_skills::parseNumber<int>("--skill-duration " + d.substr(0, eq),
-                                                         d.substr(eq + 1), 1, 1000000));
-    } catch (const mlps_skills::UsageError& ex) {
-      std::cerr << "hps_eval: " << ex.what() << "\n";
-      return 2;
-    }
-  }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::Experiment experiment = mlps_hps::loadExperiment(config);
-    if (max_decisions >= 0) experiment.tpamdp.max_decisions = max_decisions;
-    mlps_hps::Experiment edited = mlps_hps::withSkillDurations(experiment, skill_durations);
-    mlps_hps::ExperimentRun trained_with = mlps_hps::openExperiment(std::move(experiment));
-    auto agent = mlps_hps::loadArtifact(artifact, trained_with);
-    mlps_hps::ExperimentRun run = skill_durations.empty()
-                                      ? std::move(trained_with)
-                                      : mlps_hps::openExperiment(std::move(edited));
+    mlps_hps::PolicyRun p = mlps_hps::openPolicyRun(config, artifact, overrides);
     mlps_hps::EvalResult r =
-        mlps_hps::evaluate(*run.tpamdp, *agent, run.task, episodes, seed, explore);
+        mlps_hps::evaluate(*p.run.tpamdp, *p.agent, p.run.task, episodes, seed, explore);
     std::cout << "episodes " << episodes << "\n";
-    for (const auto& [name, steps] : skill_durations)
+    for (const auto& [name, steps] : overrides.skill_durations)
       std::cout << "skill_duration_" << name << " " << steps << "\n";
     mlps_hps::writeEvalResult(std::cout, r);
   } catch (const std::exception& ex) {

@@ -1,18 +1,18 @@
 // hps_trace --config config/hps/<experiment>.yaml --artifact <dir> --out <trace.csv> [--seed S]
-//           [--geometry <layout.csv>] [--explore]
+//           [--geometry <layout.csv>] [--explore] [--skill-duration NAME=T ...]
 // Runs a trained policy for one episode (deterministic unless --explore; seed S as the first
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
 // --geometry also writes the task's layout. Draw both with scripts/plot_course.py. Prints the
 // episode's result and one line per call: the barrier it starts at (and its family, for a course),
-// skill, z, steps, reward, barriers passed after it and the env's reason.
+// skill, z, steps, reward, barriers passed after it and the env's reason. --skill-duration as in
+// hps_eval: the same policy with skill NAME's calls of up to T low-level steps.
 #include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "mlps_hps/artifact.h"
 #include "mlps_hps/episode_trace.h"
-#include "mlps_hps/experiment.h"
+#include "mlps_hps/policy_run.h"
 #include "mlps_hps/trainer.h"
 #include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
@@ -42,23 +42,26 @@ int main(int argc, char** argv) {
   std::string config, artifact, out_file, geometry;
   unsigned long long seed = 12345;  // hps_eval's default
   bool explore = false;
-  mlps_skills::CommandLine cli(
-      "hps_trace",
-      "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
-      "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore]");
+  mlps_hps::RunOverrides overrides;
+  mlps_skills::CommandLine cli("hps_trace",
+                               "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
+                               "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore] "
+                               "[--skill-duration NAME=T ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--artifact", &artifact, /*required=*/true);
   cli.text("--out", &out_file, /*required=*/true);
   cli.text("--geometry", &geometry);
   cli.number("--seed", &seed);
   cli.flag("--explore", &explore);
+  cli.each("--skill-duration", [&overrides](const std::string& v) {
+    overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
+  });
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
-    auto agent = mlps_hps::loadArtifact(artifact, run);
-    auto& tp = run.tpamdp;
-    mlps_hps::EpisodeTrace t = mlps_hps::traceEpisode(*tp, *agent, run.task, seed, explore);
+    mlps_hps::PolicyRun p = mlps_hps::openPolicyRun(config, artifact, overrides);
+    auto& tp = p.run.tpamdp;
+    mlps_hps::EpisodeTrace t = mlps_hps::traceEpisode(*tp, *p.agent, p.run.task, seed, explore);
     {
       std::ofstream out = openOut(out_file);
       mlps_hps::writeTraceCsv(out, t, tp->skills().maxZDim());
@@ -72,6 +75,8 @@ int main(int argc, char** argv) {
     const std::vector<std::string> families = barrierFamilies(layout);
     std::cout << "steps " << t.rows.size() << "\ndecisions " << t.calls.size() << "\nreturn "
               << t.ret << "\nsuccess " << (t.success ? 1 : 0) << "\nreason " << t.reason << "\n";
+    for (const auto& [name, steps] : overrides.skill_durations)
+      std::cout << "skill_duration_" << name << " " << steps << "\n";
     if (!families.empty()) {
       std::cout << "barrier_families";
       for (const auto& f : families) std::cout << ' ' << f;

@@ -28,6 +28,9 @@ class CommandLine {
   void text(const std::string& name, std::string* out, bool required = false);
   // --name VALUE, repeatable; values are appended in order.
   void texts(const std::string& name, std::vector<std::string>* out);
+  // --name VALUE, repeatable; each value in order goes to `parse`, whose UsageError is reported
+  // like the parser's own (e.g. a structured value such as NAME=T).
+  void each(const std::string& name, std::function<void(const std::string& value)> parse);
   // --name (no value): sets *out to true.
   void flag(const std::string& name, bool* out);
   // --name NUMBER in [min, max]. T: int, long, long long, unsigned long long or double.

@@ -1,6 +1,8 @@
 // Learning test (CI-sized): MLPS with the `fast` profile of config/skills/point_goal.yaml on the
 // point-robot goal (doorway) family must reach the stated meta-test success rate on tasks it was
-// not trained on. Deterministic for a given seed (single thread), so it passes or fails reliably.
+// not trained on. Deterministic for a given seed (single thread) and BLAS kernels, so it passes or
+// fails reliably: `make test` pins OpenBLAS's AVX2 kernels (OPENBLAS_CORETYPE=Haswell); with the
+// AVX-512 ones (Cooperlake) the same seed measured 0.30 success and Spearman 0.49 / 0.66 here.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
