@@ -288,6 +288,11 @@ COMPARISONS = [
      "box at 3/4 force, idle-call penalty 5, 60k calls", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle5_90k", "hps15onecoinboxgentleidle590k",
      "box at 3/4 force, idle-call penalty 5, 90k calls", "15b-4c"),
+    # trained with box calls of up to 500 steps (the box family's horizon) instead of 300
+    ("hps_15b4c_one_coin_box_gentle_idle5_box500", "hps15onecoinboxgentleidle5box500",
+     "box at 3/4 force, idle-call penalty 5, box calls of 500 steps", "15b-4c"),
+    ("hps_15b4c_one_coin_box_gentle_idle5_box500_60k", "hps15onecoinboxgentleidle5box50060k",
+     "box at 3/4 force, idle-call penalty 5, box calls of 500 steps, 60k calls", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle15", "hps15onecoinboxgentleidle15",
      "box at 3/4 force, idle-call penalty 15", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle15_60k", "hps15onecoinboxgentleidle1560k",
