@@ -53,6 +53,8 @@ hps_wall docs/results/hps_15b4c_one_coin_box_gentle_time_60k "onecoin15_boxgentl
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5 "onecoin15_boxgentle_idle5."  # idle-call penalty 5
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_60k "onecoin15_boxgentle_idle5_60k."  # the same, 30k -> 60k
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_90k "onecoin15_boxgentle_idle5_90k."  # the same, 60k -> 90k
+hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_box500 "onecoin15_boxgentle_idle5_box500."  # the same with 500-step box calls (beside CI)
+hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle5_box500_60k "onecoin15_boxgentle_idle5_box500_60k."  # the same, 30k -> 60k
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle15 "onecoin15_boxgentle_idle15."  # idle-call penalty 15
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle15_60k "onecoin15_boxgentle_idle15_60k."  # the same, 30k -> 60k
 start=$(date +%s.%N)
