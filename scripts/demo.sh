@@ -5,7 +5,10 @@
 # shipped HPS policy trained over them, artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90)
 # as separate ROS nodes. Prints each high-level decision (skill, z, Q, outcome) and the result,
 # and exits 0 only if the course was solved. Needs a sourced devel/setup.bash. Extra arguments go
-# to roslaunch (e.g. headless:=false for rviz). DEMO=10b3c_two_coin runs our two-coin variant of
+# to roslaunch (e.g. headless:=false for rviz). DEMO=15b4c runs the paper's 15b-4c (box barriers
+# added) with the 15b-4c policy and its skills (box_gentle with 500-step calls; artifacts/hps/
+# point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_one_coin_gentle, success 0.95
+# in hps_eval, so about 1 run in 20 fails); DEMO=10b3c_two_coin runs our two-coin variant of
 # the course (artifacts/hps/point_course_10b3c_learned_epsgreedy_h20); DEMO=10b3c_scripted that
 # one over the scripted course skills (artifacts/hps/point_course_10b3c_scripted); DEMO=2b the 2-barrier course with the rostest's
 # fixture artifact (solve.launch's defaults); DEMO=2b_learned the 2-barrier course with the
@@ -24,6 +27,9 @@ case "${DEMO:-10b3c}" in
   10b3c) course=("artifact:=$here/artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"
                  "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_10b3c_one_coin_sim.yaml" "max_decisions:=10") ;;
+  15b4c) course=("artifact:=$here/artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_one_coin_gentle"
+                 "skill_config:=$here/config/hps/solve/point_course_15b4c_one_coin_skills.yaml"
+                 "sim_config:=$here/config/hps/solve/point_course_15b4c_one_coin_sim.yaml" "max_decisions:=15") ;;
   10b3c_two_coin) course=("artifact:=$here/artifacts/hps/point_course_10b3c_learned_epsgreedy_h20"
                  "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10") ;;
@@ -32,7 +38,7 @@ case "${DEMO:-10b3c}" in
   2b_learned) course=("artifact:=$here/artifacts/hps/point_course_2b_learned"
                       "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml" "max_decisions:=4") ;;
   2b) ;;
-  *) echo "demo: DEMO must be 10b3c, 10b3c_two_coin, 10b3c_scripted, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
+  *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch launch/solve.launch solve_on_start:=true ${course[*]#$here/} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.

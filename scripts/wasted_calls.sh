@@ -2,7 +2,8 @@
 # Where an HPS policy's calls pass nothing: replays N episodes with hps_trace (seeds FIRST ..
 # FIRST+N-1) and counts, per barrier family and called skill, the calls that passed no barrier,
 # with how many of them ran the skill's whole duration (low_steps = the longest low_steps seen
-# for that skill). Prints the episodes solved and one line per (family, skill) with a wasted call.
+# for that skill). Prints the episodes solved, one line per (family, skill) with a wasted call and,
+# for HPS, how many calls the critic rated another skill above (pi_d stopped following Q there).
 # SKILL_DURATION=NAME=T replays them with skill NAME's calls of up to T steps (hps_trace
 # --skill-duration; the policy as trained).
 # Usage: [HPS_BIN=DIR] [SKILL_DURATION=box=500] scripts/wasted_calls.sh CONFIG ARTIFACT
@@ -29,8 +30,17 @@ cat "$tmp"/[0-9]*.txt | awk '
     fam = $5; gsub(/[()]/, "", fam); key = fam " " $7
     calls[key]++; if (steps > longest[$7]) longest[$7] = steps
     if (r + 0 <= 0) { wasted[key]++; wsteps[key, wasted[key]] = steps }
+    # hps_trace appends "pi_d NAME P ... q NAME Q ..." for HPS: is the called skill the one the critic rates highest?
+    for (i = 1; i <= NF; ++i) if ($i == "q") break
+    if (i < NF) {
+      best = ""; for (j = i + 1; j < NF; j += 2) { qv[$j] = $(j + 1) + 0; if (best == "" || qv[$j] > qv[best]) best = $j }
+      rated++; if (best != $7) { other++; if (r + 0 <= 0) wasted_other++ }
+      if (r + 0 <= 0) rated_wasted++
+    }
   }
   END {
+    if (rated > 0)
+      printf "critic rates another skill above the called one: %d of %d calls, %d of the %d that passed nothing\n", other, rated, wasted_other, rated_wasted
     for (k in wasted) {
       split(k, p, " "); full = 0
       for (j = 1; j <= wasted[k]; ++j) if (wsteps[k, j] == longest[p[2]]) full++

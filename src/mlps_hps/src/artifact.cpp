@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "mlps_hps/experiment.h"
+#include "mlps_skills/threads.h"
 
 namespace mlps_hps {
 
@@ -33,6 +34,8 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   out << YAML::EndSeq;
   out << YAML::Key << "agent" << YAML::Value
       << (m.agent ? m.agent : YAML::Node(YAML::NodeType::Map));
+  out << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "blas_core"
+      << YAML::Value << mlps_skills::blasCoreName() << YAML::EndMap;
   out << YAML::EndMap;
   std::ofstream(tmp / "hps.yaml") << out.c_str() << "\n";
   torch::serialize::OutputArchive a;
@@ -62,6 +65,7 @@ ArtifactMeta readArtifactMeta(const std::string& dir) {
       m.skills.push_back(i);
     }
     m.agent = n["agent"];
+    if (const YAML::Node core = n["provenance"]["blas_core"]) m.blas_core = core.as<std::string>();
   } catch (const std::exception& e) {
     throw ArtifactError("HPS artifact '" + file.string() + "' is malformed: " + e.what());
   }

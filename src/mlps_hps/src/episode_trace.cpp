@@ -34,7 +34,8 @@ int barrierOf(const std::string& name) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -64,13 +65,14 @@ EpisodeTrace traceEpisode(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskPar
     completed = r.subtasks_completed;
   });
   while (!tp.done()) {
+    std::vector<SkillValue> values = agent.skillValues(s);  // before act: it draws nothing
     Decision d = agent.act(s, explore);
     HighLevelStep h = tp.step(d.k, d.z);
     trace.ret += h.reward;
     trace.success = h.success;
     trace.reason = h.reason;
     s = h.state;
-    trace.calls.push_back({d.k, std::move(h)});
+    trace.calls.push_back({d.k, std::move(h), std::move(values)});
   }
   return trace;
 }

@@ -47,6 +47,14 @@ HpsConfig readHpsConfig(const mlps_sim::ConfigReader& r, int state_dim) {
   if (c.discrete_update == "expected" && c.critic != "joint") {
     r.fail("discrete_update", c.discrete_update, "gumbel_softmax with critic: two");
   }
+  r.getChoice("discrete_loss", c.discrete_loss, {"reverse_kl", "forward_kl"});
+  if (c.discrete_loss == "forward_kl" && c.discrete_update != "expected") {
+    r.fail("discrete_loss", c.discrete_loss, "reverse_kl unless discrete_update is expected");
+  }
+  if (c.discrete_loss == "forward_kl" && c.discrete_entropy <= 0.0) {
+    r.fail("discrete_loss", c.discrete_loss,
+           "reverse_kl unless discrete_entropy > 0 (the target's temperature)");
+  }
   readStateNorm(r, state_dim, c.state_mean, c.state_std);
   return c;
 }
@@ -164,6 +172,22 @@ Decision HpsAgent::act(const std::vector<double>& state, bool explore) {
   return d;
 }
 
+std::vector<SkillValue> HpsAgent::skillValues(const std::vector<double>& state) {
+  torch::NoGradGuard ng;
+  torch::Tensor sn = norm(toTensor(state)).expand({K_, ds_});
+  torch::Tensor y = torch::eye(K_);
+  torch::Tensor z = torch::zeros({K_, dz_});
+  if (dz_ > 0) z = pi_c_->forward(sn, y, true, gen_).action * masks_;  // the mean: no draw
+  torch::Tensor q = q_->forward(sn, z, y).reshape({K_});
+  torch::Tensor prob = torch::softmax(pi_d_->forward(sn.slice(0, 0, 1)), -1).reshape({K_});
+  std::vector<SkillValue> out(K_);
+  for (int k = 0; k < K_; ++k) {
+    out[k].prob = prob[k].item<double>();
+    out[k].q = q[k].item<double>();
+  }
+  return out;
+}
+
 HpsAgent::PolicySample HpsAgent::samplePolicy(const torch::Tensor& sn) {
   PolicySample p;
   torch::Tensor lg = pi_d_->forward(sn);
@@ -211,7 +235,13 @@ HpsAgent::ActorTerms HpsAgent::expectedActorTerms(const torch::Tensor& sn) {
     logp_c.push_back(lp);
   }
   torch::Tensor sq = torch::cat(soft_q, 1).detach();  // [N, K]
-  torch::Tensor loss_d = (pd * (cfg_.discrete_entropy * log_pd - sq)).sum(-1, true);
+  torch::Tensor loss_d;
+  if (cfg_.discrete_loss == "forward_kl") {
+    const torch::Tensor target = torch::softmax(sq / cfg_.discrete_entropy, -1);
+    loss_d = -cfg_.discrete_entropy * (target * log_pd).sum(-1, true);
+  } else {
+    loss_d = (pd * (cfg_.discrete_entropy * log_pd - sq)).sum(-1, true);
+  }
   a.loss = (loss_c / K_ + loss_d).mean();
   a.v_target = (pd * (sq - cfg_.discrete_entropy * log_pd)).sum(-1, true).detach();
   a.p.logp_c = (pd * torch::cat(logp_c, 1)).sum(-1, true).detach();

@@ -226,6 +226,83 @@ TEST(HpsAgent, EpsilonRandomZNeedsEpsilonGreedyExploration) {
   }
 }
 
+// pi_d saturated on the k the critic rates lower (the 15b-4c failure: p 1e-41 on the better k).
+// The reverse KL's gradient on the better k's logit is pi_d(k) times its advantage, so nothing;
+// the forward KL's is pi_d - target, so the update raises that logit.
+TEST(HpsAgent, ForwardKlMovesASaturatedDiscretePolicyTowardsTheCriticsChoice) {
+  const torch::Tensor s = torch::randn({32, 2});
+  for (const std::string loss : {"reverse_kl", "forward_kl"}) {
+    HpsConfig cfg = small();
+    cfg.discrete_update = "expected";
+    cfg.discrete_entropy = 1.0;
+    cfg.discrete_loss = loss;
+    cfg.alpha = 0.0;  // soft Q = Q: the target is softmax((0, 10))
+    HpsAgent agent(context(), cfg);
+    torch::NoGradGuard ng_init;
+    {  // Q(s, k, z) = 10 [k == 1]: one hidden unit carries y_1 (the critic's input is [s, z, y]).
+      auto q = agent.qNet()->parameters();  // W0, b0, W1, b1, W2, b2
+      for (auto& p : q) p.zero_();
+      q[0][0][q[0].size(1) - 1] = 1.0;
+      for (std::size_t l = 2; l + 2 < q.size(); l += 2) q[l][0][0] = 1.0;
+      q[q.size() - 2][0][0] = 10.0;
+    }
+    auto params = agent.piD()->parameters();
+    params[params.size() - 2].zero_();
+    params.back().copy_(torch::tensor({60.0f, -60.0f}));  // pi_d(1) ~ e^-120
+    for (int k = 0; k < 2; ++k) {
+      const double expected_q = 10.0 * k;
+      EXPECT_NEAR(agent.skillValues({0.3, -0.2})[k].q, expected_q, 1e-4) << loss << " k " << k;
+    }
+    torch::AutoGradMode grad_on(true);
+    for (auto& p : agent.piD()->parameters()) p.mutable_grad() = torch::Tensor();
+    agent.actorLoss(s).backward();
+    const double g1 = agent.piD()->parameters().back().grad()[1].item<double>();
+    if (loss == "reverse_kl") {
+      EXPECT_LT(std::abs(g1), 1e-20) << "the reverse KL cannot leave a saturated pi_d";
+    } else {
+      // target softmax((0, 10)) ~ (0, 1): d loss / d logit_1 = pi_d(1) - target(1) ~ -1
+      EXPECT_NEAR(g1, -1.0, 1e-3);
+    }
+  }
+}
+
+TEST(HpsAgent, SkillValuesArePiDAndTheCriticOfTheDeterministicChoice) {
+  HpsConfig cfg = small();
+  cfg.exploration = "epsilon_greedy";
+  HpsAgent agent(context(), cfg);
+  at::Generator gen = at::detail::createCPUGenerator(5);
+  for (int i = 0; i < 50; ++i) agent.update(banditBatch(gen, 64));  // some non-uniform pi_d
+  for (const std::vector<double>& s : {std::vector<double>{1.0, 1.0}, {-0.5, 2.0}}) {
+    const std::vector<SkillValue> v = agent.skillValues(s);
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_NEAR(v[0].prob + v[1].prob, 1.0, 1e-6);
+    const Decision d = agent.act(s, false);
+    EXPECT_EQ(d.k, v[1].prob > v[0].prob ? 1 : 0);  // the deterministic k is pi_d's argmax
+    EXPECT_NEAR(v[d.k].q, d.q, 1e-4);               // and its Q is the one act reports
+  }
+}
+
+TEST(HpsAgent, ForwardKlNeedsTheExpectedUpdateAndATemperature) {
+  const auto read = [](const std::string& yaml) {
+    return readHpsConfig(mlps_sim::ConfigReader::fromString(yaml, "agent"), 2);
+  };
+  EXPECT_EQ(read("{discrete_update: expected, discrete_entropy: 1, discrete_loss: forward_kl}")
+                .discrete_loss,
+            "forward_kl");
+  EXPECT_EQ(read("{}").discrete_loss, "reverse_kl");
+  for (const std::string bad :
+       {"{discrete_entropy: 1, discrete_loss: forward_kl}",
+        "{discrete_update: expected, discrete_loss: forward_kl}", "{discrete_loss: kl}"}) {
+    try {
+      read(bad);
+      ADD_FAILURE() << "expected a ConfigError for " << bad;
+    } catch (const mlps_sim::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("agent.discrete_loss"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("reverse_kl"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PdqnAgent, LearnsTheBestSkillAndParameterOfABandit) {
   PdqnConfig cfg;
   cfg.hidden = {64, 64};

@@ -1,14 +1,22 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 
 #include "mlps_hps/artifact.h"
+#include "mlps_skills/threads.h"
 #include "test_helpers.h"
 
 namespace mlps_hps {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 
 class Artifact : public ::testing::Test {
  protected:
@@ -18,7 +26,8 @@ class Artifact : public ::testing::Test {
     tp = makeTpamdp(e);
     ctx = agentContext(e, *tp);
     agent = makeAgent(e, ctx);
-    dir = (fs::temp_directory_path() / ("hps_artifact_test_" + std::to_string(::getpid()))).string();
+    dir =
+        (fs::temp_directory_path() / ("hps_artifact_test_" + std::to_string(::getpid()))).string();
     ArtifactMeta m;
     m.algorithm = "hps";
     m.state = e.tpamdp.state;
@@ -59,19 +68,22 @@ TEST_F(Artifact, RefusesMismatchedSkillsStateAndDimsNamingTheMismatch) {
   AgentContext c = ctx;
   c.skills[1].name = "box";
   EXPECT_NE(loadError(e.tpamdp.state, c).find("name 'waypoint' in the artifact, 'box' configured"),
-            std::string::npos) << loadError(e.tpamdp.state, c);
+            std::string::npos)
+      << loadError(e.tpamdp.state, c);
 
   c = ctx;
   c.skills.pop_back();
   EXPECT_NE(loadError(e.tpamdp.state, c).find("2 skills [doorway, waypoint] but 1"),
-            std::string::npos) << loadError(e.tpamdp.state, c);
+            std::string::npos)
+      << loadError(e.tpamdp.state, c);
 
   c = ctx;
   c.skills[0].z_dim = 2;
   c.skills[0].z_lower = {-1, -1};
   c.skills[0].z_upper = {1, 1};
   EXPECT_NE(loadError(e.tpamdp.state, c).find("'doorway' z_dim 1 in the artifact, 2 configured"),
-            std::string::npos) << loadError(e.tpamdp.state, c);
+            std::string::npos)
+      << loadError(e.tpamdp.state, c);
 
   c = ctx;
   c.skills[0].z_upper = {0.8};
@@ -79,7 +91,8 @@ TEST_F(Artifact, RefusesMismatchedSkillsStateAndDimsNamingTheMismatch) {
 
   c = ctx;
   c.skills[1].duration = 61;
-  EXPECT_NE(loadError(e.tpamdp.state, c).find("duration 60 in the artifact, 61"), std::string::npos);
+  EXPECT_NE(loadError(e.tpamdp.state, c).find("duration 60 in the artifact, 61"),
+            std::string::npos);
 
   EXPECT_NE(loadError({"x", "y", "barriers"}, ctx).find("state layout is [x, y_course, barriers]"),
             std::string::npos);
@@ -88,6 +101,19 @@ TEST_F(Artifact, RefusesMismatchedSkillsStateAndDimsNamingTheMismatch) {
   c.state_dim = 4;
   EXPECT_NE(loadError(e.tpamdp.state, c).find("state dim is 3 in the artifact but 4"),
             std::string::npos);
+}
+
+TEST_F(Artifact, RecordsTheBlasKernelsOfTheProcessThatSavedIt) {
+  const std::string core = readArtifactMeta(dir).blas_core;
+  EXPECT_EQ(core, mlps_skills::blasCoreName());
+  EXPECT_FALSE(core.empty());
+  // make test pins the kernels (OPENBLAS_CORETYPE, Makefile); they must be the ones recorded.
+  const char* pinned = std::getenv("OPENBLAS_CORETYPE");
+  if (pinned && core != "unknown") {
+    EXPECT_EQ(lower(core), lower(pinned)) << "pinned " << pinned;
+  }
+  // Artifacts from before the record have none, and still load.
+  EXPECT_EQ(readArtifactMeta(MLPS_HPS_FIXTURES "/point_course_2b_small").blas_core, "");
 }
 
 TEST_F(Artifact, MissingDirectoryIsAnError) {
@@ -106,8 +132,9 @@ TEST(ArtifactSweep, EveryAlgorithmRoundTripsThroughItsArtifact) {
     AgentContext ctx = agentContext(e, *tp);
     auto agent = makeAgent(e, ctx);
     const std::string dir =
-        (fs::temp_directory_path() / ("hps_sweep_" + algorithm + std::to_string(::getpid()))).string();
-    ArtifactMeta m{algorithm, e.tpamdp.state, tp->stateDim(), tp->skills().infos(), e.agent};
+        (fs::temp_directory_path() / ("hps_sweep_" + algorithm + std::to_string(::getpid())))
+            .string();
+    ArtifactMeta m{algorithm, e.tpamdp.state, tp->stateDim(), tp->skills().infos(), e.agent, {}};
     saveArtifact(dir, m, *agent);
     auto loaded = loadArtifact(dir, e.tpamdp.state, ctx);
     EXPECT_EQ(loaded->algorithm(), algorithm);

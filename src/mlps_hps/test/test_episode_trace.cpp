@@ -74,7 +74,8 @@ TEST_F(CourseTrace, OneRowPerLowLevelStepAndTheSkillChangesOnlyAtCalls) {
     ++per_call[r.decision];
     row_reward += r.reward;
   }
-  for (std::size_t d = 0; d < t.calls.size(); ++d) EXPECT_EQ(per_call[d], t.calls[d].step.low_steps);
+  for (std::size_t d = 0; d < t.calls.size(); ++d)
+    EXPECT_EQ(per_call[d], t.calls[d].step.low_steps);
   EXPECT_DOUBLE_EQ(row_reward, t.ret);
   // The last step of the doorway call passed barrier 0: the bridge call's rows are on barrier 1.
   EXPECT_EQ(t.rows.front().barrier, 0);
@@ -136,6 +137,31 @@ TEST_F(CourseTrace, ObservingDoesNotChangeTheEpisode) {
   const std::size_t rows = t.rows.size();
   evaluate(*tp, *agent, task, 1, kSeed);
   EXPECT_EQ(t.rows.size(), rows);
+}
+
+TEST_F(CourseTrace, EveryCallCarriesPiDAndTheCriticOfEverySkill) {
+  // hps_trace prints these: the called k must be pi_d's argmax (the deterministic policy) and
+  // the values must be those of the state the call was made from, not of the next one.
+  EpisodeTrace t = traceEpisode(*tp, *agent, task, kSeed);
+  ASSERT_EQ(t.calls.size(), 2u);
+  std::vector<double> s = tp->reset(task, kSeed);
+  for (const TraceCall& c : t.calls) {
+    ASSERT_EQ(static_cast<int>(c.values.size()), tp->skills().size());
+    double total = 0, best = -1;
+    int argmax = -1;
+    for (int k = 0; k < static_cast<int>(c.values.size()); ++k) {
+      total += c.values[k].prob;
+      if (c.values[k].prob > best) {
+        best = c.values[k].prob;
+        argmax = k;
+      }
+    }
+    EXPECT_NEAR(total, 1.0, 1e-5);
+    EXPECT_EQ(c.k, argmax);
+    const std::vector<SkillValue> at_state = agent->skillValues(s);
+    EXPECT_DOUBLE_EQ(c.values[c.k].q, at_state[c.k].q);
+    s = c.step.state;
+  }
 }
 
 TEST_F(CourseTrace, StepObserverSeesEveryLowLevelStepOfACall) {

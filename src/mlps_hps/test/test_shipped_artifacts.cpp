@@ -31,7 +31,7 @@ std::vector<fs::path> shippedArtifacts() {
 TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
   torch::set_num_threads(1);
   const std::vector<fs::path> dirs = shippedArtifacts();
-  ASSERT_GE(dirs.size(), 2u);
+  ASSERT_GE(dirs.size(), 5u);
   for (const fs::path& dir : dirs) {
     const std::string name = dir.filename().string();
     SCOPED_TRACE(name);
@@ -44,9 +44,10 @@ TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
     EXPECT_EQ(meta.algorithm, e.algorithm);
     EXPECT_NO_THROW(checkArtifact(meta, e.tpamdp.state, tp->stateDim(), tp->skills().infos()));
     auto agent = loadArtifact(dir.string(), run);
-    // hps_eval's seeds; every shipped policy measured success 1.0 over 20 of them
-    // (artifacts/hps/README.md). 10 here keep the test short; threshold 0.9.
-    const EvalResult r = evaluate(*tp, *agent, run.task, 10, 12345, false);
+    // hps_eval's 20 episodes and seeds (the measure) and its target 0.9. The 15b-4c
+    // policy scored 0.95 on them and the others 1.0 (artifacts/hps/README.md); 10 episodes
+    // would put the 15b-4c one exactly on the threshold (0.9).
+    const EvalResult r = evaluate(*tp, *agent, run.task, 20, 12345, false);
     EXPECT_GE(r.success_rate, 0.9);
     EXPECT_LE(r.mean_decisions, e.tpamdp.max_decisions);
   }

@@ -15,6 +15,14 @@ void useOneComputeThread() {
   }
 }
 
+std::string blasCoreName() {
+  using CoreName = char* (*)();
+  if (void* f = dlsym(RTLD_DEFAULT, "openblas_get_corename")) {
+    if (const char* name = reinterpret_cast<CoreName>(f)()) return name;
+  }
+  return "unknown";
+}
+
 void keepFreedMemoryInHeap() {
   // 32 MiB is glibc's largest mmap threshold on 64-bit; no tensor of the paper's sizes is larger.
   constexpr int kMmapThreshold = 32 << 20;

@@ -25,6 +25,15 @@ struct Decision {
   double q = std::numeric_limits<double>::quiet_NaN();  // the critic's value of the choice
 };
 
+// What an agent makes of skill k at a state, for diagnostics (hps_trace): the probability its
+// discrete policy gives k (NaN if it has none) and its critic's value of k with the z the
+// deterministic policy would send. A policy whose choice the critic rates below another k has a
+// discrete policy that stopped following its critic.
+struct SkillValue {
+  double prob = std::numeric_limits<double>::quiet_NaN();
+  double q = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct AgentContext {
   int state_dim = 0;
   std::vector<mlps_skills::SkillInfo> skills;
@@ -40,6 +49,11 @@ class PamdpAgent {
   // explore: sample (training); otherwise the deterministic policy (evaluation).
   virtual Decision act(const std::vector<double>& state, bool explore) = 0;
   virtual int storedZDim() const = 0;
+  // One entry per skill, in k order; empty if the agent does not say (the default).
+  virtual std::vector<SkillValue> skillValues(const std::vector<double>& state) {
+    (void)state;
+    return {};
+  }
   virtual Losses update(const Batch& batch) = 0;
   // Steps of representation pre-training on replay data before RL updates (HyAR's VAE); 0 if none.
   virtual int pretrainSteps() const { return 0; }
@@ -58,8 +72,8 @@ class PamdpAgent {
   virtual at::Generator& generator() = 0;
 };
 
-using AgentRegistry = mlps_sim::Registry<PamdpAgent, const AgentContext&,
-                                         const mlps_sim::ConfigReader&>;
+using AgentRegistry =
+    mlps_sim::Registry<PamdpAgent, const AgentContext&, const mlps_sim::ConfigReader&>;
 // hps (incl. the epsilon-greedy and HHQN ablations), pdqn, hyar.
 AgentRegistry& agentRegistry();
 

@@ -25,6 +25,9 @@ struct ArtifactMeta {
   int state_dim = 0;
   std::vector<mlps_skills::SkillInfo> skills;
   YAML::Node agent;  // the agent config it was trained with
+  // Provenance (hps.yaml provenance.blas_core): the OpenBLAS kernels of the process that saved
+  // it, which saveArtifact fills in; "" for artifacts saved before it was recorded.
+  std::string blas_core;
 };
 
 void saveArtifact(const std::string& dir, const ArtifactMeta& meta, PamdpAgent& agent);

@@ -14,24 +14,25 @@
 namespace mlps_hps {
 
 struct TraceRow {
-  int step = 0;          // low-level step in the episode, from 0
-  int decision = 0;      // index of the high-level call that made this step, from 0
+  int step = 0;      // low-level step in the episode, from 0
+  int decision = 0;  // index of the high-level call that made this step, from 0
   int k = 0;
   std::string skill;
-  std::vector<double> z;  // skill-space z of the call (after mapping into the bounds)
-  int barrier = 0;        // subtasks completed before this step = the barrier being worked on
+  std::vector<double> z;    // skill-space z of the call (after mapping into the bounds)
+  int barrier = 0;          // subtasks completed before this step = the barrier being worked on
   double x = 0.0, y = 0.0;  // robot base, world frame, after the step
   double reward = 0.0;      // the env's reward of this step
 };
 
 struct TraceCall {
   int k = 0;
-  HighLevelStep step;  // as Tpamdp::step returned it
+  HighLevelStep step;              // as Tpamdp::step returned it
+  std::vector<SkillValue> values;  // the agent's view of every skill at the call's state
 };
 
 struct EpisodeTrace {
   std::vector<TraceRow> rows;
-  std::vector<TraceCall> calls;  // one per decision
+  std::vector<TraceCall> calls;         // one per decision
   double start_x = 0.0, start_y = 0.0;  // robot base after the reset
   double ret = 0.0;
   bool success = false;

@@ -47,6 +47,13 @@ struct HpsConfig {
   // expectation sum_k pi_d(k) [discrete_entropy log pi_d(k) - Q(s, k, z_k) + alpha log pi_c],
   // and V towards that expectation; as discrete SAC, with the joint critic).
   std::string discrete_update = "gumbel_softmax";
+  // With discrete_update expected, how pi_d is fitted to its target exp(soft Q / discrete_entropy):
+  // reverse_kl (discrete SAC: E_pi_d[discrete_entropy log pi_d - soft Q]) or forward_kl (the
+  // cross-entropy from the target). Both have the target as optimum, but the reverse KL's
+  // gradient on a k's logit is pi_d(k) times its advantage: once pi_d gives a k almost no mass
+  // it cannot come back, however much the critic comes to prefer it (15b-4c: p 1e-41 on the k
+  // whose Q was 113 above the chosen one's). The forward KL's gradient is pi_d - target.
+  std::string discrete_loss = "reverse_kl";
   std::vector<double> state_mean;  // optional input normalisation (default 0 / 1)
   std::vector<double> state_std;
 };
@@ -61,6 +68,8 @@ class HpsAgent : public AgentBase {
   std::string algorithm() const override { return "hps"; }
   Decision act(const std::vector<double>& state, bool explore) override;
   int storedZDim() const override { return dz_; }
+  // pi_d(k | s) and Q(s, k, z_k) with z_k pi_c's mean for k (the joint critic).
+  std::vector<SkillValue> skillValues(const std::vector<double>& state) override;
   Losses update(const Batch& batch) override;
   void onEnvStep() override { ++env_steps_; }
 

@@ -4,7 +4,8 @@
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
 // --geometry also writes the task's layout. Draw both with scripts/plot_course.py. Prints the
 // episode's result and one line per call: the barrier it starts at (and its family, for a course),
-// skill, z, steps, reward, barriers passed after it and the env's reason. --skill-duration as in
+// skill, z, steps, reward, barriers passed after it, the env's reason and, for HPS, pi_d's
+// probability and the critic's Q of every skill at that state. --skill-duration as in
 // hps_eval: the same policy with skill NAME's calls of up to T low-level steps.
 #include <fstream>
 #include <iostream>
@@ -34,6 +35,19 @@ std::vector<std::string> barrierFamilies(const std::vector<mlps_hps::GeometryRow
     families[g.barrier] = g.name;
   }
   return families;
+}
+
+// " pi_d goal 0.01 ... q goal 312.4 ...": the discrete policy's probabilities and the critic's
+// values of every skill at the call's state (nothing for an agent that does not report them).
+void printSkillValues(const std::vector<mlps_hps::SkillValue>& values,
+                      const mlps_skills::SkillLibrary& skills) {
+  if (values.empty()) return;
+  std::cout << " pi_d";
+  for (int k = 0; k < static_cast<int>(values.size()); ++k)
+    std::cout << ' ' << skills.info(k).name << ' ' << values[k].prob;
+  std::cout << " q";
+  for (int k = 0; k < static_cast<int>(values.size()); ++k)
+    std::cout << ' ' << skills.info(k).name << ' ' << values[k].q;
 }
 
 }  // namespace
@@ -91,7 +105,9 @@ int main(int argc, char** argv) {
       for (double v : c.step.z) std::cout << ' ' << v;
       std::cout << " low_steps " << c.step.low_steps << " reward " << c.step.reward << " barriers "
                 << c.step.subtasks_completed << " reason "
-                << (c.step.reason.empty() ? "-" : c.step.reason) << "\n";
+                << (c.step.reason.empty() ? "-" : c.step.reason);
+      printSkillValues(c.values, tp->skills());
+      std::cout << "\n";
       passed = c.step.subtasks_completed;
     }
   } catch (const std::exception& ex) {

@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 // Process-wide compute settings for training and inference processes. Parallelism comes from
 // processes on these machines (DESIGN.md), so each process computes on one thread.
 namespace mlps_skills {
@@ -18,5 +20,11 @@ void keepFreedMemoryInHeap();
 
 // Both of the above: what every training tool, trainer node and benchmark calls first.
 void configureComputeProcess();
+
+// The kernel set OpenBLAS chose for this process ("Haswell", "Cooperlake", ...; set by the
+// OPENBLAS_CORETYPE the Makefile and scripts/compute_env.sh export), or "unknown" under another
+// BLAS. One seed trains other floats with other kernels (docs/RESULTS.md, top), so artifacts
+// record it.
+std::string blasCoreName();
 
 }  // namespace mlps_skills

@@ -19,3 +19,5 @@ agent:
   discrete_update: expected
   discrete_entropy: 1.0
   gamma: 0.9
+provenance:  # added by hand: its runs set OPENBLAS_CORETYPE=Cooperlake (artifacts/hps/README.md)
+  blas_core: Cooperlake
