@@ -7,7 +7,7 @@
 # and exits 0 only if the course was solved. Needs a sourced devel/setup.bash. Extra arguments go
 # to roslaunch (e.g. headless:=false for rviz). DEMO=15b4c runs the paper's 15b-4c (box barriers
 # added) with the 15b-4c policy and its skills (box_gentle with 500-step calls; artifacts/hps/
-# point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_one_coin_gentle, success 0.95
+# point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle, success 0.95
 # in hps_eval, so about 1 run in 20 fails); DEMO=10b3c_two_coin runs our two-coin variant of
 # the course (artifacts/hps/point_course_10b3c_learned_epsgreedy_h20); DEMO=10b3c_scripted that
 # one over the scripted course skills (artifacts/hps/point_course_10b3c_scripted); DEMO=2b the 2-barrier course with the rostest's
@@ -27,7 +27,7 @@ case "${DEMO:-10b3c}" in
   10b3c) course=("artifact:=$here/artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"
                  "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_10b3c_one_coin_sim.yaml" "max_decisions:=10") ;;
-  15b4c) course=("artifact:=$here/artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_one_coin_gentle"
+  15b4c) course=("artifact:=$here/artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle"
                  "skill_config:=$here/config/hps/solve/point_course_15b4c_one_coin_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_15b4c_one_coin_sim.yaml" "max_decisions:=15") ;;
   10b3c_two_coin) course=("artifact:=$here/artifacts/hps/point_course_10b3c_learned_epsgreedy_h20"

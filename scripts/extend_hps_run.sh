@@ -9,16 +9,19 @@
 # SKILL_DURATION=NAME=T each of them with skill NAME's calls of up to T low-level steps (the file
 # names: scripts/hps_eval_files.sh); with RESULTS=DIR it copies them there. A killed run resumes
 # when started again; a finished one only gets the evaluations it does not have yet.
+# RESUME_WITH_CHANGES=1 continues with the config copy's settings where they differ from the
+# checkpoint's (hps_train --resume-with-changes: e.g. a key added to the copy to test a change on
+# a run that was already stuck; without it hps_train refuses a changed experiment).
 # HPS_BIN=DIR takes hps_train / hps_eval from DIR (default devel/lib/mlps_hps), e.g. copies that
 # a rebuild of the workspace cannot overwrite under a running job.
-# Usage: [EVAL_HORIZON=30] [EVAL100=1] [SKILL_DURATION=box=500] [RESULTS=docs/results/X]
+# Usage: [EVAL_HORIZON=30] [EVAL100=1] [SKILL_DURATION=box=500] [RESULTS=docs/results/X] [RESUME_WITH_CHANGES=1]
 #        scripts/extend_hps_run.sh SRC_RUN_DIR
 #        DST_RUN_DIR METHOD SEED STEPS
 #   e.g. scripts/extend_hps_run.sh runs/hps15i_s2 runs/hps15i60_s2 epsgreedy_h30_g90_idle5 2 60000
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/compute_env.sh
-[ $# -eq 5 ] || { sed -n '2,17p' "$0" >&2; exit 2; }
+[ $# -eq 5 ] || { sed -n '2,20p' "$0" >&2; exit 2; }
 src=$1 dst=$2 m=$3 s=$4 steps=$5
 BIN=${HPS_BIN:-devel/lib/mlps_hps}
 EVAL=$BIN/hps_eval
@@ -33,10 +36,12 @@ cfgs=("$dst"/*_"$m"*.yaml)
 [ ${#cfgs[@]} -eq 1 ] && [ -f "${cfgs[0]}" ] || { echo "expected one config copy *_$m*.yaml in $dst" >&2; exit 2; }
 cfg=${cfgs[0]}
 out="$dst/${m}_s$s"
+resume=--resume
+[ "${RESUME_WITH_CHANGES:-0}" = 1 ] && resume=--resume-with-changes
 if [ ! -f "$out/done" ]; then
-  echo "== $m seed $s: $BIN/hps_train --config $cfg --seed $s --out $out --resume --steps $steps"
+  echo "== $m seed $s: $BIN/hps_train --config $cfg --seed $s --out $out $resume --steps $steps"
   start=$(date +%s)
-  "$BIN/hps_train" --config "$cfg" --seed "$s" --out "$out" --resume --steps "$steps" 2>&1 |
+  "$BIN/hps_train" --config "$cfg" --seed "$s" --out "$out" "$resume" --steps "$steps" 2>&1 |
     tr '\r' '\n' | tail -2 | tee "$dst/train.log"
   echo "wall_s $(( $(date +%s) - start ))" > "$out/done"
 fi

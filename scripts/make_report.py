@@ -13,6 +13,7 @@ Prints one line per number the report quotes (`REPORT <name> <value>`), and writ
 import argparse
 import csv
 import glob
+import math
 import os
 import re
 import subprocess
@@ -35,7 +36,9 @@ LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": 
           "epsgreedy_h20_g90": "HPS: eps-greedy k, uniform z, 20-call episodes, gamma 0.9",
           "opml_epsgreedy_h20_g90": "OPML+HPS (that HPS)", "pdqn_h20_g90": "P-DQN (20-call episodes, gamma 0.9)",
           "hyar_h20_g90": "HyAR (20-call episodes, gamma 0.9)",
-          "hhqn_epsgreedy_h20_g90": "HHQN: that HPS with two critics"}
+          "hhqn_epsgreedy_h20_g90": "HHQN: that HPS with two critics",
+          "epsgreedy_h20_g90_fkl": "MLPS+HPS (eps-greedy k, gamma 0.9), pi_d by the forward KL",
+          "opml_epsgreedy_h20_g90_fkl": "OPML+HPS (the same HPS), pi_d by the forward KL"}
 # Counted in primitive steps, not skill calls: reported, but kept out of the call-axis figures.
 PRIMITIVE_STEP_METHODS = {"flat_sac"}
 LATE_STEP = 10000  # "late" evaluations of the 30k-call runs: how well a run keeps what it learned
@@ -267,6 +270,9 @@ COMPARISONS = [
      "gather-one-coin barriers, MLPS skills, gather-one-coin skill", "10b-3c"),
     ("hps_10b3c_one_coin_gather1c_goal600", "hps10onecoingather1cgoal600",
      "gather-one-coin barriers and skill, goal skills of 600 iterations", "10b-3c"),
+    # MLPS+HPS and OPML+HPS there with pi_d fitted by the forward KL (discrete_loss forward_kl)
+    ("hps_10b3c_one_coin_forward_kl", "hps10onecoinforwardkl",
+     "gather-one-coin barriers and skill, discrete_loss forward_kl", "10b-3c"),
     ("hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
      "gather-one-coin barriers, MLPS skills", "15b-4c"),
     ("hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
@@ -308,6 +314,37 @@ COMPARISONS = [
 ]
 
 
+def final_policies_solving(results, pairs):
+    """(solved, runs) over the final policies (hps_eval, 20 episodes: success 1) of (dir, method)."""
+    solved = runs = 0
+    for d, method in pairs:
+        for f in glob.glob(os.path.join(results, d, "%s_s*_eval20.txt" % method)):
+            if not re.fullmatch(r"%s_s[0-9]+_eval20\.txt" % re.escape(method), os.path.basename(f)):
+                continue  # a best policy's or another horizon's evaluation
+            runs += 1
+            solved += float(key_values(f)["success_rate"]) >= 1.0
+    return solved, runs
+
+
+def fisher_one_sided(a_solved, a_runs, b_solved, b_runs):
+    """P(A solves >= a_solved | both groups' total), A and B exchangeable (Fisher's exact test)."""
+    total, solved = a_runs + b_runs, a_solved + b_solved
+    denom = math.comb(total, a_runs)
+    return sum(math.comb(solved, k) * math.comb(total - solved, a_runs - k)
+               for k in range(a_solved, min(solved, a_runs) + 1)) / denom
+
+
+def mlps_vs_opml(results):
+    """MLPS+HPS vs OPML+HPS on the paper's 10b-3c, over both discrete losses (section 3)."""
+    g1c, fkl = "hps_10b3c_one_coin_gather1c", "hps_10b3c_one_coin_forward_kl"
+    m = final_policies_solving(results, [(g1c, "epsgreedy_h20_g90"), (fkl, "epsgreedy_h20_g90_fkl")])
+    o = final_policies_solving(results, [(g1c, "opml_epsgreedy_h20_g90"),
+                                         (fkl, "opml_epsgreedy_h20_g90_fkl")])
+    if m[1] and o[1]:
+        report("hps10onecoin.mlps_vs_opml.final_policies_solving", "MLPS %d of %d, OPML %d of %d" % (m + o))
+        report("hps10onecoin.mlps_vs_opml.fisher_one_sided_p", "%.3f" % fisher_one_sided(*m, *o))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -321,6 +358,7 @@ def main():
     gather_tasks(a.results)
     gather_one_coin_900(a.results)
     box_action_scale(a.results)
+    mlps_vs_opml(a.results)
     print("figures in %s" % a.figures)
 
 

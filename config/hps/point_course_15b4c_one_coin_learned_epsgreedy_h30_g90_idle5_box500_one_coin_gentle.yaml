@@ -1,9 +1,10 @@
 # point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500.yaml over the gather-one-coin
 # skill (artifacts/point/gather_one_coin) and the 3/4-force box skill (artifacts/point/box_gentle)
 # in place of gather and box: the file scripts/run_hps_comparisons.sh writes into its run
-# directory for GATHER_SUFFIX=_one_coin BOX_SUFFIX=_gentle, kept here because the shipped
+# directory for GATHER_SUFFIX=_one_coin BOX_SUFFIX=_gentle, kept here because the once-shipped
 # artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_one_coin_gentle
-# was trained on it (seed 0: 30k calls, then resumed to 60k with hps_train --resume --steps 60000;
+# was trained on it (the policy shipped until the forward-KL one replaced it; seed 0: 30k calls,
+# then resumed to 60k with hps_train --resume --steps 60000;
 # train.steps here is that 60k). Running it directly:
 #   SKILLS=learned COURSE=15b4c_one_coin scripts/run_hps_comparisons.sh runs/X 0 epsgreedy_h30_g90_idle5_box500_one_coin_gentle
 # Skill artifacts: paths relative to this file. Every key is documented in config/hps/README.md.

@@ -10,6 +10,7 @@
 
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/stream_trainer.h"
+#include "mlps_sim/settings_diff.h"
 
 namespace mlps_hps {
 
@@ -26,6 +27,23 @@ const char* kProgressHeader =
     "loss_q,loss_v,loss_actor,q_mean\n";
 const char* kEvalHeader =
     "high_level_steps,success_rate,mean_return,mean_barriers,mean_decisions\n";
+
+// What a run's trajectory depends on, as a checkpoint records it: the experiment as written, with
+// the agent map as parsed (tools and tests may edit it) and learned skills' artifact paths
+// resolved (the same file copied elsewhere still resumes, another skill does not).
+YAML::Node trajectorySettings(const Experiment& e) {
+  YAML::Node s = YAML::Clone(e.raw);
+  s["agent"] = YAML::Clone(e.agent);
+  if (e.skills) s["skills"] = YAML::Clone(e.skills);
+  return s;
+}
+
+// Without the settings that may differ on resume (they do not alter the trajectory).
+mlps_sim::FlatSettings comparable(const YAML::Node& settings) {
+  mlps_sim::FlatSettings s = mlps_sim::flattenSettings(settings);
+  mlps_sim::eraseSettings(s, {"train.steps", "train.checkpoint_every", "train.progress"});
+  return s;
+}
 
 void appendLine(const fs::path& file, const char* header, const std::string& line) {
   const bool fresh = !fs::exists(file) || fs::file_size(file) == 0;
@@ -73,7 +91,7 @@ EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& t
   return r;
 }
 
-Trainer::Trainer(Experiment e, std::string out_dir, bool resume)
+Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings)
     : e_(std::move(e)), out_(std::move(out_dir)) {
   tp_ = makeTpamdp(e_);
   if (e_.train.max_decisions > 0 && e_.train.max_decisions != e_.tpamdp.max_decisions) {
@@ -89,7 +107,21 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume)
   next_eval_ = e_.train.eval_every;
   next_checkpoint_ = e_.train.checkpoint_every;
   if (resume && fs::exists(fs::path(out_) / "checkpoint" / "state.pt")) {
+    changed_settings_ = settingsChangedSinceCheckpoint();
+    if (!changed_settings_.empty() && !allow_changed_settings)
+      throw std::runtime_error(
+          "checkpoint '" + (fs::path(out_) / "checkpoint").string() +
+          "' was written with other settings (" + changed_settings_ +
+          "); resume needs the same experiment and seed (only train.steps, "
+          "train.checkpoint_every and train.progress may change), or allow the changes "
+          "explicitly (hps_train --resume-with-changes)");
     loadCheckpoint();
+    if (!changed_settings_.empty()) {
+      // The run's record: from this step on it trained with the new settings.
+      std::ofstream(fs::path(out_) / "resume_changes.txt", std::ios::app)
+          << "high_level_steps " << steps_ << ": " << changed_settings_ << "\n";
+      std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
+    }
   } else {
     fs::remove(fs::path(out_) / "progress.csv");
     fs::remove(fs::path(out_) / "eval.csv");
@@ -214,10 +246,27 @@ void Trainer::saveCheckpoint() {
           torch::tensor({has_best_ ? 1.0 : 0.0, best_eval_.success_rate, best_eval_.mean_return,
                          best_eval_.mean_barriers, best_eval_.mean_decisions},
                         torch::kDouble));
+  {  // before the state, so a state.pt is never newer than the settings it was trained with
+    std::ofstream(dir / "settings.yaml.tmp") << YAML::Dump(trajectorySettings(e_)) << "\n";
+    fs::rename(dir / "settings.yaml.tmp", dir / "settings.yaml");
+  }
   const fs::path tmp = dir / "state.pt.tmp";
   a.save_to(tmp.string());
   fs::rename(tmp, dir / "state.pt");
   std::ofstream(dir / "config.yaml") << YAML::Dump(e_.raw) << "\n";
+}
+
+std::string Trainer::settingsChangedSinceCheckpoint() const {
+  const fs::path dir = fs::path(out_) / "checkpoint";
+  if (fs::exists(dir / "settings.yaml"))
+    return mlps_sim::settingsDifference(
+        comparable(YAML::LoadFile((dir / "settings.yaml").string())),
+        comparable(trajectorySettings(e_)));
+  // Checkpoints of older trees kept only the experiment as written (relative artifact paths).
+  if (fs::exists(dir / "config.yaml"))
+    return mlps_sim::settingsDifference(comparable(YAML::LoadFile((dir / "config.yaml").string())),
+                                        comparable(e_.raw));
+  return "";
 }
 
 void Trainer::loadCheckpoint() {

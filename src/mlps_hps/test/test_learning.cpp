@@ -36,14 +36,20 @@ TEST(HpsLearning, SolvesTheTwoDoorCourseWithinBudget) {
   fs::remove_all(out);
 }
 
-TEST(HpsLearning, ResumeFromACheckpointIsExact) {
+// The two-door experiment with small nets and batches (width), for the resume tests.
+Experiment smallRun(int width, int steps, int checkpoint_every, int eval_every) {
   Experiment e = test::experiment();
-  e.agent["hidden"] = std::vector<int>{32, 32};
-  e.train.steps = 240;
-  e.train.start_steps = 32;
-  e.train.batch_size = 32;
-  e.train.checkpoint_every = 100;
-  e.train.eval_every = 100;
+  e.agent["hidden"] = std::vector<int>{width, width};
+  e.train.steps = steps;
+  e.train.start_steps = width;
+  e.train.batch_size = width;
+  e.train.checkpoint_every = checkpoint_every;
+  e.train.eval_every = eval_every;
+  return e;
+}
+
+TEST(HpsLearning, ResumeFromACheckpointIsExact) {
+  const Experiment e = smallRun(32, 240, 100, 100);
   const fs::path base = fs::temp_directory_path() / ("hps_resume_" + std::to_string(::getpid()));
   const std::string a = (base / "a").string(), b = (base / "b").string();
   Trainer(e, a, false).run();
@@ -64,6 +70,44 @@ TEST(HpsLearning, ResumeFromACheckpointIsExact) {
   EXPECT_NE(best.find("high_level_steps"), std::string::npos);
   EXPECT_EQ(best, read(fs::path(b) / "artifact_best" / "evaluation.txt"));
   fs::remove_all(base);
+}
+
+TEST(HpsLearning, ResumeRefusesAChangedExperimentNamingTheKeyUnlessAllowed) {
+  const Experiment e = smallRun(16, 60, 50, 0);
+  const fs::path out = fs::temp_directory_path() / ("hps_resume_cfg_" + std::to_string(::getpid()));
+  Trainer(e, out.string(), false).run();
+  // More steps, and their setting as written: a resume (hps_train --steps, or the file edited).
+  // A copied Experiment shares its YAML nodes, so the copies edited here are bound to clones.
+  Experiment longer = e;
+  longer.raw.reset(YAML::Clone(e.raw));
+  longer.train.steps = 80;
+  longer.raw["train"]["steps"] = 80;
+  EXPECT_NO_THROW(Trainer(longer, out.string(), true));
+  // Another discount (the agent map as parsed) or another seed: refused, naming the key and values.
+  Experiment other = e;
+  other.agent.reset(YAML::Clone(e.agent));
+  other.raw.reset(YAML::Clone(e.raw));
+  other.agent["gamma"] = 0.5;
+  other.raw["seed"] = 3;
+  try {
+    Trainer(other, out.string(), true);
+    ADD_FAILURE() << "a changed experiment resumed silently";
+  } catch (const std::runtime_error& ex) {
+    const std::string what = ex.what();
+    EXPECT_NE(what.find("agent.gamma: (unset) -> 0.5"), std::string::npos) << what;
+    EXPECT_NE(what.find("seed: 0 -> 3"), std::string::npos) << what;
+  }
+  // Allowed explicitly: it continues from the checkpoint and records what changed.
+  Trainer allowed(other, out.string(), true, true);
+  EXPECT_GE(allowed.steps(), 60);  // the final checkpoint's
+  EXPECT_NE(allowed.changedSettings().find("agent.gamma"), std::string::npos);
+  std::ifstream log(out / "resume_changes.txt");
+  const std::string text(std::istreambuf_iterator<char>(log), {});
+  EXPECT_NE(text.find("high_level_steps " + std::to_string(allowed.steps()) +
+                      ": agent.gamma: (unset) -> 0.5"),
+            std::string::npos)
+      << text;
+  fs::remove_all(out);
 }
 
 TEST(HpsLearning, TrainingEpisodesUseTheTrainingHorizonAndEvaluationsTheTaskOne) {

@@ -46,6 +46,7 @@ YAML::Node toYaml(const SkillMeta& m, const WeightFile& w) {
   n["provenance"]["steps"] = m.provenance.steps;
   n["provenance"]["metrics"] = YAML::Node(YAML::NodeType::Map);
   for (const auto& [k, v] : m.provenance.metrics) n["provenance"]["metrics"][k] = v;
+  if (!m.provenance.blas_core.empty()) n["provenance"]["blas_core"] = m.provenance.blas_core;
   n["weights"]["file"] = kWeightsFile;
   n["weights"]["tensors"] = YAML::Node(YAML::NodeType::Map);
   for (const auto& [name, t] : w.tensors()) {
@@ -68,9 +69,9 @@ ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& 
       if (!rr.has(key)) fail("missing field '" + rr.keyPath(key) + "'");
     };
     static const std::vector<std::string> known = {
-        "format_version", "name", "robot", "family", "kind", "z_dim", "action_dim", "duration",
-        "bounds", "observation", "policy_inputs", "encoder_inputs", "hyperparameters",
-        "provenance", "weights"};
+        "format_version", "name",           "robot",           "family",     "kind",
+        "z_dim",          "action_dim",     "duration",        "bounds",     "observation",
+        "policy_inputs",  "encoder_inputs", "hyperparameters", "provenance", "weights"};
     for (const auto& kv : node) {
       const auto key = kv.first.as<std::string>();
       if (std::find(known.begin(), known.end(), key) == known.end())
@@ -114,6 +115,7 @@ ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& 
     const auto prov = r.child("provenance");
     for (const char* key : {"git_commit", "seed", "steps"}) require(prov, key);
     prov.get("git_commit", m.provenance.git_commit);
+    prov.get("blas_core", m.provenance.blas_core);  // optional: older artifacts lack it
     unsigned long seed = 0, steps = 0;
     prov.get("seed", seed);
     prov.get("steps", steps);
@@ -133,7 +135,8 @@ ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& 
     w.get("file", p.weights_file);
     if (p.weights_file.empty() || p.weights_file.find('/') != std::string::npos ||
         p.weights_file == "." || p.weights_file == "..")
-      fail("field 'weights.file': value '" + p.weights_file + "' must be a file name inside the "
+      fail("field 'weights.file': value '" + p.weights_file +
+           "' must be a file name inside the "
            "artifact directory");
     const auto tensors = w.child("tensors");
     for (const auto& kv : tensors.node()) {

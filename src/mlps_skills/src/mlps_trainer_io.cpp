@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "mlps_sim/settings_diff.h"
 #include "mlps_skills/mlps_trainer.h"
 #include "mlps_skills/torch_weights.h"
 
@@ -50,64 +51,35 @@ std::string rngString(const std::mt19937_64& rng) {
   return os.str();
 }
 
-// Flattens `node` into out["a.b.c"] = value, so the order of keys at any depth does not matter.
-void flattenSettings(const YAML::Node& node, const std::string& prefix,
-                     std::map<std::string, std::string>& out) {
-  if (node.IsMap()) {
-    for (const auto& kv : node)
-      flattenSettings(kv.second, prefix + (prefix.empty() ? "" : ".") + kv.first.as<std::string>(),
-                      out);
-    return;
-  }
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  out[prefix] = e.c_str();
-}
-
 // The mlps settings of a checkpoint or config as key -> value, without the keys that may change
 // on resume (they do not alter the training trajectory). Keyed by name, so a reformatted config
 // file with the same settings still resumes. `in_effect`: the values readMlpsConfig uses,
 // defaults included, so spelling out a default (or dropping one) does not block a resume
 // either; otherwise the values as written. Throws ConfigError (in_effect) for invalid settings.
-std::map<std::string, std::string> comparableSettings(const YAML::Node& mlps, bool in_effect) {
+mlps_sim::FlatSettings comparableSettings(const YAML::Node& mlps, bool in_effect) {
   const YAML::Node map = mlps && mlps.IsMap() ? mlps : YAML::Node(YAML::NodeType::Map);
-  std::map<std::string, std::string> out;
+  mlps_sim::FlatSettings out;
   if (in_effect) {
     mlps_sim::ConfigReader r(map, "");
     readMlpsConfig(r);
     out = r.valuesRead();
   } else {
-    for (const auto& kv : map) flattenSettings(kv.second, kv.first.as<std::string>(), out);
+    out = mlps_sim::flattenSettings(map);
   }
-  static const std::set<std::string> may_change{"iterations", "checkpoint_every", "meta_test",
-                                                "bounds"};
-  for (auto it = out.begin(); it != out.end();) {
-    const std::string top = it->first.substr(0, it->first.find('.'));
-    it = may_change.count(top) ? out.erase(it) : std::next(it);
-  }
+  mlps_sim::eraseSettings(out, {"iterations", "checkpoint_every", "meta_test", "bounds"});
   return out;
 }
 
 // "key: checkpoint value -> config value" for every setting that differs ("(unset)" if absent).
-std::string settingsDifference(const YAML::Node& checkpoint, const YAML::Node& config) {
-  std::map<std::string, std::string> a, b;
+std::string mlpsSettingsDifference(const YAML::Node& checkpoint, const YAML::Node& config) {
   try {
-    a = comparableSettings(checkpoint, true);
-    b = comparableSettings(config, true);
+    return mlps_sim::settingsDifference(comparableSettings(checkpoint, true),
+                                        comparableSettings(config, true));
   } catch (const mlps_sim::ConfigError&) {
     // Settings this version no longer reads (an older checkpoint): compare them as written.
-    a = comparableSettings(checkpoint, false);
-    b = comparableSettings(config, false);
+    return mlps_sim::settingsDifference(comparableSettings(checkpoint, false),
+                                        comparableSettings(config, false));
   }
-  std::map<std::string, std::pair<std::string, std::string>> diff;
-  for (const auto& [k, v] : a)
-    if (!b.count(k) || b.at(k) != v) diff[k] = {v, b.count(k) ? b.at(k) : "(unset)"};
-  for (const auto& [k, v] : b)
-    if (!a.count(k)) diff[k] = {"(unset)", v};
-  std::string out;
-  for (const auto& [k, v] : diff)
-    out += (out.empty() ? "" : "; ") + k + ": " + v.first + " -> " + v.second;
-  return out;
 }
 
 }  // namespace
@@ -176,7 +148,7 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
   if (!fs::exists(dir / "state.yaml"))
     throw std::runtime_error("no checkpoint in '" + dir_in + "' (missing state.yaml)");
   YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
-  const std::string difference = settingsDifference(st["mlps"], cfg_.mlps_node);
+  const std::string difference = mlpsSettingsDifference(st["mlps"], cfg_.mlps_node);
   if (!difference.empty())
     throw std::runtime_error(
         "checkpoint '" + dir.string() + "' was written with different mlps settings (" +

@@ -130,6 +130,7 @@ SkillMeta trainerArtifactMeta(const MlpsTrainer& trainer) {
   meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg.family_config);
   meta.provenance.git_commit = gitCommit();
   meta.provenance.seed = m.seed;
+  meta.provenance.blas_core = blasCoreName();
   return meta;
 }
 

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <unistd.h>
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/policy_eigen.h"
@@ -28,7 +28,7 @@ SkillMeta sampleMeta(const std::string& kind = "parameterized") {
   m.policy_inputs = {"vel", "rel"};
   if (m.z_dim) m.encoder_inputs = {"x", "y"};
   m.hyperparameters = YAML::Load("{alpha: 1.0, beta: 0.5, kappa: 0.1, hidden: [300, 300]}");
-  m.provenance = {"abc123", 7, 100000, {{"success_rate", 0.875}, {"return", -12.5}}};
+  m.provenance = {"abc123", 7, 100000, {{"success_rate", 0.875}, {"return", -12.5}}, "Haswell"};
   return m;
 }
 
@@ -134,6 +134,7 @@ TEST_F(ArtifactTest, RoundTripKeepsEveryField) {
   EXPECT_EQ(a.meta.provenance.seed, 7u);
   EXPECT_EQ(a.meta.provenance.steps, 100000u);
   EXPECT_EQ(a.meta.provenance.metrics, m.provenance.metrics);
+  EXPECT_EQ(a.meta.provenance.blas_core, "Haswell");
   EXPECT_TRUE(a.weights == sampleWeights());
   // The loaded weights drive the Eigen policy directly.
   EigenTanhGaussianPolicy p(a.weights);
@@ -157,9 +158,7 @@ TEST_F(ArtifactTest, DiscreteSkillHasNoZAndNoEncoder) {
   EXPECT_EQ(a.meta.bounds.dim(), 0);
 }
 
-TEST_F(ArtifactTest, MissingDirectory) {
-  EXPECT_CONTAINS(loadError(), "does not exist");
-}
+TEST_F(ArtifactTest, MissingDirectory) { EXPECT_CONTAINS(loadError(), "does not exist"); }
 
 TEST_F(ArtifactTest, MissingSkillYaml) {
   saveSample();
@@ -301,8 +300,9 @@ TEST_F(ArtifactTest, FailedSaveLeavesNoDirectoryUnderTheFinalName) {
   EXPECT_TRUE(entries().empty()) << "left: " << (entries().empty() ? "" : entries()[0]);
   // The parent does not exist: nothing appears either.
   detail::artifactSaveHook() = nullptr;
-  EXPECT_THROW(saveArtifact((root_ / "no" / "such" / "skill").string(), sampleMeta(), sampleWeights()),
-               ArtifactError);
+  EXPECT_THROW(
+      saveArtifact((root_ / "no" / "such" / "skill").string(), sampleMeta(), sampleWeights()),
+      ArtifactError);
   EXPECT_TRUE(entries().empty());
 }
 

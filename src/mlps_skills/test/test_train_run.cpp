@@ -14,6 +14,7 @@
 
 #include "mlps_skills/artifact.h"
 #include "mlps_skills/mlps_config.h"
+#include "mlps_skills/threads.h"
 #include "mlps_skills/train_run.h"
 
 namespace mlps_skills {
@@ -80,6 +81,9 @@ TEST(TrainRun, KeepsTheBestPeriodicMetaTestAsSkillBestAndAResumeKeepsTheSameOne)
   EXPECT_NEAR(metric(best, "meta_test_return"), expected.ret, 1e-4 * (1 + std::abs(expected.ret)));
   EXPECT_EQ(metric(best, "meta_test_tasks"), 3);
   EXPECT_EQ(best.meta.bounds.lower.size(), 2u) << "the best artifact carries its own bounds";
+  // Which BLAS kernels trained it: a seed's floats differ between kernel sets.
+  EXPECT_EQ(best.meta.provenance.blas_core, blasCoreName());
+  EXPECT_FALSE(best.meta.provenance.blas_core.empty());
   EXPECT_EQ(metric(loadArtifact((root / "straight" / "skill").string()), "iteration"), 6);
 
   // Killed after 2 iterations, then resumed: the same best artifact, weight for weight.

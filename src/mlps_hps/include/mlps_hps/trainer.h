@@ -34,8 +34,15 @@ EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& t
 
 class Trainer {
  public:
-  // resume: continue from out_dir/checkpoint if it exists (the config must be the same file).
-  Trainer(Experiment e, std::string out_dir, bool resume);
+  // resume: continue from out_dir/checkpoint if it exists. The checkpoint's settings (the
+  // experiment as written, the agent as parsed, each learned skill's resolved artifact path, the
+  // seed) must equal e's but for train.steps, train.checkpoint_every and train.progress (they do
+  // not alter the trajectory); otherwise this throws a runtime_error
+  // naming each difference, unless allow_changed_settings: then training continues with e's
+  // settings, and changedSettings() and out_dir/resume_changes.txt say what changed.
+  Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings = false);
+  // "key: before -> after; ..." of the resumed checkpoint; "" when nothing changed.
+  const std::string& changedSettings() const { return changed_settings_; }
   // Trains until train.steps (or stop_after more steps, for tests of resume); returns the last
   // evaluation.
   EvalResult run(int stop_after = -1);
@@ -49,6 +56,7 @@ class Trainer {
  private:
   void saveCheckpoint();
   void loadCheckpoint();
+  std::string settingsChangedSinceCheckpoint() const;
   void writeArtifact(const std::string& name = "artifact");
   // Appends r to eval.csv; when it beats the best so far (success rate, then return), also
   // writes out_dir/artifact_best (+ evaluation.txt).
@@ -69,6 +77,7 @@ class Trainer {
   bool has_best_ = false;
   double start_time_ = 0;
   int64_t start_steps_done_ = 0;
+  std::string changed_settings_;
 };
 
 }  // namespace mlps_hps

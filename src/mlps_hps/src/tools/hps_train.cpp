@@ -1,6 +1,10 @@
-// hps_train --config config/hps/<experiment>.yaml --out <dir> [--resume] [--steps N] [--seed S]
+// hps_train --config config/hps/<experiment>.yaml --out <dir> [--resume | --resume-with-changes]
+//           [--steps N] [--seed S]
 // Trains HPS or a baseline (agent.algorithm) on the experiment's TPAMDP; writes progress.csv,
-// eval.csv, checkpoint/ and artifact/ under --out. --resume continues from the checkpoint.
+// eval.csv, checkpoint/ and artifact/ under --out. --resume continues from the checkpoint, and
+// refuses (naming each key) if the experiment or seed differs from the checkpoint's in more than
+// train.steps, train.checkpoint_every and train.progress; --resume-with-changes continues with
+// the new settings anyway, printing the differences and appending them to <out>/resume_changes.txt.
 // --seed overrides the experiment's `seed` (the learner's: initialisation, exploration, episode
 // resets; the task stays the file's) and is recorded in <out>/config.yaml.
 #include <torch/torch.h>
@@ -14,15 +18,17 @@
 
 int main(int argc, char** argv) {
   std::string config, out;
-  bool resume = false;
+  bool resume = false, resume_with_changes = false;
   int steps = -1;       // -1: the experiment's train.steps
   long long seed = -1;  // -1: the experiment's seed
-  mlps_skills::CommandLine cli("hps_train",
-                               "usage: hps_train --config <experiment.yaml> --out <dir> [--resume] "
-                               "[--steps N >= 1] [--seed S >= 0]");
+  mlps_skills::CommandLine cli(
+      "hps_train",
+      "usage: hps_train --config <experiment.yaml> --out <dir> [--resume | "
+      "--resume-with-changes] [--steps N >= 1] [--seed S >= 0]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--out", &out, /*required=*/true);
   cli.flag("--resume", &resume);
+  cli.flag("--resume-with-changes", &resume_with_changes);
   cli.number("--steps", &steps, 1);
   cli.number("--seed", &seed, 0LL);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
@@ -34,7 +40,10 @@ int main(int argc, char** argv) {
       e.seed = static_cast<std::uint64_t>(seed);
       e.raw["seed"] = seed;
     }
-    mlps_hps::Trainer trainer(e, out, resume);
+    mlps_hps::Trainer trainer(e, out, resume || resume_with_changes, resume_with_changes);
+    if (!trainer.changedSettings().empty())
+      std::cerr << "hps_train: resumed with changed settings (recorded in " << out
+                << "/resume_changes.txt): " << trainer.changedSettings() << "\n";
     mlps_hps::EvalResult r = trainer.run();
     std::cout << "algorithm " << e.algorithm << "  high-level steps " << trainer.steps()
               << "  eval success_rate " << r.success_rate << "  mean_return " << r.mean_return

@@ -45,6 +45,9 @@ struct Provenance {
   uint64_t seed = 0;
   uint64_t steps = 0;
   std::map<std::string, double> metrics;  // final meta-test numbers (success_rate, return, ...)
+  // The OpenBLAS kernels of the process that trained it (blasCoreName()): floats, and so a
+  // seed's run, differ between kernel sets. "" in artifacts that did not record it.
+  std::string blas_core;
 };
 
 struct SkillMeta {

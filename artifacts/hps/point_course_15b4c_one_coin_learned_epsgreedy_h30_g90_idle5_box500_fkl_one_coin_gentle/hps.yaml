@@ -18,6 +18,7 @@ agent:
   epsilon_random_z: true
   discrete_update: expected
   discrete_entropy: 1.0
+  discrete_loss: forward_kl
   gamma: 0.9
-provenance:  # added by hand: its runs set OPENBLAS_CORETYPE=Cooperlake (artifacts/hps/README.md)
-  blas_core: Cooperlake
+provenance:
+  blas_core: Haswell

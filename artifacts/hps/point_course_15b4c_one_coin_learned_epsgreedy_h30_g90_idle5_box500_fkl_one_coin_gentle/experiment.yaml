@@ -1,12 +1,11 @@
-# point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5.yaml with box calls of up to 500
-# low-level steps (the box family's horizon) instead of 300. Traced over the idle5 policies
-# (hps_trace), every call that passed nothing at a box barrier had run its 300 steps, and the same
-# policies evaluated with 500 (hps_eval --skill-duration box=500) solve more courses within 15
-# calls; this trains with the duration they are evaluated at. The course's step budget
-# (steps_per_barrier 400, 6000 for 15 barriers) is unchanged.
+# point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500.yaml with pi_d fitted by the
+# forward KL (agent.discrete_loss: forward_kl). With the reverse KL of discrete SAC, pi_d saturated
+# on a wrong skill at one barrier (probability 1e-41 on the skill the critic rated 113 higher,
+# hps_trace) and stayed there from 30k to 60k calls; the reverse KL's gradient on a logit is
+# pi_d(k) times its advantage, the forward KL's pi_d - target. Everything else as that file.
 # Skill artifacts: paths relative to this file. Every key is documented in config/hps/README.md.
 # Results: docs/RESULTS.md section 3.
-seed: 0
+seed: 1
 env:
   robot: point
   family: course
@@ -41,6 +40,7 @@ agent:
   epsilon_random_z: true
   discrete_update: expected
   discrete_entropy: 1.0
+  discrete_loss: forward_kl
   gamma: 0.9
 train:
   steps: 30000
