@@ -258,6 +258,9 @@ COMPARISONS = [
     ("hps_10b3c_learned_stepscale", "hps10stepscale", "MLPS skills, step-scaled goal encoder", "10b-3c"),
     ("hps_10b3c_learned_stepscale_cmp", "hps10stepscalecmp",
      "MLPS skills, step-scaled goal encoder, 10k calls", "10b-3c"),
+    # the gamma-0.9 variant there with pi_d fitted by the forward KL (discrete_loss forward_kl)
+    ("hps_10b3c_learned_forward_kl", "hps10learnedforwardkl",
+     "MLPS skills, discrete_loss forward_kl", "10b-3c"),
     # over the goal skills trained 600 iterations (the shipped ones since then)
     ("hps_10b3c_goal600", "hps10goal600", "MLPS skills, goal skill of 600 iterations", "10b-3c"),
     ("hps_10b3c_goal600_cmp", "hps10goal600cmp",
