@@ -59,13 +59,19 @@ def report(name, value):
     print("REPORT %s %s" % (name, value))
 
 
-def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills",
-                course="10b-3c"):
-    d = os.path.join(results, name)
+def runs_of(d):
+    """{method: [<method>_s<seed>_eval.csv, ...]} of a results directory, sorted by file name."""
     runs = {}
     for p in sorted(glob.glob(os.path.join(d, "*_s*_eval.csv"))):
         m = re.match(r"(.+)_s(\d+)_eval\.csv$", os.path.basename(p))
         runs.setdefault(m.group(1), []).append(p)
+    return runs
+
+
+def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills",
+                course="10b-3c"):
+    d = os.path.join(results, name)
+    runs = runs_of(d)
     if not runs:
         print("make_report: no runs in %s (scripts/run_hps_comparisons.sh writes them)" % d)
         return
@@ -321,11 +327,9 @@ def final_policies_solving(results, pairs):
     """(solved, runs) over the final policies (hps_eval, 20 episodes: success 1) of (dir, method)."""
     solved = runs = 0
     for d, method in pairs:
-        for f in glob.glob(os.path.join(results, d, "%s_s*_eval20.txt" % method)):
-            if not re.fullmatch(r"%s_s[0-9]+_eval20\.txt" % re.escape(method), os.path.basename(f)):
-                continue  # a best policy's or another horizon's evaluation
+        for p in runs_of(os.path.join(results, d)).get(method, []):
             runs += 1
-            solved += float(key_values(f)["success_rate"]) >= 1.0
+            solved += float(key_values(p.replace("_eval.csv", "_eval20.txt"))["success_rate"]) >= 1.0
     return solved, runs
 
 

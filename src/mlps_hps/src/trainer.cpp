@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "mlps_hps/artifact.h"
@@ -38,10 +39,12 @@ YAML::Node trajectorySettings(const Experiment& e) {
   return s;
 }
 
-// Without the settings that may differ on resume (they do not alter the trajectory).
+// The settings that may differ on resume: they do not alter the trajectory.
+const char* const kFreeOnResume[] = {"train.steps", "train.checkpoint_every", "train.progress"};
+
 mlps_sim::FlatSettings comparable(const YAML::Node& settings) {
   mlps_sim::FlatSettings s = mlps_sim::flattenSettings(settings);
-  mlps_sim::eraseSettings(s, {"train.steps", "train.checkpoint_every", "train.progress"});
+  mlps_sim::eraseSettings(s, {std::begin(kFreeOnResume), std::end(kFreeOnResume)});
   return s;
 }
 
@@ -106,27 +109,28 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_chan
   fs::create_directories(out_);
   next_eval_ = e_.train.eval_every;
   next_checkpoint_ = e_.train.checkpoint_every;
-  if (resume && fs::exists(fs::path(out_) / "checkpoint" / "state.pt")) {
+  const bool resumed = resume && fs::exists(fs::path(out_) / "checkpoint" / "state.pt");
+  if (resumed) {
     changed_settings_ = settingsChangedSinceCheckpoint();
-    if (!changed_settings_.empty() && !allow_changed_settings)
-      throw std::runtime_error(
-          "checkpoint '" + (fs::path(out_) / "checkpoint").string() +
-          "' was written with other settings (" + changed_settings_ +
-          "); resume needs the same experiment and seed (only train.steps, "
-          "train.checkpoint_every and train.progress may change), or allow the changes "
-          "explicitly (hps_train --resume-with-changes)");
+    if (!changed_settings_.empty() && !allow_changed_settings) {
+      std::string free;
+      for (const char* k : kFreeOnResume) free += std::string(free.empty() ? "" : ", ") + k;
+      throw std::runtime_error("checkpoint '" + (fs::path(out_) / "checkpoint").string() +
+                               "' was written with other settings (" + changed_settings_ +
+                               "); resume needs the same experiment and seed (only " + free +
+                               " may change), or allow the changes explicitly (hps_train "
+                               "--resume-with-changes)");
+    }
     loadCheckpoint();
-    if (!changed_settings_.empty()) {
-      // The run's record: from this step on it trained with the new settings.
+    if (!changed_settings_.empty())  // the run's record: from this step on, the new settings
       std::ofstream(fs::path(out_) / "resume_changes.txt", std::ios::app)
           << "high_level_steps " << steps_ << ": " << changed_settings_ << "\n";
-      std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
-    }
   } else {
     fs::remove(fs::path(out_) / "progress.csv");
     fs::remove(fs::path(out_) / "eval.csv");
-    std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
   }
+  if (!resumed || !changed_settings_.empty())
+    std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
 }
 
 void Trainer::progress(double ret, double succ) {
@@ -253,7 +257,6 @@ void Trainer::saveCheckpoint() {
   const fs::path tmp = dir / "state.pt.tmp";
   a.save_to(tmp.string());
   fs::rename(tmp, dir / "state.pt");
-  std::ofstream(dir / "config.yaml") << YAML::Dump(e_.raw) << "\n";
 }
 
 std::string Trainer::settingsChangedSinceCheckpoint() const {
@@ -262,7 +265,8 @@ std::string Trainer::settingsChangedSinceCheckpoint() const {
     return mlps_sim::settingsDifference(
         comparable(YAML::LoadFile((dir / "settings.yaml").string())),
         comparable(trajectorySettings(e_)));
-  // Checkpoints of older trees kept only the experiment as written (relative artifact paths).
+  // Checkpoints of older trees kept only config.yaml, the experiment as written (relative
+  // artifact paths).
   if (fs::exists(dir / "config.yaml"))
     return mlps_sim::settingsDifference(comparable(YAML::LoadFile((dir / "config.yaml").string())),
                                         comparable(e_.raw));
