@@ -3,7 +3,8 @@
 # FIRST+N-1) and counts, per barrier family and called skill, the calls that passed no barrier,
 # with how many of them ran the skill's whole duration (low_steps = the longest low_steps seen
 # for that skill). Prints the episodes solved, one line per (family, skill) with a wasted call and,
-# for HPS, how many calls the critic rated another skill above (pi_d stopped following Q there).
+# for HPS, how many calls the critic rated another skill above (pi_d stopped following Q there;
+# P-DQN calls its critic's argmax, so 0 there).
 # SKILL_DURATION=NAME=T replays them with skill NAME's calls of up to T steps (hps_trace
 # --skill-duration; the policy as trained).
 # Usage: [HPS_BIN=DIR] [SKILL_DURATION=box=500] scripts/wasted_calls.sh CONFIG ARTIFACT
@@ -30,7 +31,7 @@ cat "$tmp"/[0-9]*.txt | awk '
     fam = $5; gsub(/[()]/, "", fam); key = fam " " $7
     calls[key]++; if (steps > longest[$7]) longest[$7] = steps
     if (r + 0 <= 0) { wasted[key]++; wsteps[key, wasted[key]] = steps }
-    # hps_trace appends "pi_d NAME P ... q NAME Q ..." for HPS: is the called skill the one the critic rates highest?
+    # hps_trace appends "[pi_d NAME P ...] q NAME Q ..." for HPS and P-DQN: is the called skill the one the critic rates highest?
     for (i = 1; i <= NF; ++i) if ($i == "q") break
     if (i < NF) {
       best = ""; for (j = i + 1; j < NF; j += 2) { qv[$j] = $(j + 1) + 0; if (best == "" || qv[$j] > qv[best]) best = $j }

@@ -4,7 +4,8 @@
 
 namespace mlps_hps {
 
-std::unique_ptr<PamdpAgent> PdqnAgent::create(const AgentContext& ctx, const mlps_sim::ConfigReader& r) {
+std::unique_ptr<PamdpAgent> PdqnAgent::create(const AgentContext& ctx,
+                                              const mlps_sim::ConfigReader& r) {
   std::string algorithm = "pdqn";
   r.getChoice("algorithm", algorithm, {"pdqn"});
   PdqnConfig c;
@@ -76,6 +77,15 @@ Decision PdqnAgent::act(const std::vector<double>& state, bool explore) {
   return d;
 }
 
+std::vector<SkillValue> PdqnAgent::skillValues(const std::vector<double>& state) {
+  torch::NoGradGuard ng;
+  torch::Tensor sn = norm(toTensor(state));
+  torch::Tensor qs = q_->forward(torch::cat({sn, params(actor_, sn)}, 1)).reshape({K_});
+  std::vector<SkillValue> out(K_);
+  for (int k = 0; k < K_; ++k) out[k].q = qs[k].item<double>();
+  return out;
+}
+
 Losses PdqnAgent::update(const Batch& b) {
   Losses out;
   torch::Tensor sn = norm(b.s), sn2 = norm(b.s2);
@@ -83,8 +93,8 @@ Losses PdqnAgent::update(const Batch& b) {
   {
     torch::NoGradGuard ng;
     torch::Tensor q2 = q_target_->forward(torch::cat({sn2, params(actor_target_, sn2)}, 1));
-    target = cfg_.reward_scale * b.r +
-             cfg_.gamma * (1.0 - b.terminal) * std::get<0>(q2.max(1, true));
+    target =
+        cfg_.reward_scale * b.r + cfg_.gamma * (1.0 - b.terminal) * std::get<0>(q2.max(1, true));
   }
   torch::Tensor q_pred = q_->forward(torch::cat({sn, b.z}, 1)).gather(1, b.k.unsqueeze(1));
   torch::Tensor lq = 0.5 * torch::mse_loss(q_pred, target);

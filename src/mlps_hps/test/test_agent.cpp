@@ -1,6 +1,8 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mlps_hps/hps_agent.h"
 #include "mlps_hps/hyar_agent.h"
 #include "mlps_hps/pdqn_agent.h"
@@ -323,6 +325,26 @@ TEST(PdqnAgent, LearnsTheBestSkillAndParameterOfABandit) {
   ASSERT_EQ(d.z.size(), 2u);
   EXPECT_NEAR(d.z[0], 0.5, 0.2);
   EXPECT_NEAR(d.z[1], 0.0, 0.2);
+}
+
+TEST(PdqnAgent, SkillValuesAreTheCriticAtTheActorsParametersAndActTakesTheirArgmax) {
+  PdqnConfig cfg;
+  cfg.hidden = {64, 64};
+  PdqnAgent agent(context(), cfg);
+  at::Generator gen = at::detail::createCPUGenerator(5);
+  for (int i = 0; i < 50; ++i) {
+    Batch b = banditBatch(gen, 64);
+    b.z = torch::cat({torch::rand({64, 1}, gen) * 2 - 1, b.z}, 1);
+    agent.update(b);
+  }
+  for (const std::vector<double>& s : {std::vector<double>{1.0, 1.0}, {-0.5, 2.0}}) {
+    const std::vector<SkillValue> v = agent.skillValues(s);
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_TRUE(std::isnan(v[0].prob) && std::isnan(v[1].prob)) << "P-DQN has no pi_d";
+    const Decision d = agent.act(s, false);
+    EXPECT_EQ(d.k, v[1].q > v[0].q ? 1 : 0);
+    EXPECT_NEAR(v[d.k].q, d.q, 1e-4);
+  }
 }
 
 TEST(HyarAgent, VaeReconstructsParametersAndThePolicyFindsTheBanditOptimum) {

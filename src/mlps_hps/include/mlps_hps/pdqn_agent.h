@@ -27,10 +27,13 @@ struct PdqnConfig {
 class PdqnAgent : public AgentBase {
  public:
   PdqnAgent(const AgentContext& ctx, PdqnConfig cfg);
-  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
+  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx,
+                                            const mlps_sim::ConfigReader& r);
   std::string algorithm() const override { return "pdqn"; }
   Decision act(const std::vector<double>& state, bool explore) override;
   int storedZDim() const override { return dx_; }
+  // q: Q(s, x(s))[k], the values act's argmax picks from; prob NaN (no discrete distribution).
+  std::vector<SkillValue> skillValues(const std::vector<double>& state) override;
   Losses update(const Batch& batch) override;
   void onEnvStep() override { ++env_steps_; }
   double epsilon() const;

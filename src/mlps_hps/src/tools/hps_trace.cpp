@@ -4,9 +4,10 @@
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
 // --geometry also writes the task's layout. Draw both with scripts/plot_course.py. Prints the
 // episode's result and one line per call: the barrier it starts at (and its family, for a course),
-// skill, z, steps, reward, barriers passed after it, the env's reason and, for HPS, pi_d's
-// probability and the critic's Q of every skill at that state. --skill-duration as in
+// skill, z, steps, reward, barriers passed after it, the env's reason and the critic's Q of every
+// skill at that state (HPS and P-DQN; for HPS also pi_d's probability). --skill-duration as in
 // hps_eval: the same policy with skill NAME's calls of up to T low-level steps.
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -38,13 +39,16 @@ std::vector<std::string> barrierFamilies(const std::vector<mlps_hps::GeometryRow
 }
 
 // " pi_d goal 0.01 ... q goal 312.4 ...": the discrete policy's probabilities and the critic's
-// values of every skill at the call's state (nothing for an agent that does not report them).
+// values of every skill at the call's state (nothing for an agent that does not report them; no
+// pi_d for one without a discrete distribution, P-DQN).
 void printSkillValues(const std::vector<mlps_hps::SkillValue>& values,
                       const mlps_skills::SkillLibrary& skills) {
   if (values.empty()) return;
-  std::cout << " pi_d";
-  for (int k = 0; k < static_cast<int>(values.size()); ++k)
-    std::cout << ' ' << skills.info(k).name << ' ' << values[k].prob;
+  if (!std::isnan(values.front().prob)) {
+    std::cout << " pi_d";
+    for (int k = 0; k < static_cast<int>(values.size()); ++k)
+      std::cout << ' ' << skills.info(k).name << ' ' << values[k].prob;
+  }
   std::cout << " q";
   for (int k = 0; k < static_cast<int>(values.size()); ++k)
     std::cout << ' ' << skills.info(k).name << ' ' << values[k].q;
