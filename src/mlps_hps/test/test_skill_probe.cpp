@@ -54,6 +54,23 @@ TEST(SkillProbe, ReplaysThePrefixThenTriesEveryGridZFromTheSameState) {
   }
 }
 
+// hps_probe --skill-duration NAME=T probes the experiment with NAME's calls cut at T steps.
+TEST(SkillProbe, ASkillDurationOverrideLimitsEveryGridCall) {
+  torch::set_num_threads(1);
+  Experiment e = loadExperiment(kFixtureConfig);
+  auto tp = makeTpamdp(e);
+  const auto task = experimentTask(e, tp->env().family());
+  auto agent = loadArtifact(kFixture, e.tpamdp.state, agentContext(e, *tp));
+  const int k0 = traceEpisode(*tp, *agent, task, kSeed).calls.at(0).k;  // passes barrier 0
+  ASSERT_GT(probeSkill(*tp, task, kSeed, {}, k0, 3).advanced, 0);
+
+  const std::string name = tp->skills().info(k0).name;
+  auto tp_cut = makeTpamdp(withSkillDurations(e, {{name, 2}}));
+  const ProbeResult r = probeSkill(*tp_cut, task, kSeed, {}, k0, 3);
+  EXPECT_EQ(r.advanced, 0) << name << " cannot pass a barrier in 2 steps";
+  for (const auto& p : r.points) EXPECT_LE(p.step.low_steps, 2);
+}
+
 TEST(SkillProbe, RejectsBadSkillsAndZLengths) {
   torch::set_num_threads(1);
   Experiment e = loadExperiment(kFixtureConfig);

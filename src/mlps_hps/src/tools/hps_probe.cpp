@@ -1,16 +1,19 @@
 // hps_probe --config config/hps/<experiment>.yaml --skill K [--grid N] [--seed S]
-//           [--call k:u0,u1 ...]
+//           [--call k:u0,u1 ...] [--skill-duration NAME=T ...]
 // Replays the --call prefix (skill k with unit z u in [-1, 1]^d, in order) from the episode's
 // reset, then runs skill K with every z of an N-per-dimension grid over [-1, 1]^d from the state
 // the prefix reached, and prints each outcome and how many grid z passed a barrier
 // (mlps_hps/skill_probe.h). Example: can the bridge skill pass barrier 1 of the 2-barrier course
 // after the goal skill passed barrier 0 with z_unit (-0.5, 0)?
 //   hps_probe --config config/hps/point_course_2b_learned.yaml --call 0:-0.5,0 --skill 1
+// --skill-duration as in hps_eval: skill NAME's calls (prefix and grid) run up to T low-level
+// steps, e.g. would a longer box call pass the barrier?
 #include <iostream>
 #include <sstream>
 #include <string>
 
 #include "mlps_hps/experiment.h"
+#include "mlps_hps/policy_run.h"
 #include "mlps_hps/skill_probe.h"
 #include "mlps_skills/command_line.h"
 #include "mlps_skills/threads.h"
@@ -47,14 +50,19 @@ int main(int argc, char** argv) {
   int skill = -1, grid = 5;
   unsigned long long seed = 12345;  // hps_eval's default
   std::vector<std::string> calls;
+  std::vector<std::pair<std::string, int>> durations;
   mlps_skills::CommandLine cli("hps_probe",
                                "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
-                               "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...]");
+                               "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...] "
+                               "[--skill-duration NAME=T ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.number("--skill", &skill, 0, 1000, /*required=*/true);
   cli.number("--grid", &grid, 1, 1000);
   cli.number("--seed", &seed);
   cli.texts("--call", &calls);
+  cli.each("--skill-duration", [&durations](const std::string& v) {
+    durations.push_back(mlps_hps::parseSkillDuration(v));
+  });
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   std::vector<mlps_hps::ProbeCall> prefix;
   try {
@@ -65,9 +73,12 @@ int main(int argc, char** argv) {
   }
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(config);
+    mlps_hps::ExperimentRun run = mlps_hps::openExperiment(
+        mlps_hps::withSkillDurations(mlps_hps::loadExperiment(config), durations));
     auto& tp = run.tpamdp;
     const mlps_hps::ProbeResult r = mlps_hps::probeSkill(*tp, run.task, seed, prefix, skill, grid);
+    for (const auto& [name, steps] : durations)
+      std::cout << "skill_duration_" << name << " " << steps << "\n";
     std::cout << "prefix " << prefix.size() << " calls, barriers " << r.barriers_before;
     printVec("state", r.after_prefix.state);
     std::cout << "\n";
