@@ -15,12 +15,17 @@ const std::string kFixture = std::string(MLPS_HPS_FIXTURES) + "/point_course_2b_
 const std::string kFixtureConfig = std::string(MLPS_HPS_FIXTURES) + "/point_course_2b_small.yaml";
 const std::uint64_t kSeed = 12345;
 
-TEST(SkillProbe, ReplaysThePrefixThenTriesEveryGridZFromTheSameState) {
-  torch::set_num_threads(1);
+// The fixture's experiment and task, and its trained agent, whose greedy episode solves them.
+class SkillProbe : public ::testing::Test {
+ protected:
+  void SetUp() override { torch::set_num_threads(1); }
   Experiment e = loadExperiment(kFixtureConfig);
-  auto tp = makeTpamdp(e);
-  const auto task = experimentTask(e, tp->env().family());
-  auto agent = loadArtifact(kFixture, e.tpamdp.state, agentContext(e, *tp));
+  std::unique_ptr<Tpamdp> tp = makeTpamdp(e);
+  mlps_sim::TaskParams task = experimentTask(e, tp->env().family());
+  std::unique_ptr<PamdpAgent> agent = loadArtifact(kFixture, e.tpamdp.state, agentContext(e, *tp));
+};
+
+TEST_F(SkillProbe, ReplaysThePrefixThenTriesEveryGridZFromTheSameState) {
   const EpisodeTrace t = traceEpisode(*tp, *agent, task, kSeed);
   ASSERT_TRUE(t.success);
   ASSERT_EQ(t.calls.size(), 2u);
@@ -55,12 +60,7 @@ TEST(SkillProbe, ReplaysThePrefixThenTriesEveryGridZFromTheSameState) {
 }
 
 // hps_probe --skill-duration NAME=T probes the experiment with NAME's calls cut at T steps.
-TEST(SkillProbe, ASkillDurationOverrideLimitsEveryGridCall) {
-  torch::set_num_threads(1);
-  Experiment e = loadExperiment(kFixtureConfig);
-  auto tp = makeTpamdp(e);
-  const auto task = experimentTask(e, tp->env().family());
-  auto agent = loadArtifact(kFixture, e.tpamdp.state, agentContext(e, *tp));
+TEST_F(SkillProbe, ASkillDurationOverrideLimitsEveryGridCall) {
   const int k0 = traceEpisode(*tp, *agent, task, kSeed).calls.at(0).k;  // passes barrier 0
   ASSERT_GT(probeSkill(*tp, task, kSeed, {}, k0, 3).advanced, 0);
 
@@ -71,11 +71,7 @@ TEST(SkillProbe, ASkillDurationOverrideLimitsEveryGridCall) {
   for (const auto& p : r.points) EXPECT_LE(p.step.low_steps, 2);
 }
 
-TEST(SkillProbe, RejectsBadSkillsAndZLengths) {
-  torch::set_num_threads(1);
-  Experiment e = loadExperiment(kFixtureConfig);
-  auto tp = makeTpamdp(e);
-  const auto task = experimentTask(e, tp->env().family());
+TEST_F(SkillProbe, RejectsBadSkillsAndZLengths) {
   EXPECT_THROW(probeSkill(*tp, task, kSeed, {}, tp->numSkills(), 3), std::invalid_argument);
   EXPECT_THROW(probeSkill(*tp, task, kSeed, {{-1, {}}}, 0, 3), std::invalid_argument);
   const int dim = tp->skills().info(0).z_dim;
