@@ -15,7 +15,9 @@
 #                         train.goal600.<method>.wall_s over the 600-iteration goal skill
 #                         (docs/results/hps_10b3c_goal600/ and hps_10b3c_goal600_cmp/);
 #                         train.onecoin[_gather1c[_goal600]|15[_boxgentle[_60k|_time[_60k]|_idle5[_60k]]]].<method>.wall_s on
-#                         the one-coin courses (60k: the wall time of the extension from 30k)
+#                         the one-coin courses (60k: the wall time of the extension from 30k;
+#                         onecoin_fkl[_goal_b5], onecoin_gather1c_goal_b5, onecoin_pdqn_90k: the
+#                         forward KL, the beta-5 goal skill, P-DQN's extension from 30k to 90k)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -45,6 +47,10 @@ hps_wall docs/results/hps_10b3c_goal600_cmp "goal600."
 hps_wall docs/results/hps_10b3c_one_coin_learned_comparisons "onecoin."  # the paper's one-coin course
 hps_wall docs/results/hps_10b3c_one_coin_gather1c "onecoin_gather1c."    # over the gather-one-coin skill
 hps_wall docs/results/hps_10b3c_one_coin_gather1c_goal600 "onecoin_gather1c_goal600."  # and goal_600 / goal_opml_600
+hps_wall docs/results/hps_10b3c_one_coin_forward_kl "onecoin_fkl."  # pi_d fitted by the forward KL
+hps_wall docs/results/hps_10b3c_one_coin_forward_kl_goal_b5 "onecoin_fkl_goal_b5."  # over goal_b5 (section 5)
+hps_wall docs/results/hps_10b3c_one_coin_gather1c_goal_b5 "onecoin_gather1c_goal_b5."  # the same, reverse KL
+hps_wall docs/results/hps_10b3c_one_coin_pdqn_90k "onecoin_pdqn_90k."  # P-DQN, the extension 30k -> 90k
 hps_wall docs/results/hps_15b4c_one_coin_learned_comparisons "onecoin15."
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle "onecoin15_boxgentle."          # box at 3/4 force
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_60k "onecoin15_boxgentle_60k."  # the same to 60k calls

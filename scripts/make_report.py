@@ -158,6 +158,38 @@ def spearman(a, b):
     return float(np.corrcoef(ra, rb)[0, 1])
 
 
+def latent_order(d, name):
+    """From a run's z_collected.csv (the posterior z of the training tasks; the hidden parameter
+    is its column before z0): the rank correlation of latent distance with hidden-parameter
+    distance over all pairs of samples, and the best single z dimension's |Spearman| with the
+    parameter, reported as embedding.<name>.*, with the iterations in which the DTW smoothness
+    term acted (metrics.csv). Returns (hidden, z, rho, best)."""
+    r = rows(os.path.join(d, "z_collected.csv"))
+    column = list(r[0].keys())[list(r[0].keys()).index("z0") - 1]
+    hidden = np.array([float(x[column]) for x in r])
+    z = np.array([[float(x["z0"]), float(x["z1"])] for x in r])
+    i, j = np.triu_indices(len(hidden), 1)
+    rho = spearman(np.abs(hidden[i] - hidden[j]), np.linalg.norm(z[i] - z[j], axis=1))
+    best = max(abs(spearman(hidden, z[:, 0])), abs(spearman(hidden, z[:, 1])))
+    report("embedding.%s.distance_spearman" % name, "%.2f" % rho)
+    report("embedding.%s.best_dim_abs_spearman" % name, "%.2f" % best)
+    metrics = os.path.join(d, "metrics.csv")
+    if os.path.exists(metrics):
+        m = rows(metrics)
+        report("embedding.%s.dtw_active_iterations" % name,
+               "%d of %d" % (sum(float(x["dtw_active"]) > 0 for x in m), len(m)))
+    return hidden, z, rho, best
+
+
+def embedding_mlps_vs_opml(results):
+    """The same numbers for the other skills trained with and without the smoothness loss
+    (bridge: wind; gather-one-coin: the first coin's x), section 1."""
+    for s in ("bridge", "bridge_opml", "gather_one_coin", "gather_one_coin_opml"):
+        d = os.path.join(results, "skills", s)
+        if os.path.exists(os.path.join(d, "z_collected.csv")):
+            latent_order(d, s)
+
+
 def embedding(results, figures):
     # the shipped goal skills (beta 1 and 0, 300 and 600 iterations) and the smoothness
     # experiment's beta-5 one (section 5)
@@ -172,25 +204,12 @@ def embedding(results, figures):
         return
     fig, axes = plt.subplots(1, len(pairs), figsize=(5 * len(pairs), 4), squeeze=False)
     for ax, s in zip(axes[0], pairs):
-        r = rows(os.path.join(sources[s], "z_collected.csv"))
-        door = np.array([float(x["door_x"]) for x in r])
-        z = np.array([[float(x["z0"]), float(x["z1"])] for x in r])
-        sc = ax.scatter(z[:, 0], z[:, 1], c=door, cmap="viridis", s=25)
+        hidden, z, rho, best = latent_order(sources[s], s)
+        sc = ax.scatter(z[:, 0], z[:, 1], c=hidden, cmap="viridis", s=25)
         fig.colorbar(sc, ax=ax, label="door x (hidden)")
-        # How well latent distance tracks hidden-parameter distance, over all pairs of samples.
-        i, j = np.triu_indices(len(door), 1)
-        rho = spearman(np.abs(door[i] - door[j]), np.linalg.norm(z[i] - z[j], axis=1))
-        best = max(abs(spearman(door, z[:, 0])), abs(spearman(door, z[:, 1])))
         ax.set_title("%s: rank corr. of distances %.2f" % (s, rho))
         ax.set_xlabel("z0")
         ax.set_ylabel("z1")
-        report("embedding.%s.distance_spearman" % s, "%.2f" % rho)
-        report("embedding.%s.best_dim_abs_spearman" % s, "%.2f" % best)
-        metrics = os.path.join(sources[s], "metrics.csv")
-        if os.path.exists(metrics):  # iterations in which the DTW smoothness term acted
-            m = rows(metrics)
-            report("embedding.%s.dtw_active_iterations" % s,
-                   "%d of %d" % (sum(float(x["dtw_active"]) > 0 for x in m), len(m)))
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "embedding_goal.png"), dpi=120)
     plt.close(fig)
@@ -282,6 +301,15 @@ COMPARISONS = [
     # MLPS+HPS and OPML+HPS there with pi_d fitted by the forward KL (discrete_loss forward_kl)
     ("hps_10b3c_one_coin_forward_kl", "hps10onecoinforwardkl",
      "gather-one-coin barriers and skill, discrete_loss forward_kl", "10b-3c"),
+    # the smoothness experiment there: the same runs over the goal skill trained with beta 5
+    # (artifacts/point/goal_b5), with either discrete loss
+    ("hps_10b3c_one_coin_forward_kl_goal_b5", "hps10onecoinforwardklgoalb5",
+     "gather-one-coin barriers and skill, goal skill beta 5, discrete_loss forward_kl", "10b-3c"),
+    ("hps_10b3c_one_coin_gather1c_goal_b5", "hps10onecoingather1cgoalb5",
+     "gather-one-coin barriers and skill, goal skill beta 5", "10b-3c"),
+    # P-DQN of hps_10b3c_one_coin_gather1c continued from 30k to 90k calls
+    ("hps_10b3c_one_coin_pdqn_90k", "hps10onecoinpdqn90k",
+     "gather-one-coin barriers and skill, P-DQN to 90k calls", "10b-3c"),
     ("hps_15b4c_one_coin_learned_comparisons", "hps15onecoin",
      "gather-one-coin barriers, MLPS skills", "15b-4c"),
     ("hps_15b4c_one_coin_gather1c", "hps15onecoingather1c",
@@ -352,6 +380,49 @@ def mlps_vs_opml(results):
         report("hps10onecoin.mlps_vs_opml.fisher_one_sided_p", "%.3f" % fisher_one_sided(*m, *o))
 
 
+def smoothness_hps(results):
+    """Section 5 on the paper's 10b-3c: final policies solving it over the goal skills with beta 0
+    (goal_opml), 1 (goal) and 5 (goal_b5), with either discrete loss, and Fisher's one-sided test
+    of beta 1 and 5 together against beta 0."""
+    for loss, base, b5, suffix in (("reverse_kl", "hps_10b3c_one_coin_gather1c",
+                                    "hps_10b3c_one_coin_gather1c_goal_b5", ""),
+                                   ("forward_kl", "hps_10b3c_one_coin_forward_kl",
+                                    "hps_10b3c_one_coin_forward_kl_goal_b5", "_fkl")):
+        method = "epsgreedy_h20_g90" + suffix
+        beta = {0: final_policies_solving(results, [(base, "opml_" + method)]),
+                1: final_policies_solving(results, [(base, method)]),
+                5: final_policies_solving(results, [(b5, method)])}
+        if not beta[5][1]:
+            continue
+        report("smoothness.hps10onecoin.%s.final_policies_solving" % loss,
+               ", ".join("beta %d %d of %d" % (b, *v) for b, v in beta.items()))
+        smooth = (beta[1][0] + beta[5][0], beta[1][1] + beta[5][1])
+        report("smoothness.hps10onecoin.%s.beta_1_and_5_vs_0_fisher_one_sided_p" % loss,
+               "%.3f" % fisher_one_sided(*smooth, *beta[0]))
+
+
+def pdqn_vs_hps(results, figures):
+    """P-DQN continued to 90k calls beside HPS's 30k-call runs on the paper's 10b-3c (the same
+    task, skills, episodes and gamma; section 3): how many calls each needs to solve it."""
+    hps = runs_of(os.path.join(results, "hps_10b3c_one_coin_gather1c")).get("epsgreedy_h20_g90", [])
+    pdqn = runs_of(os.path.join(results, "hps_10b3c_one_coin_pdqn_90k")).get("pdqn_h20_g90", [])
+    if not (hps and pdqn):
+        return
+    first = lambda p: next((int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0), None)
+    hps_first, pdqn_first = [first(p) for p in hps], [first(p) for p in pdqn]
+    # a run that never solved it counts as infinitely slow in the median
+    median = lambda v: float(np.median([x if x is not None else math.inf for x in v]))
+    report("hps10onecoin.pdqn_vs_hps.median_first_solved", "HPS %g (%d seeds), P-DQN %g (%d seeds)"
+           % (median(hps_first), len(hps), median(pdqn_first), len(pdqn)))
+    report("hps10onecoin.pdqn_vs_hps.pdqn_seeds_solved_by_90k", "%d of %d" % (
+        sum(x is not None for x in pdqn_first), len(pdqn)))
+    out = os.path.join(figures, "hps_10b3c_one_coin_pdqn_vs_hps_success.png")
+    subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), "HPS=" + ",".join(hps),
+                    "P-DQN=" + ",".join(pdqn), "--metric", "success_rate", "--out", out, "--title",
+                    "point course 10b-3c (gather-one-coin), HPS 30k and P-DQN 90k calls"],
+                   check=True, stdout=subprocess.DEVNULL)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -362,10 +433,13 @@ def main():
         comparisons(a.results, a.figures, name, prefix, skills, course)
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
+    embedding_mlps_vs_opml(a.results)
     gather_tasks(a.results)
     gather_one_coin_900(a.results)
     box_action_scale(a.results)
     mlps_vs_opml(a.results)
+    smoothness_hps(a.results)
+    pdqn_vs_hps(a.results, a.figures)
     print("figures in %s" % a.figures)
 
 
