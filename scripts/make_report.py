@@ -190,6 +190,24 @@ def embedding_mlps_vs_opml(results):
             latent_order(d, s)
 
 
+def skills_eval(results):
+    """mlps_eval of the skills trained with and without the smoothness loss or with beta 5
+    (sections 1 and 5), from docs/results/skills_eval/<skill>_{eval20,eval50,tasks200_seed2,tasks200_seed3}.txt."""
+    d = os.path.join(results, "skills_eval")
+    rate = lambda f: float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1))
+    for f in sorted(glob.glob(os.path.join(d, "*_eval*.txt"))):
+        m = re.match(r"(.+)_eval(\d+)\.txt$", os.path.basename(f))
+        report("skills_eval.%s.meta_test_%s" % m.groups(), "%.3f" % rate(f))
+        cov = re.search(r"coverage ([0-9.]+)", open(f).read())
+        if cov:
+            report("skills_eval.%s.sweep_coverage_%s" % m.groups(), cov.group(1))
+    for f in sorted(glob.glob(os.path.join(d, "*_tasks200_seed2.txt"))):
+        name = os.path.basename(f)[:-len("_tasks200_seed2.txt")]
+        other = f.replace("_seed2.txt", "_seed3.txt")
+        if os.path.exists(other):
+            report("skills_eval.%s.meta_test_400" % name, "%.4f" % np.mean([rate(f), rate(other)]))
+
+
 def embedding(results, figures):
     # the shipped goal skills (beta 1 and 0, 300 and 600 iterations) and the smoothness
     # experiment's beta-5 one (section 5)
@@ -434,6 +452,7 @@ def main():
     meta_test(a.results, a.figures)
     embedding(a.results, a.figures)
     embedding_mlps_vs_opml(a.results)
+    skills_eval(a.results)
     gather_tasks(a.results)
     gather_one_coin_900(a.results)
     box_action_scale(a.results)
