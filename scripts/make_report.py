@@ -398,7 +398,7 @@ def mlps_vs_opml(results):
         report("hps10onecoin.mlps_vs_opml.fisher_one_sided_p", "%.3f" % fisher_one_sided(*m, *o))
 
 
-def smoothness_hps(results):
+def smoothness_hps(results, figures):
     """Section 5 on the paper's 10b-3c: final policies solving it over the goal skills with beta 0
     (goal_opml), 1 (goal) and 5 (goal_b5), with either discrete loss, and Fisher's one-sided test
     of beta 1 and 5 together against beta 0."""
@@ -412,6 +412,15 @@ def smoothness_hps(results):
                 5: final_policies_solving(results, [(b5, method)])}
         if not beta[5][1]:
             continue
+        files = {0: runs_of(os.path.join(results, base)).get("opml_" + method, []),
+                 1: runs_of(os.path.join(results, base)).get(method, []),
+                 5: runs_of(os.path.join(results, b5)).get(method, [])}
+        subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"),
+                        *["beta %d=%s" % (b, ",".join(f)) for b, f in files.items()],
+                        "--metric", "success_rate",
+                        "--out", os.path.join(figures, "smoothness_hps10onecoin_%s.png" % loss),
+                        "--title", "paper's 10b-3c, goal skills by smoothness weight beta, %s" % loss],
+                       check=True, stdout=subprocess.DEVNULL)
         report("smoothness.hps10onecoin.%s.final_policies_solving" % loss,
                ", ".join("beta %d %d of %d" % (b, *v) for b, v in beta.items()))
         smooth = (beta[1][0] + beta[5][0], beta[1][1] + beta[5][1])
@@ -457,7 +466,7 @@ def main():
     gather_one_coin_900(a.results)
     box_action_scale(a.results)
     mlps_vs_opml(a.results)
-    smoothness_hps(a.results)
+    smoothness_hps(a.results, a.figures)
     pdqn_vs_hps(a.results, a.figures)
     print("figures in %s" % a.figures)
 
