@@ -68,6 +68,24 @@ def runs_of(d):
     return runs
 
 
+def success_rate_of(f):
+    """The success rate an mlps_eval output file reports (its first "success rate X")."""
+    return float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1))
+
+
+def meta_test_400(stem):
+    """The mean success of <stem>_tasks200_seed2.txt and _seed3.txt (mlps_eval's 400 report tasks),
+    or None if either is missing."""
+    files = ["%s_tasks200_seed%d.txt" % (stem, s) for s in (2, 3)]
+    return np.mean([success_rate_of(f) for f in files]) if all(map(os.path.exists, files)) else None
+
+
+def first_solved(eval_csv):
+    """The first high-level step whose evaluation solved the course, or None."""
+    return next((int(r["high_level_steps"]) for r in rows(eval_csv) if float(r["success_rate"]) >= 1.0),
+                None)
+
+
 def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", skills="scripted skills",
                 course="10b-3c"):
     d = os.path.join(results, name)
@@ -95,11 +113,9 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
             report("%s.%s.eval20_%s" % (prefix, m, k), "%.2f +- %.2f" % (np.mean(v), np.std(v)))
             report("%s.%s.eval20_%s_per_seed" % (prefix, m, k), ",".join("%g" % x for x in v))
         # first high-level step at which the 5-episode evaluation solved the course, per seed
-        first = []
-        for p in runs[m]:
-            hit = [int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0]
-            first.append(str(hit[0]) if hit else "never")
-        report("%s.%s.first_solved_step" % (prefix, m), ",".join(first))
+        first = [first_solved(p) for p in runs[m]]
+        report("%s.%s.first_solved_step" % (prefix, m),
+               ",".join(str(x) if x is not None else "never" for x in first))
         # per run one row per step (hps_train repeats its final evaluation as the last row)
         late = [r for p in runs[m] for r in {x["high_level_steps"]: x for x in rows(p)}.values()
                 if int(r["high_level_steps"]) >= LATE_STEP]
@@ -194,18 +210,17 @@ def skills_eval(results):
     """mlps_eval of the skills trained with and without the smoothness loss or with beta 5
     (sections 1 and 5), from docs/results/skills_eval/<skill>_{eval20,eval50,tasks200_seed2,tasks200_seed3}.txt."""
     d = os.path.join(results, "skills_eval")
-    rate = lambda f: float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1))
     for f in sorted(glob.glob(os.path.join(d, "*_eval*.txt"))):
         m = re.match(r"(.+)_eval(\d+)\.txt$", os.path.basename(f))
-        report("skills_eval.%s.meta_test_%s" % m.groups(), "%.3f" % rate(f))
+        report("skills_eval.%s.meta_test_%s" % m.groups(), "%.3f" % success_rate_of(f))
         cov = re.search(r"coverage ([0-9.]+)", open(f).read())
         if cov:
             report("skills_eval.%s.sweep_coverage_%s" % m.groups(), cov.group(1))
     for f in sorted(glob.glob(os.path.join(d, "*_tasks200_seed2.txt"))):
-        name = os.path.basename(f)[:-len("_tasks200_seed2.txt")]
-        other = f.replace("_seed2.txt", "_seed3.txt")
-        if os.path.exists(other):
-            report("skills_eval.%s.meta_test_400" % name, "%.4f" % np.mean([rate(f), rate(other)]))
+        stem = f[:-len("_tasks200_seed2.txt")]
+        rate = meta_test_400(stem)
+        if rate is not None:
+            report("skills_eval.%s.meta_test_400" % os.path.basename(stem), "%.4f" % rate)
 
 
 def embedding(results, figures):
@@ -269,11 +284,10 @@ def gather_one_coin_900(results):
     d = os.path.join(results, "gather_one_coin_900")
     for sel in sorted(glob.glob(os.path.join(d, "*_tasks100_seed1.txt"))):
         name = os.path.basename(sel)[:-len("_tasks100_seed1.txt")]
-        rate = lambda f: float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1))
-        report("gather_one_coin_900.%s.select_100" % name, "%.3f" % rate(sel))
-        test = [os.path.join(d, "%s_tasks200_seed%d.txt" % (name, s)) for s in (2, 3)]
-        if all(os.path.exists(f) for f in test):
-            report("gather_one_coin_900.%s.meta_test_400" % name, "%.4f" % np.mean([rate(f) for f in test]))
+        report("gather_one_coin_900.%s.select_100" % name, "%.3f" % success_rate_of(sel))
+        rate = meta_test_400(os.path.join(d, name))
+        if rate is not None:
+            report("gather_one_coin_900.%s.meta_test_400" % name, "%.4f" % rate)
 
 
 def box_action_scale(results):
@@ -286,7 +300,7 @@ def box_action_scale(results):
         for split in ("select", "test"):
             files = sorted(glob.glob(os.path.join(d, "%s_s*_%s.txt" % (variant, split))),
                            key=lambda f: int(re.search(r"_s([0-9]+)_", f).group(1)))
-            rates = [float(re.search(r"success rate ([0-9.]+)", open(f).read()).group(1)) for f in files]
+            rates = [success_rate_of(f) for f in files]
             if rates:
                 report("box.%s.%s_200" % (variant, split), ", ".join("%.3f" % r for r in rates))
                 report("box.%s.%s_200_mean" % (variant, split), "%.3f" % np.mean(rates))
@@ -369,14 +383,15 @@ COMPARISONS = [
 ]
 
 
+def solved_of(eval_csvs):
+    """(solved, runs) over the final policies of these runs (hps_eval, 20 episodes: success 1)."""
+    return (sum(float(key_values(p.replace("_eval.csv", "_eval20.txt"))["success_rate"]) >= 1.0
+                for p in eval_csvs), len(eval_csvs))
+
+
 def final_policies_solving(results, pairs):
-    """(solved, runs) over the final policies (hps_eval, 20 episodes: success 1) of (dir, method)."""
-    solved = runs = 0
-    for d, method in pairs:
-        for p in runs_of(os.path.join(results, d)).get(method, []):
-            runs += 1
-            solved += float(key_values(p.replace("_eval.csv", "_eval20.txt"))["success_rate"]) >= 1.0
-    return solved, runs
+    """solved_of the runs of each (dir, method)."""
+    return solved_of([p for d, method in pairs for p in runs_of(os.path.join(results, d)).get(method, [])])
 
 
 def fisher_one_sided(a_solved, a_runs, b_solved, b_runs):
@@ -407,14 +422,12 @@ def smoothness_hps(results, figures):
                                    ("forward_kl", "hps_10b3c_one_coin_forward_kl",
                                     "hps_10b3c_one_coin_forward_kl_goal_b5", "_fkl")):
         method = "epsgreedy_h20_g90" + suffix
-        beta = {0: final_policies_solving(results, [(base, "opml_" + method)]),
-                1: final_policies_solving(results, [(base, method)]),
-                5: final_policies_solving(results, [(b5, method)])}
-        if not beta[5][1]:
-            continue
-        files = {0: runs_of(os.path.join(results, base)).get("opml_" + method, []),
-                 1: runs_of(os.path.join(results, base)).get(method, []),
+        base_runs = runs_of(os.path.join(results, base))
+        files = {0: base_runs.get("opml_" + method, []), 1: base_runs.get(method, []),
                  5: runs_of(os.path.join(results, b5)).get(method, [])}
+        if not files[5]:
+            continue
+        beta = {b: solved_of(f) for b, f in files.items()}
         subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"),
                         *["beta %d=%s" % (b, ",".join(f)) for b, f in files.items()],
                         "--metric", "success_rate",
@@ -435,8 +448,7 @@ def pdqn_vs_hps(results, figures):
     pdqn = runs_of(os.path.join(results, "hps_10b3c_one_coin_pdqn_90k")).get("pdqn_h20_g90", [])
     if not (hps and pdqn):
         return
-    first = lambda p: next((int(r["high_level_steps"]) for r in rows(p) if float(r["success_rate"]) >= 1.0), None)
-    hps_first, pdqn_first = [first(p) for p in hps], [first(p) for p in pdqn]
+    hps_first, pdqn_first = [first_solved(p) for p in hps], [first_solved(p) for p in pdqn]
     # a run that never solved it counts as infinitely slow in the median
     median = lambda v: float(np.median([x if x is not None else math.inf for x in v]))
     report("hps10onecoin.pdqn_vs_hps.median_first_solved", "HPS %g (%d seeds), P-DQN %g (%d seeds)"
