@@ -6,8 +6,10 @@
 # 2 hamacher(1 - opening, near) + 8 pressed within 0.05 of the tip.
 horizon: 500
 end_on_success: true
+# MetaWorld's button range (y [0.58, 0.68]) widened to cover make_coffee's buttons, which stand
+# at its push goal (y [0.70, 0.75]). Test CoffeeRanges.*.
 button_x_range: [-0.1, 0.1]
-button_y_range: [0.58, 0.68]
+button_y_range: [0.58, 0.76]
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
   mug_radius: 0.03
   mug_half_height: 0.035          # the mug centre (its observed position) rests at this height

@@ -1,14 +1,19 @@
 # coffee_pull (MetaWorld coffee-pull-v2, hand starting above the mug): pull the mug from under
-# the machine to a goal in front of it. Hidden parameters goal_x, goal_y ~ U(ranges). The
-# machine stands at a fixed place (scenes compile per task, so it cannot follow a per-episode
-# mug start); the mug starts under its spout (machine + (0, -0.22)) +- mug_noise.
+# the machine to a goal in front of it. Task parameters goal_x, goal_y, spout_x, spout_y ~
+# U(ranges): the mug starts under the spout +- mug_noise (a push leaves it within 0.07 of its
+# goal), at least min_separation from the goal; the machine stands at spout + (0, 0.22). The
+# spout ranges over coffee_push's goal range, since make_coffee and coffee_smooth pull the mug
+# from wherever a push left it; the goal ranges cover their pull targets (test
+# CoffeeRanges.*).
 # Read by mlps_sim::CoffeePullFamily::create. Observation and reward as coffee_push.
 horizon: 500
 end_on_success: true
 goal_x_range: [-0.1, 0.1]
 goal_y_range: [0.55, 0.65]
-machine: [0.0, 0.945]             # spout at (0, 0.725): the centre of push's goal range
-mug_noise: 0.01
+spout_x_range: [-0.1, 0.1]        # = coffee_push's goal range
+spout_y_range: [0.70, 0.79]
+mug_noise: 0.05
+min_separation: 0.1
 observe_goal: false
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
   mug_radius: 0.03

@@ -5,10 +5,14 @@
 # + 1 + 5 in_place near the mug with the gripper open, 10 at the goal (ENVIRONMENTS.md).
 horizon: 500
 end_on_success: true              # false: run to the horizon as MetaWorld does
-goal_x_range: [-0.05, 0.05]
-goal_y_range: [0.70, 0.75]
-mug_x_range: [-0.1, 0.1]          # per-episode mug start ~ U(ranges) ...
-mug_y_range: [0.55, 0.65]
+# The goal range covers make_coffee's push goals (MetaWorld's x [-0.05, 0.05], y [0.70, 0.75])
+# and coffee_smooth's push targets (x [-0.1, 0.1], y [0.72, 0.79]); the mug start range covers
+# their mug starts: make_coffee's (x [-0.1, 0.1], y [0.55, 0.65]) and wherever a pull left the
+# mug in coffee_smooth (within 0.07 of a pull target). Test CoffeeRanges.*.
+goal_x_range: [-0.1, 0.1]
+goal_y_range: [0.70, 0.79]
+mug_x_range: [-0.17, 0.17]        # per-episode mug start ~ U(ranges) ...
+mug_y_range: [0.50, 0.71]
 min_separation: 0.15              # ... at least this far from the goal
 observe_goal: false               # the goal is the hidden parameter: MLPS infers it from reward
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)

@@ -1,16 +1,17 @@
 # coffee_smooth (paper App.: push and pull the mug to 12 targets moving smoothly from
 # [0.9, 0.57, 0] to [-0.9, 0.64, 0]). Our choice, scaled to our table (|x| <= 0.5, push/pull x
 # ranges +-0.1): subtask i (from 0) alternates push (even i) and pull (odd i); the pull targets
-# lie on the line from start to end (x 0.15 -> -0.15, y 0.57 -> 0.64: the paper's y, its x
-# divided by 6), each push target is the same point + (0, push_offset_y) (y 0.72 -> 0.79), so
-# consecutive targets are >= 0.15 apart (more than mug_success). The mug starts at start, the
+# lie on the line from start to end (x 0.1 -> -0.1, y 0.57 -> 0.64: the paper's y, its x
+# divided by 9, so that they lie in coffee_pull's goal range), each push target is the same
+# point + (0, push_offset_y) (y 0.72 -> 0.79), so consecutive targets are >= 0.15 apart (more
+# than mug_success). The mug starts at start, the
 # hand above it; no machine. No hidden parameter (ParamSpec dim 0). Observation: hand, grip,
 # mug, mug_quat, subtask (one-hot push, pull), subtasks_done. Read by
 # mlps_sim::CoffeeSmoothFamily::create.
 horizon: 6000                     # 12 subtasks x 500
 n_targets: 12
-start: [0.15, 0.57]
-end: [-0.15, 0.64]
+start: [0.1, 0.57]
+end: [-0.1, 0.64]
 push_offset_y: 0.15
 reward: sparse                    # sparse | dense
 per_subtask_reward: 5.0

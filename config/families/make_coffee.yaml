@@ -2,9 +2,9 @@
 # mug, pull it to the target. `seed` fixes the hidden parameters (mug start, push goal -> machine
 # and button, pull target) drawn from the ranges below, and with shuffle_order the order (kept
 # physical: push before button before pull), so the family itself has none (ParamSpec dim 0).
-# The hand starts above the mug when the first subtask is push or pull. Note: the button then
-# sits at the push goal + (0, 0, 0.3), i.e. y in [0.70, 0.75], outside coffee_button's training
-# range [0.58, 0.68] (the ranges are MetaWorld's, which do not line up either).
+# The hand starts above the mug when the first subtask is push or pull. The button sits at the
+# push goal + (0, 0, 0.3); coffee_push, coffee_pull and coffee_button's ranges cover every
+# placement these ranges produce (test CoffeeRanges.*).
 # Observation: hand, grip, mug, mug_quat, button (3), subtask (one-hot over push, button,
 # return, reach, pull), subtasks_done (1). Read by mlps_sim::MakeCoffeeFamily::create.
 horizon: 2500                     # 5 subtasks x 500

@@ -107,7 +107,7 @@ TEST(CoffeeFamilies, RejectsOutOfRangeParameterNamingItsRange) {
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("goal_y"), std::string::npos) << m;
-    EXPECT_NE(m.find("[0.7, 0.75]"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0.7, 0.79]"), std::string::npos) << m;
   }
   auto button = test::coffeeEnv("coffee_button");
   EXPECT_THROW(button->reset({0.2, 0.6}, 1), ConfigError);

@@ -67,9 +67,9 @@ TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
 
 // Hook the far finger behind the mug (gripper open) and drag it out from under the machine.
 TEST(CoffeeScripted, PullHooksTheMugBackToTheGoal) {
-  auto env = test::coffeeEnv("coffee_pull", "{end_on_success: false}");
+  auto env = test::coffeeEnv("coffee_pull", "{end_on_success: false, mug_noise: 0.01}");
   const Eigen::Vector3d goal(0.0, 0.58, 0.035);
-  env->reset({goal.x(), goal.y()}, 2);
+  env->reset({goal.x(), goal.y(), 0.0, 0.725}, 2);  // goal, spout
   const Eigen::Vector3d mug0 = test::obsVec3(*env, "mug");
   EXPECT_NEAR(mug0.y(), 0.725, 0.011);  // under the spout
   double near_bonus = 0;

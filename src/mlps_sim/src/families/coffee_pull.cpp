@@ -4,21 +4,20 @@ namespace mlps_sim {
 
 CoffeePullFamily::CoffeePullFamily(const ConfigReader& r, CoffeePullConfig cfg)
     : CoffeeFamily("coffee_pull", r), cfg_(cfg) {
-  spec_.names = {"goal_x", "goal_y"};
-  spec_.lower = {cfg_.goal_x[0], cfg_.goal_y[0]};
-  spec_.upper = {cfg_.goal_x[1], cfg_.goal_y[1]};
+  spec_.names = {"goal_x", "goal_y", "spout_x", "spout_y"};
+  spec_.lower = {cfg_.goal_x[0], cfg_.goal_y[0], cfg_.spout_x[0], cfg_.spout_y[0]};
+  spec_.upper = {cfg_.goal_x[1], cfg_.goal_y[1], cfg_.spout_x[1], cfg_.spout_y[1]};
 }
 
 std::unique_ptr<TaskFamily> CoffeePullFamily::create(const ConfigReader& r) {
   CoffeePullConfig c;
   c.goal_x = readRange(r, "goal_x_range", c.goal_x, -0.3, 0.3);
   c.goal_y = readRange(r, "goal_y_range", c.goal_y, 0.45, 0.7);
-  c.machine = readVec2(r, "machine", c.machine);
-  if (c.machine.x() < -0.3 || c.machine.x() > 0.3 || c.machine.y() < 0.8 || c.machine.y() > 1.05) {
-    r.fail("machine", "[" + std::to_string(c.machine.x()) + ", " + std::to_string(c.machine.y()) + "]",
-           "allowed: x in [-0.3, 0.3], y in [0.8, 1.05]");
-  }
-  r.get("mug_noise", c.mug_noise, 0.0, 0.03);
+  // The machine (spout + 0.22 in y) stays on the table: y <= 1.05.
+  c.spout_x = readRange(r, "spout_x_range", c.spout_x, -0.3, 0.3);
+  c.spout_y = readRange(r, "spout_y_range", c.spout_y, 0.6, 0.83);
+  r.get("mug_noise", c.mug_noise, 0.0, 0.07);
+  r.get("min_separation", c.min_separation, 0.0, 0.3);
   r.get("observe_goal", c.observe_goal);
   auto f = std::make_unique<CoffeePullFamily>(r, c);
   r.rejectUnknownKeys();
@@ -31,11 +30,13 @@ std::unique_ptr<Task> CoffeePullFamily::makeTask(const TaskParams& p) const {
   s.scene = scene_;
   s.end_on_success = end_on_success_;
   const Eigen::Vector3d goal(p[0], p[1], scene_.mug_half_height);
-  s.geometry.machine = cfg_.machine;
+  const Eigen::Vector2d spout(p[2], p[3]);
+  s.geometry.machine = Eigen::Vector2d(spout.x(), spout.y() - scene_.spout_offset_y);
   s.geometry.goals = {goal};
-  const Eigen::Vector2d spout(cfg_.machine.x(), cfg_.machine.y() + scene_.spout_offset_y);
   s.mug_x = {spout.x() - cfg_.mug_noise, spout.x() + cfg_.mug_noise};
   s.mug_y = {spout.y() - cfg_.mug_noise, spout.y() + cfg_.mug_noise};
+  s.keep_away = Eigen::Vector2d(p[0], p[1]);
+  s.min_separation = cfg_.min_separation;
   s.hand_start = HandStart::AboveMug;
   s.observe_goal = cfg_.observe_goal;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;

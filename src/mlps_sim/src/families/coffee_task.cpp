@@ -123,11 +123,19 @@ void CoffeeTask::bind(const mjModel* model) { binding_.bind(model, spec_.geometr
 void CoffeeTask::reset(World& world, Rng& rng) {
   std::uniform_real_distribution<double> ux(spec_.mug_x[0], spec_.mug_x[1]);
   std::uniform_real_distribution<double> uy(spec_.mug_y[0], spec_.mug_y[1]);
-  // Rejection sampling; the families' ranges admit a valid start with high probability, and
-  // the last draw is kept if none qualifies (validated ranges make that practically unreachable).
+  // Rejection sampling. Where the start box leaves only a sliver far enough from keep_away
+  // (a pull whose spout is drawn next to its goal), the box corner farthest from it is taken.
+  auto far_enough = [&] {
+    return !spec_.keep_away || (mug_start_ - *spec_.keep_away).norm() >= spec_.min_separation;
+  };
   for (int i = 0; i < 1000; ++i) {
     mug_start_ = {ux(rng), uy(rng)};
-    if (!spec_.keep_away || (mug_start_ - *spec_.keep_away).norm() >= spec_.min_separation) break;
+    if (far_enough()) break;
+  }
+  if (!far_enough()) {
+    const Eigen::Vector2d& k = *spec_.keep_away;
+    mug_start_ = {k.x() - spec_.mug_x[0] > spec_.mug_x[1] - k.x() ? spec_.mug_x[0] : spec_.mug_x[1],
+                  k.y() - spec_.mug_y[0] > spec_.mug_y[1] - k.y() ? spec_.mug_y[0] : spec_.mug_y[1]};
   }
   binding_.placeMug(spec_.scene, world.data, mug_start_);
   Eigen::Vector3d hand = spec_.scene.hand_home;

@@ -7,8 +7,9 @@
 namespace mlps_sim {
 
 struct CoffeePushConfig {
-  Eigen::Vector2d goal_x{-0.05, 0.05}, goal_y{0.70, 0.75};
-  Eigen::Vector2d mug_x{-0.1, 0.1}, mug_y{0.55, 0.65};
+  // Cover make_coffee's and coffee_smooth's push goals and mug starts (config/families/coffee_push.yaml).
+  Eigen::Vector2d goal_x{-0.1, 0.1}, goal_y{0.70, 0.79};
+  Eigen::Vector2d mug_x{-0.17, 0.17}, mug_y{0.50, 0.71};
   double min_separation = 0.15;  // mug start at least this far from the goal (x, y)
   bool observe_goal = false;     // true: a fully observed (multi-task) variant with `goal`
 };

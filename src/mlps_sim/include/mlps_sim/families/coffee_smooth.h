@@ -13,7 +13,7 @@ namespace mlps_sim {
 
 struct CoffeeSmoothConfig {
   int n_targets = 12;
-  Eigen::Vector2d start{0.15, 0.57}, end{-0.15, 0.64};
+  Eigen::Vector2d start{0.1, 0.57}, end{-0.1, 0.64};
   double push_offset_y = 0.15;  // more than mug_success, so no target is reached for free
   CoffeeReward reward = CoffeeReward::Sparse;
   double per_subtask = 5.0, final_reward = 100.0;
@@ -26,6 +26,7 @@ class CoffeeSmoothFamily : public CoffeeFamily {
   std::unique_ptr<Task> makeTask(const TaskParams& params) const override;
   // Target i (mug centre), push targets at even i.
   Eigen::Vector3d target(int i) const;
+  const CoffeeSmoothConfig& config() const { return cfg_; }
 
  private:
   CoffeeSmoothConfig cfg_;
