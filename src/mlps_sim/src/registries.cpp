@@ -9,6 +9,7 @@
 #include "mlps_sim/families/coffee_return.h"
 #include "mlps_sim/families/coffee_smooth.h"
 #include "mlps_sim/families/course.h"
+#include "mlps_sim/families/forward.h"
 #include "mlps_sim/families/gather.h"
 #include "mlps_sim/families/goal.h"
 #include "mlps_sim/families/goal_smooth.h"
@@ -47,6 +48,7 @@ TaskFamilyRegistry& taskFamilyRegistry() {
     reg->add("return", &ReturnFamily::create);
     reg->add("make_coffee", &MakeCoffeeFamily::create);
     reg->add("coffee_smooth", &CoffeeSmoothFamily::create);
+    reg->add("forward", &ForwardFamily::create);
     return reg;
   }();
   return *r;
