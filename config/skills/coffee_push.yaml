@@ -25,3 +25,24 @@ mlps:
   latent_dim: 4
   encoder_dims: [hand]    # gripper xyz
   dtw_dims: [hand]
+
+profiles:
+  # A two-core budget (named as such, not the paper's): smaller networks, 20 training tasks,
+  # about 620k env steps and 300k gradient steps (~1-2 h of one core). The pilot of the coffee
+  # skills; docs/experiments/coffee_skills.md says what it reached.
+  fast:
+    train_tasks: 20
+    meta_batch: 8
+    embedding_batch: 64
+    encoder_hidden: [128, 128, 128]
+    hidden: [128, 128]
+    batch_size: 128
+    iterations: 300
+    initial_steps: 1000
+    tasks_per_iteration: 2
+    steps_prior: 500
+    steps_extra_posterior: 500
+    train_steps: 1000
+    replay_capacity: 50000
+    meta_test: {tasks: 10, every: 10}
+    bounds: {repeats: 2}
