@@ -6,13 +6,17 @@
 //   BENCH sim.<robot>.env_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
+// and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family):
+//   BENCH sim.ant.course_step_time_over_plane <v> ratio   (target <= 1.3)
 // Not a test: it never fails on a slow figure.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "mlps_sim/env.h"
@@ -23,15 +27,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct BenchCase {
+  const char* label;  // names the BENCH lines
   const char* robot;
   const char* family;
+  const char* family_yaml;
 };
 
-// Extend here (one line per robot): the robot names its BENCH lines.
+// The paper's 10b-3c (config/families/course_10b3c_one_coin.yaml) for the Ant's course cost.
+constexpr const char* kCourse10b3c =
+    "{families: [goal, bridge, gather_one_coin], n_barriers: 10, seed: 0, reward: sparse}";
+
+// Extend here (one line per robot or scene).
 const BenchCase kCases[] = {
-    {"ant", "goal"},
-    {"point", "goal"},
-    {"gripper", "coffee_push"},
+    {"ant", "ant", "goal", "{}"},
+    {"point", "point", "goal", "{}"},
+    {"gripper", "gripper", "coffee_push", "{}"},
+    {"ant_plane", "ant", "forward", "{}"},
+    {"ant_course", "ant", "course", kCourse10b3c},
 };
 
 constexpr double kSecondsPerCase = 2.0;
@@ -50,9 +62,10 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void run(const BenchCase& c) {
+// Returns the median env step time (s).
+double run(const BenchCase& c) {
   auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"),
-                               c.family, mlps_sim::ConfigReader::fromString("{}", "family"));
+                               c.family, mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
   std::uint64_t seed = 1;
   env->resetSampled(seed);
   // Resets keep the task, so that the compiled model (and the raw mjData for it) stays the same.
@@ -93,15 +106,20 @@ void run(const BenchCase& c) {
   }
   const double env_sum = std::accumulate(env_t.begin(), env_t.end(), 0.0);
   const double raw_sum = std::accumulate(raw_t.begin(), raw_t.end(), 0.0);
-  std::printf("BENCH sim.%s.env_steps_per_s %.0f steps/s\n", c.robot, env_t.size() / env_sum);
-  std::printf("BENCH sim.%s.raw_steps_per_s %.0f steps/s\n", c.robot, raw_t.size() / raw_sum);
-  std::printf("BENCH sim.%s.overhead_ratio %.3f ratio\n", c.robot, median(env_t) / median(raw_t));
+  std::printf("BENCH sim.%s.env_steps_per_s %.0f steps/s\n", c.label, env_t.size() / env_sum);
+  std::printf("BENCH sim.%s.raw_steps_per_s %.0f steps/s\n", c.label, raw_t.size() / raw_sum);
+  std::printf("BENCH sim.%s.overhead_ratio %.3f ratio\n", c.label, median(env_t) / median(raw_t));
   std::fflush(stdout);
+  return median(env_t);
 }
 
 }  // namespace
 
 int main() {
-  for (const auto& c : kCases) run(c);
+  std::map<std::string, double> step_time;
+  for (const auto& c : kCases) step_time[c.label] = run(c);
+  // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
+  std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
+              step_time["ant_course"] / step_time["ant_plane"]);
   return 0;
 }

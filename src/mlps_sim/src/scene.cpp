@@ -37,6 +37,7 @@ const char* shapeName(Shape s) {
     case Shape::Box: return "box";
     case Shape::Sphere: return "sphere";
     case Shape::Cylinder: return "cylinder";
+    case Shape::Plane: return "plane";
   }
   return "box";
 }
@@ -49,6 +50,7 @@ std::string primitiveToMjcf(const Primitive& p) {
     os << "<geom name=\"" << p.name << "\" type=\"" << shapeName(p.shape) << "\" size=\"";
     if (p.shape == Shape::Box) os << p.size.x() << " " << p.size.y() << " " << p.size.z();
     else if (p.shape == Shape::Sphere) os << p.size.x();
+    else if (p.shape == Shape::Plane) os << p.size.x() << " " << p.size.y() << " 1";
     else os << p.size.x() << " " << p.size.y();
     os << "\" rgba=\"" << p.rgba[0] << " " << p.rgba[1] << " " << p.rgba[2] << " " << p.rgba[3]
        << "\" friction=\"" << p.friction << " 0.005 0.0001\"";

@@ -10,7 +10,7 @@
 namespace mlps_sim {
 
 enum class PrimitiveKind { Floor, Wall, Bridge, Door, Coin, Box, Goal, Table, Machine, Button, Mug, Marker };
-enum class Shape { Box, Sphere, Cylinder };
+enum class Shape { Box, Sphere, Cylinder, Plane };
 
 const char* toString(PrimitiveKind kind);
 
@@ -19,7 +19,8 @@ struct Primitive {
   PrimitiveKind kind = PrimitiveKind::Wall;
   Shape shape = Shape::Box;
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
-  // Box: half extents; sphere: (radius, -, -); cylinder: (radius, half height, -).
+  // Box: half extents; sphere: (radius, -, -); cylinder: (radius, half height, -); plane: (half
+  // x, half y, -), its top at pos.z (planes collide far more cheaply than boxes).
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};
   bool collides = true;   // false: visual only (coins, goals, door markers)

@@ -21,8 +21,11 @@ std::unique_ptr<Task> ForwardFamily::makeTask(const TaskParams& params) const {
 }
 
 void ForwardTask::buildScene(Scene& scene) const {
-  const double h = cfg_.floor_half_size;
-  scene.add(corridor::floorBox("floor", -h, h, -h, h));
+  Primitive floor = corridor::floorBox("floor", -cfg_.floor_half_size, cfg_.floor_half_size,
+                                       -cfg_.floor_half_size, cfg_.floor_half_size);
+  floor.shape = Shape::Plane;  // as gym's Ant: plane contacts are the cheap ones
+  floor.pos.z() = 0.0;
+  scene.add(floor);
 }
 
 ObsLayout ForwardTask::observationLayout(const Robot& robot) const {

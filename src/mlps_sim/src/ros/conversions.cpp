@@ -140,6 +140,13 @@ visualization_msgs::Marker primitiveMarker(const Primitive& p, int id, const mjM
       m.scale.x = m.scale.y = 2 * p.size.x();
       m.scale.z = 2 * p.size.y();
       break;
+    case Shape::Plane:  // a thin slab just under the surface
+      m.type = visualization_msgs::Marker::CUBE;
+      m.scale.x = 2 * p.size.x();
+      m.scale.y = 2 * p.size.y();
+      m.scale.z = 0.01;
+      m.pose.position.z = pos.z() - 0.005;
+      break;
   }
   m.color.r = static_cast<float>(p.rgba[0]);
   m.color.g = static_cast<float>(p.rgba[1]);
