@@ -1,14 +1,19 @@
 #!/usr/bin/python3
-"""The figures and numbers of docs/RESULTS.md, from the CSVs the runs committed under
-docs/results/ (run with /usr/bin/python3: Debian's python3-matplotlib). `make report` runs it.
+"""The figures and numbers of the results pages (docs/results.md and docs/experiments/*.md), from
+the CSVs the runs committed under docs/results/ (run with /usr/bin/python3: Debian's
+python3-matplotlib). `make report` runs it.
 
   scripts/make_report.py [--results docs/results] [--figures docs/figures]
 
-Prints one line per number the report quotes (`REPORT <name> <value>`), and writes:
-  hps_10b3c_comparisons_success.png / _barriers.png  learning curves, mean +- 1 std over seeds
-                            (scripted skills; hps_10b3c_learned_comparisons_*: the MLPS skills)
-  skills_meta_test.png      meta-test success per skill against iterations (MLPS, OPML)
-  embedding_goal.png        collected z of the MLPS and OPML goal skills coloured by door x
+Prints one line per number the pages quote (`REPORT <name> <value>`; each page names the lines it
+quotes), and writes:
+  <comparison>_success.png / _barriers.png  HPS learning curves, mean +- 1 std over seeds, one pair
+                            per directory of COMPARISONS (hps_plot.py)
+  skills_meta_test.png      periodic meta-test success per skill against iterations, one panel
+                            per task family (MLPS solid, OPML dashed)
+  embedding_goal.png        collected z of the goal skills (beta 0, 1, 5; 300 and 600 iterations)
+                            coloured by door x
+  smoothness_hps10onecoin_{reverse,forward}_kl.png, hps_10b3c_one_coin_pdqn_vs_hps_success.png
 """
 import argparse
 import csv
@@ -151,18 +156,25 @@ def meta_test(results, figures):
                     for p in glob.glob(os.path.join(results, "skills", "*", "metrics.csv")))
     if not skills:
         return
-    fig, ax = plt.subplots(figsize=(6, 4))
+    # One panel per task family, MLPS solid and OPML (beta 0) dashed, so that the curves of a
+    # family can be told apart.
+    panels = ["goal", "bridge", "gather", "box"]
+    panel_of = lambda s: next((p for p in panels if s.startswith(p)), panels[-1])
+    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 3.6), sharey=True)
     for s in skills:
         r = [x for x in rows(os.path.join(results, "skills", s, "metrics.csv")) if x["meta_success"] != "nan"]
         it = [int(x["iteration"]) for x in r]
         ok = [float(x["meta_success"]) for x in r]
-        ax.plot(it, ok, marker="o", ms=3, label=s)
+        ax = axes[panels.index(panel_of(s))]
+        ax.plot(it, ok, marker="o", ms=2, lw=1, ls="--" if "opml" in s else "-", label=s)
         report("skill.%s.meta_success_last" % s, "%.2f" % ok[-1])
         report("skill.%s.meta_success_best" % s, "%.2f" % max(ok))
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("meta-test success (10 tasks)")
-    ax.grid(alpha=0.3)
-    ax.legend()
+    for ax, p in zip(axes, panels):
+        ax.set_title(p)
+        ax.set_xlabel("iteration")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")
+    axes[0].set_ylabel("periodic meta-test success (10 tasks)")
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "skills_meta_test.png"), dpi=120)
     plt.close(fig)
@@ -199,7 +211,7 @@ def latent_order(d, name):
 
 def embedding_mlps_vs_opml(results):
     """The same numbers for the other skills trained with and without the smoothness loss
-    (bridge: wind; gather-one-coin: the first coin's x), section 1."""
+    (bridge: wind; gather-one-coin: the first coin's x), docs/experiments/skills_point.md."""
     for s in ("bridge", "bridge_opml", "gather_one_coin", "gather_one_coin_opml"):
         d = os.path.join(results, "skills", s)
         if os.path.exists(os.path.join(d, "z_collected.csv")):
@@ -208,7 +220,7 @@ def embedding_mlps_vs_opml(results):
 
 def skills_eval(results):
     """mlps_eval of the skills trained with and without the smoothness loss or with beta 5
-    (sections 1 and 5), from docs/results/skills_eval/<skill>_{eval20,eval50,tasks200_seed2,tasks200_seed3}.txt."""
+    (docs/experiments/skills_point.md, smoothness.md), from docs/results/skills_eval/<skill>_{eval20,eval50,tasks200_seed2,tasks200_seed3}.txt."""
     d = os.path.join(results, "skills_eval")
     for f in sorted(glob.glob(os.path.join(d, "*_eval*.txt"))):
         m = re.match(r"(.+)_eval(\d+)\.txt$", os.path.basename(f))
@@ -225,7 +237,7 @@ def skills_eval(results):
 
 def embedding(results, figures):
     # the shipped goal skills (beta 1 and 0, 300 and 600 iterations) and the smoothness
-    # experiment's beta-5 one (section 5)
+    # experiment's beta-5 one (docs/experiments/smoothness.md)
     sources = {"goal": os.path.join(results, "skills", "goal"),
                "goal_opml": os.path.join(results, "skills", "goal_opml"),
                "goal_600": os.path.join(results, "skills", "goal_600"),  # the same runs, 600 iterations
@@ -235,12 +247,19 @@ def embedding(results, figures):
     pairs = [s for s, d in sources.items() if os.path.exists(os.path.join(d, "z_collected.csv"))]
     if not pairs:
         return
-    fig, axes = plt.subplots(1, len(pairs), figsize=(5 * len(pairs), 4), squeeze=False)
-    for ax, s in zip(axes[0], pairs):
+    # Rows: 300 and 600 iterations; columns: beta 0 (OPML), 1 (MLPS), 5.
+    grid = {"goal_opml": (0, 0), "goal": (0, 1), "goal_b5": (0, 2),
+            "goal_opml_600": (1, 0), "goal_600": (1, 1), "goal_b5_600": (1, 2)}
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8), squeeze=False)
+    for ax in axes.flat:
+        ax.set_visible(False)
+    for s in pairs:
+        ax = axes[grid[s]]
+        ax.set_visible(True)
         hidden, z, rho, best = latent_order(sources[s], s)
         sc = ax.scatter(z[:, 0], z[:, 1], c=hidden, cmap="viridis", s=25)
         fig.colorbar(sc, ax=ax, label="door x (hidden)")
-        ax.set_title("%s: rank corr. of distances %.2f" % (s, rho))
+        ax.set_title("%s, beta %s: rank corr. %.2f" % (s, "015"[grid[s][1]], rho))
         ax.set_xlabel("z0")
         ax.set_ylabel("z1")
     fig.tight_layout()
@@ -403,7 +422,7 @@ def fisher_one_sided(a_solved, a_runs, b_solved, b_runs):
 
 
 def mlps_vs_opml(results):
-    """MLPS+HPS vs OPML+HPS on the paper's 10b-3c, over both discrete losses (section 3)."""
+    """MLPS+HPS vs OPML+HPS on the paper's 10b-3c, over both discrete losses (docs/experiments/hps_10b3c.md)."""
     g1c, fkl = "hps_10b3c_one_coin_gather1c", "hps_10b3c_one_coin_forward_kl"
     m = final_policies_solving(results, [(g1c, "epsgreedy_h20_g90"), (fkl, "epsgreedy_h20_g90_fkl")])
     o = final_policies_solving(results, [(g1c, "opml_epsgreedy_h20_g90"),
@@ -414,7 +433,7 @@ def mlps_vs_opml(results):
 
 
 def smoothness_hps(results, figures):
-    """Section 5 on the paper's 10b-3c: final policies solving it over the goal skills with beta 0
+    """docs/experiments/smoothness.md on the paper's 10b-3c: final policies solving it over the goal skills with beta 0
     (goal_opml), 1 (goal) and 5 (goal_b5), with either discrete loss, and Fisher's one-sided test
     of beta 1 and 5 together against beta 0."""
     for loss, base, b5, suffix in (("reverse_kl", "hps_10b3c_one_coin_gather1c",
@@ -443,7 +462,7 @@ def smoothness_hps(results, figures):
 
 def pdqn_vs_hps(results, figures):
     """P-DQN continued to 90k calls beside HPS's 30k-call runs on the paper's 10b-3c (the same
-    task, skills, episodes and gamma; section 3): how many calls each needs to solve it."""
+    task, skills, episodes and gamma; docs/experiments/hps_10b3c.md): how many calls each needs to solve it."""
     hps = runs_of(os.path.join(results, "hps_10b3c_one_coin_gather1c")).get("epsgreedy_h20_g90", [])
     pdqn = runs_of(os.path.join(results, "hps_10b3c_one_coin_pdqn_90k")).get("pdqn_h20_g90", [])
     if not (hps and pdqn):
