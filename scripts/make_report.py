@@ -481,6 +481,52 @@ def pdqn_vs_hps(results, figures):
                    check=True, stdout=subprocess.DEVNULL)
 
 
+def dtw_cv(results):
+    """DTW vs pointwise Euclidean distance (docs/experiments/dtw_vs_euclidean.md): from the pairs of
+    scripts/dtw_cv.sh (<skill>_s<seed>.csv), per skill, pair kind (same task, neighbour tasks) and
+    distance the coefficient of variation std / mean over the pairs of each seed, reported as the
+    mean (min-max) over the seeds (dtw_cv's own CV lines, as summary.txt averages them)."""
+    for name in ("dtw_cv", "dtw_cv_stepscale"):
+        d = os.path.join(results, name)
+        by_skill = {}
+        for f in sorted(glob.glob(os.path.join(d, "*_s*.csv"))):
+            m = re.match(r"(.+)_s(\d+)\.csv$", os.path.basename(f))
+            by_skill.setdefault(m.group(1), []).append(f)
+        for skill, files in by_skill.items():
+            pairs = [rows(f) for f in files]
+            for kind in ("same", "neighbour"):
+                for dist in ("dtw", "euclidean"):
+                    cvs = []
+                    for r in pairs:
+                        v = np.array([float(x[dist]) for x in r if x["pair"] == kind])
+                        if len(v) > 1:
+                            cvs.append(v.std() / v.mean())
+                    if cvs:
+                        report("%s.%s.%s_%s_cv" % (name, skill, kind, dist), "%.2f (%.2f-%.2f, %d seeds)"
+                               % (np.mean(cvs), min(cvs), max(cvs), len(cvs)))
+
+
+def smoothness_10k(results):
+    """The smoothness experiment's earlier runs of the paper's HPS on our two-coin 10b-3c at 10k calls
+    (scripts/run_smoothness.sh; docs/experiments/smoothness.md): barriers of each seed's final
+    policy per beta, and each goal skill's mlps_eval (meta-test success, z-sweep coverage)."""
+    for name in ("smoothness", "smoothness_stepscale", "smoothness_goal600"):
+        d = os.path.join(results, name)
+        if not os.path.isdir(d):
+            continue
+        for f in sorted(glob.glob(os.path.join(d, "goal_b*_eval.txt"))):
+            beta = re.match(r"goal_b(\d+)_eval\.txt$", os.path.basename(f)).group(1)
+            report("%s.beta%s.meta_test_20" % (name, beta), "%.3f" % success_rate_of(f))
+            cov = re.search(r"coverage ([0-9.]+)", open(f).read())
+            if cov:
+                report("%s.beta%s.sweep_coverage_20" % (name, beta), cov.group(1))
+        for method, files in runs_of(d).items():
+            beta = method[len("hps_b"):]
+            report("%s.beta%s.hps_eval20_mean_barriers_per_seed" % (name, beta),
+                   ",".join("%g" % float(key_values(p.replace("_eval.csv", "_eval20.txt"))["mean_barriers"])
+                            for p in files))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -499,6 +545,8 @@ def main():
     mlps_vs_opml(a.results)
     smoothness_hps(a.results, a.figures)
     pdqn_vs_hps(a.results, a.figures)
+    dtw_cv(a.results)
+    smoothness_10k(a.results)
     print("figures in %s" % a.figures)
 
 
