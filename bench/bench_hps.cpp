@@ -15,7 +15,7 @@
 #include <random>
 
 #include "mlps_hps/experiment.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 #include "mlps_hps/hps_agent.h"
 
 namespace {
@@ -52,7 +52,7 @@ mlps_hps::Batch batch(int n, int ds, int dz, int K) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   torch::manual_seed(0);
   const std::string config = argc > 1 ? argv[1] : "config/hps/course_2b_scripted.yaml";
 

@@ -20,11 +20,11 @@
 #include <cstdio>
 #include <random>
 
-#include "mlps_skills/dtw.h"
-#include "mlps_skills/networks.h"
-#include "mlps_skills/policy_eigen.h"
-#include "mlps_skills/replay_buffer.h"
-#include "mlps_skills/torch_weights.h"
+#include "mlps_skills/analysis/dtw.h"
+#include "mlps_skills/learning/networks.h"
+#include "mlps_skills/runtime/policy_eigen.h"
+#include "mlps_skills/learning/replay_buffer.h"
+#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace {
 

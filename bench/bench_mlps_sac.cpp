@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <random>
 
-#include "mlps_skills/encoder.h"
-#include "mlps_skills/losses.h"
-#include "mlps_skills/sac.h"
-#include "mlps_skills/threads.h"
+#include "mlps_skills/learning/encoder.h"
+#include "mlps_skills/learning/losses.h"
+#include "mlps_skills/learning/sac.h"
+#include "mlps_sim/common/threads.h"
 
 using mlps_skills::Sac;
 using mlps_skills::SacBatch;
@@ -56,7 +56,7 @@ double mlpFlops(double n, int in, const std::vector<int>& hidden, int out, int p
 }  // namespace
 
 int main() {
-  mlps_skills::configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   torch::manual_seed(0);
   const int n = 256, obs = 27, act = 8;
   SacConfig cfg;

@@ -9,9 +9,9 @@
 #include <unistd.h>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/learned_skill.h"
-#include "mlps_skills/skill_runner.h"
-#include "mlps_skills/synthetic_artifact.h"
+#include "mlps_skills/runtime/learned_skill.h"
+#include "mlps_skills/runtime/skill_runner.h"
+#include "mlps_skills/artifacts/synthetic_artifact.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

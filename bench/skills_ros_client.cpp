@@ -17,8 +17,8 @@
 #include <cstdio>
 
 #include "mlps_sim/sim_config.h"
-#include "mlps_skills/learned_skill.h"
-#include "mlps_skills/skill_runner.h"
+#include "mlps_skills/runtime/learned_skill.h"
+#include "mlps_skills/runtime/skill_runner.h"
 
 using Clock = std::chrono::steady_clock;
 using Client = actionlib::SimpleActionClient<mlps_msgs::ExecuteSkillAction>;

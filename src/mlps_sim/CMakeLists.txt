@@ -33,7 +33,7 @@ file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/ros/.*")
 add_library(mlps_sim_core ${CORE_SOURCES} ${EMBEDDED_MODELS_CPP})
 target_include_directories(mlps_sim_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(mlps_sim_core PUBLIC mujoco::mujoco yaml-cpp)
+target_link_libraries(mlps_sim_core PUBLIC mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(mlps_sim_core PRIVATE ${MLPS_WARNINGS})
 
 if(CATKIN_ENABLE_TESTING)

@@ -31,7 +31,8 @@ file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/ros/.*")
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
 add_library(mlps_skills_core ${CORE_SOURCES})
-target_include_directories(mlps_skills_core PUBLIC include ${catkin_INCLUDE_DIRS})
+# src/: the private headers of the rooms (artifacts/binary_io.h, artifacts/artifact_yaml.h).
+target_include_directories(mlps_skills_core PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)
 # libtorch and Eigen headers warn under -Wextra: include them as system headers.
 target_include_directories(mlps_skills_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(mlps_skills_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp ${CMAKE_DL_LIBS})

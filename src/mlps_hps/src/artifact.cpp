@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "mlps_hps/experiment.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 namespace mlps_hps {
 
@@ -35,7 +35,7 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   out << YAML::Key << "agent" << YAML::Value
       << (m.agent ? m.agent : YAML::Node(YAML::NodeType::Map));
   out << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "blas_core"
-      << YAML::Value << mlps_skills::blasCoreName() << YAML::EndMap;
+      << YAML::Value << mlps_sim::blasCoreName() << YAML::EndMap;
   out << YAML::EndMap;
   std::ofstream(tmp / "hps.yaml") << out.c_str() << "\n";
   torch::serialize::OutputArchive a;

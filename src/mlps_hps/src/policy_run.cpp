@@ -1,7 +1,7 @@
 #include "mlps_hps/policy_run.h"
 
 #include "mlps_hps/artifact.h"
-#include "mlps_skills/command_line.h"
+#include "mlps_sim/common/command_line.h"
 
 namespace mlps_hps {
 
@@ -21,11 +21,11 @@ PolicyRun openPolicyRun(const std::string& config, const std::string& artifact,
 std::pair<std::string, int> parseSkillDuration(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw mlps_skills::UsageError("--skill-duration '" + arg +
+    throw mlps_sim::UsageError("--skill-duration '" + arg +
                                   "' is invalid; allowed: NAME=T (a skill name, T >= 1 steps)");
   }
   const std::string name = arg.substr(0, eq);
-  return {name, mlps_skills::parseNumber<int>("--skill-duration " + name, arg.substr(eq + 1), 1,
+  return {name, mlps_sim::parseNumber<int>("--skill-duration " + name, arg.substr(eq + 1), 1,
                                               1000000)};
 }
 

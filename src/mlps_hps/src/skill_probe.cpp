@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/z_sweep.h"
+#include "mlps_skills/analysis/z_sweep.h"
 
 namespace mlps_hps {
 

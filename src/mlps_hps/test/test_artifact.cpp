@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "mlps_hps/artifact.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 #include "test_helpers.h"
 
 namespace mlps_hps {
@@ -105,7 +105,7 @@ TEST_F(Artifact, RefusesMismatchedSkillsStateAndDimsNamingTheMismatch) {
 
 TEST_F(Artifact, RecordsTheBlasKernelsOfTheProcessThatSavedIt) {
   const std::string core = readArtifactMeta(dir).blas_core;
-  EXPECT_EQ(core, mlps_skills::blasCoreName());
+  EXPECT_EQ(core, mlps_sim::blasCoreName());
   EXPECT_FALSE(core.empty());
   // make test pins the kernels (OPENBLAS_CORETYPE, Makefile); they must be the ones recorded.
   const char* pinned = std::getenv("OPENBLAS_CORETYPE");

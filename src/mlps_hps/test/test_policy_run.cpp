@@ -9,7 +9,7 @@
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/policy_run.h"
 #include "mlps_hps/tpamdp.h"
-#include "mlps_skills/command_line.h"
+#include "mlps_sim/common/command_line.h"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +22,7 @@ const std::string kFixtureConfig = std::string(MLPS_HPS_FIXTURES) + "/point_cour
 std::string usageErrorOf(const std::string& arg) {
   try {
     parseSkillDuration(arg);
-  } catch (const mlps_skills::UsageError& e) {
+  } catch (const mlps_sim::UsageError& e) {
     return e.what();
   }
   return "";

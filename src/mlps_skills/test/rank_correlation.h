@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/learning/meta_test.h"
 
 namespace mlps_skills {
 namespace test {

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace fs = std::filesystem;
 

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "mlps_skills/bounds.h"
+#include "mlps_skills/learning/bounds.h"
 
 namespace mlps_skills {
 namespace {

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "mlps_skills/command_line.h"
+#include "mlps_sim/common/command_line.h"
 
-namespace mlps_skills {
+namespace mlps_sim {
 namespace {
 
 struct EvalOptions {
@@ -135,4 +135,4 @@ TEST(CommandLine, EachHandsEveryValueInOrderToItsParserWhoseErrorIsAUsageError) 
 }
 
 }  // namespace
-}  // namespace mlps_skills
+}  // namespace mlps_sim

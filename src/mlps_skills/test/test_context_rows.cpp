@@ -2,7 +2,7 @@
 // mlps_eval and the skill servers, so their order is part of the artifact format.
 #include <gtest/gtest.h>
 
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/learning/meta_test.h"
 
 namespace mlps_skills {
 namespace {

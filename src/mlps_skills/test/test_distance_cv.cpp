@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "mlps_skills/distance_cv.h"
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/distance_cv.h"
+#include "mlps_skills/analysis/dtw.h"
 
 namespace mlps_skills {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/dtw.h"
 
 namespace mlps_skills {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace mlps_skills {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <unistd.h>
 
-#include "mlps_skills/networks.h"
-#include "mlps_skills/policy_eigen.h"
-#include "mlps_skills/torch_weights.h"
+#include "mlps_skills/learning/networks.h"
+#include "mlps_skills/runtime/policy_eigen.h"
+#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 namespace {

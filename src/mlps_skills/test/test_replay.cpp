@@ -4,8 +4,8 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "mlps_skills/dtw.h"
-#include "mlps_skills/replay_buffer.h"
+#include "mlps_skills/analysis/dtw.h"
+#include "mlps_skills/learning/replay_buffer.h"
 
 namespace mlps_skills {
 namespace {

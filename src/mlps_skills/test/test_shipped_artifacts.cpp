@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/artifact_tools.h"
-#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_skills/runtime/learned_skill.h"
 #include "mlps_skills/mlps_config.h"
 #include "rank_correlation.h"
 #include "repo_root.h"

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/scripted_skills.h"
-#include "mlps_skills/skill_library.h"
+#include "mlps_skills/runtime/scripted/primitive.h"
+#include "mlps_skills/runtime/skill_library.h"
 
 namespace mlps_skills {
 namespace {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/skill_runner.h"
+#include "mlps_skills/runtime/skill_runner.h"
 
 namespace mlps_skills {
 namespace {

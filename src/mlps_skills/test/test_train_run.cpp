@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/artifact.h"
+#include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/threads.h"
-#include "mlps_skills/train_run.h"
+#include "mlps_sim/common/threads.h"
+#include "mlps_skills/learning/train_run.h"
 
 namespace mlps_skills {
 namespace {
@@ -82,7 +82,7 @@ TEST(TrainRun, KeepsTheBestPeriodicMetaTestAsSkillBestAndAResumeKeepsTheSameOne)
   EXPECT_EQ(metric(best, "meta_test_tasks"), 3);
   EXPECT_EQ(best.meta.bounds.lower.size(), 2u) << "the best artifact carries its own bounds";
   // Which BLAS kernels trained it: a seed's floats differ between kernel sets.
-  EXPECT_EQ(best.meta.provenance.blas_core, blasCoreName());
+  EXPECT_EQ(best.meta.provenance.blas_core, mlps_sim::blasCoreName());
   EXPECT_FALSE(best.meta.provenance.blas_core.empty());
   EXPECT_EQ(metric(loadArtifact((root / "straight" / "skill").string()), "iteration"), 6);
 

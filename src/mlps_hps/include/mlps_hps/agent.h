@@ -14,7 +14,7 @@
 #include "mlps_hps/replay.h"
 #include "mlps_sim/config_reader.h"
 #include "mlps_sim/registry.h"
-#include "mlps_skills/skill.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_hps {
 

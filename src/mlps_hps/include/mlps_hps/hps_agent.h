@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "mlps_hps/agent_base.h"
-#include "mlps_skills/networks.h"
+#include "mlps_skills/learning/networks.h"
 
 namespace mlps_hps {
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "mlps_hps/agent_base.h"
-#include "mlps_skills/networks.h"
+#include "mlps_skills/learning/networks.h"
 
 namespace mlps_hps {
 

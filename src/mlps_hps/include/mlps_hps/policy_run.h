@@ -31,7 +31,7 @@ PolicyRun openPolicyRun(const std::string& config, const std::string& artifact,
                         const RunOverrides& overrides);
 
 // One --skill-duration argument, "NAME=T" with T in [1, 1000000] low-level steps. Throws
-// mlps_skills::UsageError naming the argument and what is allowed.
+// mlps_sim::UsageError naming the argument and what is allowed.
 std::pair<std::string, int> parseSkillDuration(const std::string& arg);
 
 }  // namespace mlps_hps

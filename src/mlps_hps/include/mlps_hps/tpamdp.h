@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/skill_library.h"
+#include "mlps_skills/runtime/skill_library.h"
 
 namespace mlps_hps {
 

@@ -1,5 +1,5 @@
 #include "hps_node.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <mlps_msgs/HpsDecision.h>
 #include <mlps_msgs/HpsTransition.h>
@@ -57,7 +57,7 @@ HpsNodeConfig HpsNode::loadConfig(const ros::NodeHandle& pnh) {
 
 HpsNode::HpsNode(ros::NodeHandle nh, ros::NodeHandle pnh, HpsNodeConfig cfg)
     : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &HpsNode::onObservation, this,
                            ros::TransportHints().tcpNoDelay());
   reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");

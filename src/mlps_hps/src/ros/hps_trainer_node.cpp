@@ -1,5 +1,5 @@
 #include "hps_trainer_node.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <chrono>
 
@@ -13,7 +13,7 @@ HpsTrainerNodeConfig HpsTrainerNode::loadConfig(const ros::NodeHandle& pnh) {
 }
 
 HpsTrainerNode::HpsTrainerNode(ros::NodeHandle nh, HpsTrainerNodeConfig cfg) : cfg_(std::move(cfg)) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   trainer_ = std::make_unique<HpsStreamTrainer>(loadExperiment(cfg_.experiment), cfg_.out_dir, cfg_.artifact_every);
   for (const auto& t : cfg_.topics) subs_.push_back(nh.subscribe(t, 1000, &HpsTrainerNode::onTransition, this));
   ROS_INFO("hps_trainer_node: %s from [%s], artifact %s every %d transitions", cfg_.experiment.c_str(),

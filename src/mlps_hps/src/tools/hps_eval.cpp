@@ -15,8 +15,8 @@
 
 #include "mlps_hps/policy_run.h"
 #include "mlps_hps/trainer.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
 
 int main(int argc, char** argv) {
   std::string config, artifact;
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   unsigned long long seed = 12345;
   bool explore = false;
   mlps_hps::RunOverrides overrides;
-  mlps_skills::CommandLine cli(
+  mlps_sim::CommandLine cli(
       "hps_eval",
       "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N >= 1] "
       "[--seed S] [--explore] [--max-decisions D >= 0] [--skill-duration NAME=T ...]");
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
   });
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   try {
     mlps_hps::PolicyRun p = mlps_hps::openPolicyRun(config, artifact, overrides);
     mlps_hps::EvalResult r =

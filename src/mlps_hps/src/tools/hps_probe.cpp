@@ -15,8 +15,8 @@
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/policy_run.h"
 #include "mlps_hps/skill_probe.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
 
 namespace {
 
@@ -24,15 +24,15 @@ mlps_hps::ProbeCall parseCall(const std::string& s) {
   const auto colon = s.find(':');
   mlps_hps::ProbeCall c;
   try {
-    c.k = mlps_skills::parseNumber("--call", s.substr(0, colon), 0, 1000);
+    c.k = mlps_sim::parseNumber("--call", s.substr(0, colon), 0, 1000);
     if (colon != std::string::npos) {
       std::stringstream ss(s.substr(colon + 1));
       std::string v;
       while (std::getline(ss, v, ','))
-        c.z_unit.push_back(mlps_skills::parseNumber("--call", v, -1.0, 1.0));
+        c.z_unit.push_back(mlps_sim::parseNumber("--call", v, -1.0, 1.0));
     }
-  } catch (const mlps_skills::UsageError&) {
-    throw mlps_skills::UsageError("--call '" + s +
+  } catch (const mlps_sim::UsageError&) {
+    throw mlps_sim::UsageError("--call '" + s +
                                   "': expected k or k:u0,u1,... (skill index, unit z in [-1, 1])");
   }
   return c;
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   unsigned long long seed = 12345;  // hps_eval's default
   std::vector<std::string> calls;
   std::vector<std::pair<std::string, int>> durations;
-  mlps_skills::CommandLine cli("hps_probe",
+  mlps_sim::CommandLine cli("hps_probe",
                                "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
                                "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...] "
                                "[--skill-duration NAME=T ...]");
@@ -67,11 +67,11 @@ int main(int argc, char** argv) {
   std::vector<mlps_hps::ProbeCall> prefix;
   try {
     for (const auto& c : calls) prefix.push_back(parseCall(c));
-  } catch (const mlps_skills::UsageError& e) {
+  } catch (const mlps_sim::UsageError& e) {
     std::cerr << "hps_probe: " << e.what() << "\n" << cli.usage() << "\n";
     return 2;
   }
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   try {
     mlps_hps::ExperimentRun run = mlps_hps::openExperiment(
         mlps_hps::withSkillDurations(mlps_hps::loadExperiment(config), durations));

@@ -16,8 +16,8 @@
 #include "mlps_hps/episode_trace.h"
 #include "mlps_hps/policy_run.h"
 #include "mlps_hps/trainer.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
 
 namespace {
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   unsigned long long seed = 12345;  // hps_eval's default
   bool explore = false;
   mlps_hps::RunOverrides overrides;
-  mlps_skills::CommandLine cli("hps_trace",
+  mlps_sim::CommandLine cli("hps_trace",
                                "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
                                "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore] "
                                "[--skill-duration NAME=T ...]");
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
   });
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   try {
     mlps_hps::PolicyRun p = mlps_hps::openPolicyRun(config, artifact, overrides);
     auto& tp = p.run.tpamdp;

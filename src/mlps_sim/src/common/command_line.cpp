@@ -1,4 +1,4 @@
-#include "mlps_skills/command_line.h"
+#include "mlps_sim/common/command_line.h"
 
 #include <cctype>
 #include <cerrno>
@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <utility>
 
-namespace mlps_skills {
+namespace mlps_sim {
 namespace {
 
 bool looksLikeOption(const std::string& value) { return value.rfind("--", 0) == 0; }
@@ -142,4 +142,4 @@ MLPS_COMMAND_LINE_NUMBER(unsigned long long)
 MLPS_COMMAND_LINE_NUMBER(double)
 #undef MLPS_COMMAND_LINE_NUMBER
 
-}  // namespace mlps_skills
+}  // namespace mlps_sim

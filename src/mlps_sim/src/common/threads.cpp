@@ -1,15 +1,18 @@
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <dlfcn.h>
 #include <malloc.h>
-#include <torch/torch.h>
 
-namespace mlps_skills {
+namespace mlps_sim {
 
 void useOneComputeThread() {
-  torch::set_num_threads(1);
-  // Looked up at run time so that the core links against any BLAS that libtorch brings.
+  // Both looked up at run time: mlps_sim does not link libtorch (a process that computes with
+  // it has it loaded: torch::set_num_threads is at::set_num_threads), and the core links against
+  // any BLAS that libtorch brings.
   using SetThreads = void (*)(int);
+  if (void* f = dlsym(RTLD_DEFAULT, "_ZN2at15set_num_threadsEi")) {
+    reinterpret_cast<SetThreads>(f)(1);
+  }
   if (void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
     reinterpret_cast<SetThreads>(f)(1);
   }
@@ -36,4 +39,4 @@ void configureComputeProcess() {
   keepFreedMemoryInHeap();
 }
 
-}  // namespace mlps_skills
+}  // namespace mlps_sim

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "mlps_sim/config_reader.h"
-#include "mlps_skills/sac.h"
+#include "mlps_skills/learning/sac.h"
 
 namespace mlps_skills {
 

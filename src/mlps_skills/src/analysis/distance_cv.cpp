@@ -1,4 +1,4 @@
-#include "mlps_skills/distance_cv.h"
+#include "mlps_skills/analysis/distance_cv.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/dtw.h"
 
 namespace mlps_skills {
 

@@ -1,4 +1,4 @@
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/dtw.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "mlps_skills/z_sweep.h"
+#include "mlps_skills/analysis/z_sweep.h"
 
 #include <random>
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/rollout.h"
+#include "mlps_skills/learning/rollout.h"
 
 namespace mlps_skills {
 

@@ -1,4 +1,4 @@
-#include "mlps_skills/artifact.h"
+#include "mlps_skills/artifacts/artifact.h"
 
 #include <fcntl.h>
 #include <stdlib.h>
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "artifact_yaml.h"
-#include "binary_io.h"
+#include "artifacts/artifact_yaml.h"
+#include "artifacts/binary_io.h"
 
 namespace fs = std::filesystem;
 

@@ -2,9 +2,9 @@
 #include <set>
 #include <sstream>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/policy_eigen.h"
-#include "mlps_skills/rollout.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/runtime/policy_eigen.h"
+#include "mlps_skills/learning/rollout.h"
 
 namespace mlps_skills {
 namespace {

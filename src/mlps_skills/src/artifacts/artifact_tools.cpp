@@ -1,9 +1,9 @@
-#include "mlps_skills/artifact_tools.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
 
 #include <stdexcept>
 
-#include "mlps_skills/policy_eigen.h"
-#include "mlps_skills/torch_weights.h"
+#include "mlps_skills/runtime/policy_eigen.h"
+#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 

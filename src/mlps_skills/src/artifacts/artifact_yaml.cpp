@@ -1,4 +1,4 @@
-#include "artifact_yaml.h"
+#include "artifacts/artifact_yaml.h"
 
 #include <algorithm>
 #include <cmath>

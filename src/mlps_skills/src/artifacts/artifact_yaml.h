@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/artifact.h"
+#include "mlps_skills/artifacts/artifact.h"
 
 namespace mlps_skills {
 

@@ -1,4 +1,4 @@
-#include "binary_io.h"
+#include "artifacts/binary_io.h"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "mlps_skills/synthetic_artifact.h"
+#include "mlps_skills/artifacts/synthetic_artifact.h"
 
 #include <stdexcept>
 

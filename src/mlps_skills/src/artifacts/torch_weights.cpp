@@ -1,4 +1,4 @@
-#include "mlps_skills/torch_weights.h"
+#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 

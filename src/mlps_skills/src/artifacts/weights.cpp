@@ -1,9 +1,9 @@
-#include "mlps_skills/weights.h"
+#include "mlps_skills/artifacts/weights.h"
 
 #include <cmath>
 #include <cstring>
 
-#include "binary_io.h"
+#include "artifacts/binary_io.h"
 
 namespace mlps_skills {
 namespace {

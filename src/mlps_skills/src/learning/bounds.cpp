@@ -1,4 +1,4 @@
-#include "mlps_skills/bounds.h"
+#include "mlps_skills/learning/bounds.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mlps_skills/encoder.h"
+#include "mlps_skills/learning/encoder.h"
 
 #include <stdexcept>
 

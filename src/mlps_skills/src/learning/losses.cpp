@@ -1,9 +1,9 @@
-#include "mlps_skills/losses.h"
+#include "mlps_skills/learning/losses.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/dtw.h"
 
 namespace mlps_skills {
 

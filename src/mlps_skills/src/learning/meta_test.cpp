@@ -1,11 +1,11 @@
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/learning/meta_test.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <fstream>
 #include <stdexcept>
 
-#include "mlps_skills/dtw.h"
+#include "mlps_skills/analysis/dtw.h"
 
 namespace mlps_skills {
 

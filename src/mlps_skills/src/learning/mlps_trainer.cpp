@@ -1,4 +1,4 @@
-#include "mlps_skills/mlps_trainer.h"
+#include "mlps_skills/learning/mlps_trainer.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "mlps_skills/dtw.h"
-#include "mlps_skills/torch_weights.h"
+#include "mlps_skills/analysis/dtw.h"
+#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 

@@ -1,7 +1,7 @@
 #include <stdexcept>
 
-#include "binary_io.h"
-#include "mlps_skills/replay_buffer.h"
+#include "artifacts/binary_io.h"
+#include "mlps_skills/learning/replay_buffer.h"
 
 namespace mlps_skills {
 namespace {

@@ -1,4 +1,4 @@
-#include "mlps_skills/networks.h"
+#include "mlps_skills/learning/networks.h"
 
 #include <cmath>
 

@@ -1,10 +1,10 @@
-#include "mlps_skills/replay_buffer.h"
+#include "mlps_skills/learning/replay_buffer.h"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
-#include "binary_io.h"
+#include "artifacts/binary_io.h"
 
 namespace mlps_skills {
 namespace {

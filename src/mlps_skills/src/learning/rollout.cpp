@@ -1,4 +1,4 @@
-#include "mlps_skills/rollout.h"
+#include "mlps_skills/learning/rollout.h"
 
 #include <algorithm>
 

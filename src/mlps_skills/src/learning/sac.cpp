@@ -1,4 +1,4 @@
-#include "mlps_skills/sac.h"
+#include "mlps_skills/learning/sac.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 

@@ -1,13 +1,13 @@
-#include "mlps_skills/stream_trainer.h"
+#include "mlps_skills/learning/stream_trainer.h"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/rollout.h"
-#include "mlps_skills/train_run.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/learning/train_run.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "mlps_skills/train_run.h"
+#include "mlps_skills/learning/train_run.h"
 
 #include <torch/torch.h>
 
@@ -10,11 +10,11 @@
 #include <map>
 #include <sstream>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/bounds.h"
-#include "mlps_skills/meta_test.h"
-#include "mlps_skills/mlps_trainer.h"
-#include "mlps_skills/threads.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/bounds.h"
+#include "mlps_skills/learning/meta_test.h"
+#include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_sim/common/threads.h"
 
 namespace mlps_skills {
 
@@ -130,12 +130,12 @@ SkillMeta trainerArtifactMeta(const MlpsTrainer& trainer) {
   meta.hyperparameters["env"]["family_config"] = YAML::Clone(cfg.family_config);
   meta.provenance.git_commit = gitCommit();
   meta.provenance.seed = m.seed;
-  meta.provenance.blas_core = blasCoreName();
+  meta.provenance.blas_core = mlps_sim::blasCoreName();
   return meta;
 }
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
-  mlps_skills::configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   fs::create_directories(opt.out_dir);
   const std::string csv = opt.out_dir + "/metrics.csv";
   const std::string ckpt = opt.out_dir + "/checkpoint";

@@ -11,8 +11,8 @@
 
 #include <vector>
 
-#include "mlps_skills/artifact_tools.h"
-#include "mlps_skills/rollout.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_skills/learning/rollout.h"
 
 namespace mlps_skills {
 

@@ -1,6 +1,6 @@
 #include "collector.h"
-#include "mlps_skills/rollout.h"
-#include "mlps_skills/threads.h"
+#include "mlps_skills/learning/rollout.h"
+#include "mlps_sim/common/threads.h"
 
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>
@@ -54,7 +54,7 @@ Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
       cfg_(std::move(cfg)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)),
       rng_(cfg_.seed) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &Collector::onObservation, this,
                            ros::TransportHints().tcpNoDelay());

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "collection.h"
-#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
 

@@ -1,6 +1,6 @@
 #include "skill_conversions.h"
 
-#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
 namespace ros_conv {

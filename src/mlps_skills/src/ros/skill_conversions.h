@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mlps_sim/config_reader.h"
-#include "mlps_skills/skill_runner.h"
+#include "mlps_skills/runtime/skill_runner.h"
 
 namespace mlps_skills {
 namespace ros_conv {

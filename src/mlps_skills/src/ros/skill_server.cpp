@@ -7,7 +7,7 @@
 
 #include "mlps_sim/ros/conversions.h"
 #include "mlps_sim/ros/xmlrpc_yaml.h"
-#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
 

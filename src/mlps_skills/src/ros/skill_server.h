@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "mlps_sim/ros/inprocess_sim.h"
-#include "mlps_skills/skill_runner.h"
+#include "mlps_skills/runtime/skill_runner.h"
 #include "skill_conversions.h"
 
 namespace mlps_skills {

@@ -1,5 +1,5 @@
 #include "trainer_node.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "mlps_sim/ros/xmlrpc_yaml.h"
-#include "mlps_skills/artifact_tools.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
 
 namespace mlps_skills {
 
@@ -135,7 +135,7 @@ std::string TrainerNode::writeArtifact() {
 }
 
 int TrainerNode::run() {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   readBags();
   const bool live = !cfg_.topics.empty();
   ros::WallTime last_wait_log;

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/stream_trainer.h"
+#include "mlps_skills/learning/stream_trainer.h"
 
 namespace mlps_skills {
 

@@ -1,4 +1,4 @@
-#include "mlps_skills/learned_skill.h"
+#include "mlps_skills/runtime/learned_skill.h"
 
 #include <sys/stat.h>
 
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "mlps_skills/skill_library.h"
+#include "mlps_skills/runtime/skill_library.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 #include <immintrin.h>
 

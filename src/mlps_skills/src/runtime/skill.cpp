@@ -1,10 +1,7 @@
-#include "mlps_skills/skill.h"
+#include "mlps_skills/runtime/skill.h"
 
 #include <cmath>
 #include <stdexcept>
-
-#include "mlps_skills/learned_skill.h"
-#include "mlps_skills/scripted_skills.h"
 
 namespace mlps_skills {
 
@@ -63,16 +60,6 @@ void validateZ(const SkillInfo& info, const std::vector<double>& z, bool check_b
                                   std::to_string(info.z_upper[i]) + "]");
     }
   }
-}
-
-SkillRegistry& skillRegistry() {
-  static SkillRegistry* r = [] {
-    auto* reg = new SkillRegistry("skill kind");
-    reg->add("scripted", &makeScriptedSkill);
-    reg->add("learned", &makeLearnedSkill);  // an artifact (learned_skill.h)
-    return reg;
-  }();
-  return *r;
 }
 
 }  // namespace mlps_skills

@@ -1,4 +1,4 @@
-#include "mlps_skills/skill_library.h"
+#include "mlps_skills/runtime/skill_library.h"
 
 #include <algorithm>
 #include <stdexcept>

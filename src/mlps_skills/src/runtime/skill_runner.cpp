@@ -1,4 +1,4 @@
-#include "mlps_skills/skill_runner.h"
+#include "mlps_skills/runtime/skill_runner.h"
 
 #include <algorithm>
 #include <cmath>

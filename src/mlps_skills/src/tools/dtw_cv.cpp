@@ -20,13 +20,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/artifact_tools.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/distance_cv.h"
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_skills/analysis/distance_cv.h"
+#include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
@@ -46,12 +46,12 @@ double mean(const std::vector<TrajectoryPair>& pairs, bool same, bool use_dtw) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   std::string dir, config, out;
   int n_tasks = 5, episodes = 5;
   bool all_episodes = false;
   long seed = 12345;
-  CommandLine cli("dtw_cv",
+  mlps_sim::CommandLine cli("dtw_cv",
                   "usage: dtw_cv --artifact DIR [--config skill.yaml] [--tasks N >= 2] "
                   "[--episodes M >= 2] [--seed S >= 0] [--out pairs.csv] [--all-episodes]");
   cli.text("--artifact", &dir, /*required=*/true);

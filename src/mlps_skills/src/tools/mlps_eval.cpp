@@ -15,23 +15,23 @@
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/artifact_tools.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/meta_test.h"
-#include "mlps_skills/threads.h"
-#include "mlps_skills/z_sweep.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_skills/learning/meta_test.h"
+#include "mlps_sim/common/threads.h"
+#include "mlps_skills/analysis/z_sweep.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
 int main(int argc, char** argv) {
-  mlps_skills::configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   std::string dir, zcsv;
   int tasks = -1, episodes = -1, repeats = -1, sweep = 0;
   double percent = -1;
   long seed = 12345;
   bool bounds = false, write_bounds = false;
-  CommandLine cli("mlps_eval",
+  mlps_sim::CommandLine cli("mlps_eval",
                   "usage: mlps_eval --artifact DIR [--tasks N >= 0] [--seed S >= 0] "
                   "[--episodes K >= 1] [--bounds] [--repeats R >= 1] [--percent T in [1, 100]] "
                   "[--z-csv FILE] [--write-bounds] [--sweep G >= 0]\n"

@@ -14,17 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/threads.h"
-#include "mlps_skills/train_run.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
+#include "mlps_skills/learning/train_run.h"
 
 int main(int argc, char** argv) {
-  mlps_skills::configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   std::string config, profile;
   mlps_skills::TrainRunOptions opt;
   std::vector<std::string> overrides;
   std::string iterations, seed, beta;
-  mlps_skills::CommandLine cli(
+  mlps_sim::CommandLine cli(
       "mlps_train",
       "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
       "                  [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...]\n"

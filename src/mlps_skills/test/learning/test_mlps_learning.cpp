@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "../rank_correlation.h"
-#include "mlps_skills/mlps_trainer.h"
-#include "mlps_skills/threads.h"
+#include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_sim/common/threads.h"
 
 namespace mlps_skills {
 namespace {
@@ -43,7 +43,7 @@ std::string configPath() {
 }
 
 TEST(MlpsLearning, PointGoalFastProfileReachesMetaTestSuccess) {
-  configureComputeProcess();
+  mlps_sim::configureComputeProcess();
   SkillTrainConfig cfg = readSkillTrainConfig(configPath(), "fast");
   const auto t0 = std::chrono::steady_clock::now();
   MlpsTrainer trainer(cfg);

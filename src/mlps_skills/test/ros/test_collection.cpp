@@ -10,8 +10,8 @@
 #include <filesystem>
 
 #include "collection.h"
-#include "mlps_skills/artifact_tools.h"
-#include "mlps_skills/stream_trainer.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_skills/learning/stream_trainer.h"
 
 namespace mlps_skills {
 namespace {

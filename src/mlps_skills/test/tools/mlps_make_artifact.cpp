@@ -8,7 +8,7 @@
 #include <string>
 
 #include "mlps_sim/sim_config.h"
-#include "mlps_skills/synthetic_artifact.h"
+#include "mlps_skills/artifacts/synthetic_artifact.h"
 
 namespace {
 

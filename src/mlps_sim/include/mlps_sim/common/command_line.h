@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace mlps_skills {
+namespace mlps_sim {
 
 class UsageError : public std::invalid_argument {
  public:
@@ -65,4 +65,4 @@ class CommandLine {
 template <typename T>
 T parseNumber(const std::string& option, const std::string& value, T min, T max);
 
-}  // namespace mlps_skills
+}  // namespace mlps_sim

@@ -1,11 +1,13 @@
+// Process-wide compute settings for training and inference processes. Parallelism comes from
+// processes on these machines (docs/architecture.md, "Machine facts"), so each process computes
+// on one thread. Generic (no libtorch link): the mlps_* and hps_* tools and nodes call it first.
 #pragma once
 #include <string>
 
-// Process-wide compute settings for training and inference processes. Parallelism comes from
-// processes on these machines (DESIGN.md), so each process computes on one thread.
-namespace mlps_skills {
+namespace mlps_sim {
 
-// torch::set_num_threads(1) plus OpenBLAS's own pool: libopenblas0-pthread starts one thread per
+// torch::set_num_threads(1) (looked up at run time, a no-op in a process without libtorch) plus
+// OpenBLAS's own pool: libopenblas0-pthread starts one thread per
 // core and ignores libtorch's setting, and on two shared cores those threads spin against the
 // other processes (measured: bench_mlps_sac 8.0 -> 17.2 updates/s with one BLAS thread, same run).
 // Safe to call more than once; a BLAS without openblas_set_num_threads is left alone.
@@ -27,4 +29,4 @@ void configureComputeProcess();
 // record it.
 std::string blasCoreName();
 
-}  // namespace mlps_skills
+}  // namespace mlps_sim

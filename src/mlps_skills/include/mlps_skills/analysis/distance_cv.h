@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "mlps_skills/losses.h"
+#include "mlps_skills/learning/losses.h"
 
 namespace mlps_skills {
 

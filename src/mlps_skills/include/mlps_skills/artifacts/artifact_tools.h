@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/encoder.h"
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/encoder.h"
+#include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {

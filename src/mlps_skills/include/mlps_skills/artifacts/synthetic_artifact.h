@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mlps_sim/observation.h"
-#include "mlps_skills/artifact.h"
+#include "mlps_skills/artifacts/artifact.h"
 
 namespace mlps_skills {
 

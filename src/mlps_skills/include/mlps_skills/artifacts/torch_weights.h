@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "mlps_skills/weights.h"
+#include "mlps_skills/artifacts/weights.h"
 
 namespace mlps_skills {
 

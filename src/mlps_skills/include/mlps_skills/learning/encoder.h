@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/networks.h"
+#include "mlps_skills/learning/networks.h"
 
 namespace mlps_skills {
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/bounds.h"
-#include "mlps_skills/encoder.h"
+#include "mlps_skills/learning/bounds.h"
+#include "mlps_skills/learning/encoder.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/replay_buffer.h"
-#include "mlps_skills/rollout.h"
+#include "mlps_skills/learning/replay_buffer.h"
+#include "mlps_skills/learning/rollout.h"
 
 namespace mlps_skills {
 

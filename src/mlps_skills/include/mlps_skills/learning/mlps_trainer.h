@@ -16,15 +16,15 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/encoder.h"
-#include "mlps_skills/losses.h"
-#include "mlps_skills/meta_test.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/encoder.h"
+#include "mlps_skills/learning/losses.h"
+#include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/replay_buffer.h"
-#include "mlps_skills/rollout.h"
-#include "mlps_skills/sac.h"
-#include "mlps_skills/weights.h"
+#include "mlps_skills/learning/replay_buffer.h"
+#include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/learning/sac.h"
+#include "mlps_skills/artifacts/weights.h"
 
 namespace mlps_skills {
 

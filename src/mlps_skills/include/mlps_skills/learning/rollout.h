@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
-#include "mlps_skills/policy_eigen.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace mlps_skills {
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "mlps_skills/networks.h"
+#include "mlps_skills/learning/networks.h"
 
 namespace mlps_skills {
 

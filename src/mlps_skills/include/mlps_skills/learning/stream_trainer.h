@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/mlps_trainer.h"
-#include "mlps_skills/replay_buffer.h"
+#include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_skills/learning/replay_buffer.h"
 
 namespace mlps_skills {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "mlps_skills/artifact.h"
+#include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/artifact.h"
-#include "mlps_skills/policy_eigen.h"
-#include "mlps_skills/skill.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/runtime/policy_eigen.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_skills {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/weights.h"
+#include "mlps_skills/artifacts/weights.h"
 
 namespace mlps_skills {
 

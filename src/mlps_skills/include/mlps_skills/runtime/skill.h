@@ -57,8 +57,8 @@ void validateZ(const SkillInfo& info, const std::vector<double>& z, bool check_b
 void validateInfo(const SkillInfo& info);
 
 // Factories get the skill's YAML entry (name, kind and their own keys). Kind `scripted` picks a
-// controller by its `controller` key; kind `learned` is registered by the learning core (a
-// LearnedSkill loading an artifact) through skillRegistry().add("learned", ...).
+// controller by its `controller` key (runtime/scripted/); kind `learned` is a LearnedSkill
+// loading an artifact. Both are registered in src/registries.cpp.
 using SkillRegistry = mlps_sim::Registry<Skill, const mlps_sim::ConfigReader&>;
 SkillRegistry& skillRegistry();
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/skill.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_skills {
 

@@ -10,7 +10,7 @@
 
 #include "mlps_sim/config_reader.h"
 #include "mlps_sim/env.h"
-#include "mlps_skills/skill_library.h"
+#include "mlps_skills/runtime/skill_library.h"
 
 namespace mlps_skills {
 
