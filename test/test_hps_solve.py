@@ -247,4 +247,4 @@ class HpsSolveTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "hps_solve", HpsSolveTest)
+    rostest.rosrun("mlps_hps", "hps_solve", HpsSolveTest)

@@ -55,4 +55,4 @@ class HpsSolveLearnedTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "hps_solve_learned", HpsSolveLearnedTest)
+    rostest.rosrun("mlps_hps", "hps_solve_learned", HpsSolveLearnedTest)

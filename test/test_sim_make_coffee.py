@@ -123,4 +123,4 @@ class MakeCoffeeTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "sim_make_coffee", MakeCoffeeTest)
+    rostest.rosrun("mlps_hps", "sim_make_coffee", MakeCoffeeTest)

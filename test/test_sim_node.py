@@ -359,4 +359,4 @@ class SimNodeTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "sim_node", SimNodeTest)
+    rostest.rosrun("mlps_hps", "sim_node", SimNodeTest)

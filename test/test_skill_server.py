@@ -208,4 +208,4 @@ class SkillServerTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "test_skill_server", SkillServerTest)
+    rostest.rosrun("mlps_hps", "test_skill_server", SkillServerTest)

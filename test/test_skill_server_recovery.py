@@ -86,4 +86,4 @@ class RecoveryTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "test_skill_server_recovery", RecoveryTest)
+    rostest.rosrun("mlps_hps", "test_skill_server_recovery", RecoveryTest)

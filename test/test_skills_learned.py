@@ -217,4 +217,4 @@ class LearnedSkillsTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "test_skills_learned", LearnedSkillsTest)
+    rostest.rosrun("mlps_hps", "test_skills_learned", LearnedSkillsTest)

@@ -172,4 +172,4 @@ class SkillsNodeletTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("mlps_sim", "test_skills_nodelet", SkillsNodeletTest)
+    rostest.rosrun("mlps_hps", "test_skills_nodelet", SkillsNodeletTest)

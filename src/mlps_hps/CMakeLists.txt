@@ -19,22 +19,32 @@ catkin_package(
 set(MLPS_WARNINGS -Wall -Wextra -Werror)
 set(MLPS_BENCH_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)
 
-# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file).
+# The core libraries of mlps_skills and mlps_sim alone (catkin_LIBRARIES would bring their ROS
+# libraries and roscpp): their targets in a catkin_make workspace, else their files.
+set(MLPS_CORES "")
+foreach(pkg mlps_sim mlps_skills)
+  if(TARGET ${pkg}_core)
+    list(APPEND MLPS_CORES ${pkg}_core)
+  else()
+    set(libs ${${pkg}_LIBRARIES})
+    list(FILTER libs INCLUDE REGEX "${pkg}_core")
+    list(APPEND MLPS_CORES ${libs})
+    include_directories(${${pkg}_INCLUDE_DIRS})
+  endif()
+endforeach()
+
+# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file);
+# registries.cpp registers the agents and the doors family.
 file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/ros/.*")
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
 add_library(mlps_hps_core ${CORE_SOURCES})
 target_include_directories(mlps_hps_core PUBLIC include)
 # libtorch and Eigen headers warn under -Wextra: include them as system headers.
-target_include_directories(mlps_hps_core SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS}
-  ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(mlps_hps_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp)
+target_include_directories(mlps_hps_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(mlps_hps_core PUBLIC ${MLPS_CORES} ${TORCH_LIBRARIES} yaml-cpp)
 target_compile_options(mlps_hps_core PRIVATE ${MLPS_WARNINGS})
-foreach(dep mlps_sim_core mlps_skills_core)  # same-workspace build: build those first
-  if(TARGET ${dep})
-    add_dependencies(mlps_hps_core ${dep})
-  endif()
-endforeach()
+mlps_check_ros_free(mlps_hps_core)
 
 # One executable per source file, named after it, on the core library: the CLIs
 # (src/tools/<name>.cpp: hps_train, hps_eval) and the benchmarks (top-level bench/bench_hps*.cpp;
@@ -55,6 +65,7 @@ mlps_hps_executables(${TOOL_SOURCES} ${BENCH_SOURCES})
 # that includes ros/ headers. Interfaces: README.md.
 add_library(mlps_hps_ros src/ros/hps_conversions.cpp src/ros/hps_node.cpp src/ros/hps_trainer_node.cpp)
 target_include_directories(mlps_hps_ros PUBLIC src/ros)
+target_include_directories(mlps_hps_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(mlps_hps_ros PUBLIC mlps_hps_core ${catkin_LIBRARIES})
 target_compile_options(mlps_hps_ros PRIVATE ${MLPS_WARNINGS})
 add_dependencies(mlps_hps_ros ${catkin_EXPORTED_TARGETS})
@@ -82,5 +93,31 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_options(mlps_hps_${lib}_test PRIVATE ${MLPS_WARNINGS})
       target_compile_definitions(mlps_hps_${lib}_test PRIVATE MLPS_HPS_FIXTURES="${MLPS_HPS_FIXTURES}")
     endif()
+  endforeach()
+endif()
+
+# The integration tests of the running graph (top-level test/*.test, *.py): registered here, by
+# the package that depends on all the others. rostest looks test scripts up as executables of
+# this package, so they are linked into its devel lib dir.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+  file(GLOB ROSTEST_SCRIPTS ${MLPS_ROOT}/test/*.py)
+  file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  foreach(script ${ROSTEST_SCRIPTS})
+    get_filename_component(script_name ${script} NAME)
+    file(CREATE_LINK ${script} ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/${script_name} SYMBOLIC)
+  endforeach()
+  # The nodes the tests launch, built before the tests run.
+  set(MLPS_GRAPH_TARGETS hps_node hps_trainer_node)
+  foreach(t sim_node doorway_controller mlps_sim_nodelet skill_server collector trainer_node
+            mlps_skills_nodelet mlps_make_artifact)
+    if(TARGET ${t})
+      list(APPEND MLPS_GRAPH_TARGETS ${t})
+    endif()
+  endforeach()
+  file(GLOB ROSTESTS ${MLPS_ROOT}/test/*.test)
+  foreach(t ${ROSTESTS})
+    add_rostest(${t} DEPENDENCIES ${MLPS_GRAPH_TARGETS})
   endforeach()
 endif()

@@ -10,11 +10,14 @@ find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# cmake/mlps_ros_free.cmake (mlps_check_ros_free) goes to every package that finds mlps_sim.
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES mlps_sim_core mlps_sim_ros
   CATKIN_DEPENDS roscpp mlps_msgs geometry_msgs visualization_msgs
+  CFG_EXTRAS mlps_ros_free.cmake
 )
+include(cmake/mlps_ros_free.cmake)
 
 set(MLPS_WARNINGS -Wall -Wextra -Werror)
 
@@ -28,13 +31,15 @@ add_custom_command(
   DEPENDS ${MODEL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_models.cmake
   COMMENT "Embedding MJCF models")
 
-# ROS-free core: no ros/ include anywhere below src/ except *_node* and ros_* files.
+# ROS-free core: everything in src/ except src/ros/ (checked by mlps_check_ros_free). src/common/
+# holds the utilities every package's tools share (command line, compute threads).
 file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/ros/.*")
 add_library(mlps_sim_core ${CORE_SOURCES} ${EMBEDDED_MODELS_CPP})
 target_include_directories(mlps_sim_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(mlps_sim_core PUBLIC mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(mlps_sim_core PRIVATE ${MLPS_WARNINGS})
+mlps_check_ros_free(mlps_sim_core)
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB CORE_TESTS test/test_*.cpp)
@@ -57,8 +62,8 @@ endif()
 # ---- ROS layer (src/ros/): sim_node, the demo controller and the message conversions; the only
 # code here that includes ros/ headers. See README.md for the nodes' interfaces.
 get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-add_library(mlps_sim_ros src/ros/conversions.cpp src/ros/xmlrpc_yaml.cpp src/ros/sim_node.cpp
-  src/ros/inprocess_sim.cpp)
+add_library(mlps_sim_ros src/ros/conversions.cpp src/ros/xmlrpc_yaml.cpp src/ros/node_params.cpp
+  src/ros/sim_node.cpp src/ros/inprocess_sim.cpp)
 target_include_directories(mlps_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(mlps_sim_ros PUBLIC mlps_sim_core ${catkin_LIBRARIES})
 target_compile_options(mlps_sim_ros PRIVATE ${MLPS_WARNINGS})
@@ -98,17 +103,6 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(mlps_sim_ros_test PRIVATE ${MLPS_WARNINGS})
     target_compile_definitions(mlps_sim_ros_test PRIVATE MLPS_ROOT="${MLPS_ROOT}")
   endif()
-  # Integration tests of the running graph live in the top-level test/ directory. rostest looks
-  # test scripts up as executables of this package, so they are linked into its devel lib dir.
-  find_package(rostest REQUIRED)
-  file(GLOB ROSTEST_SCRIPTS ${MLPS_ROOT}/test/*.py)
-  file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-  foreach(script ${ROSTEST_SCRIPTS})
-    get_filename_component(script_name ${script} NAME)
-    file(CREATE_LINK ${script} ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/${script_name} SYMBOLIC)
-  endforeach()
-  file(GLOB ROSTESTS ${MLPS_ROOT}/test/*.test)
-  foreach(t ${ROSTESTS})
-    add_rostest(${t} DEPENDENCIES sim_node doorway_controller)
-  endforeach()
+  # The integration tests of the running graph (top-level test/) are registered by mlps_hps, the
+  # package that depends on all the others.
 endif()

@@ -15,9 +15,6 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
-  <test_depend>rostest</test_depend>
-  <test_depend>rospy</test_depend>
-  <test_depend>tf2_msgs</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

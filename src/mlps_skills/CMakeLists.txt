@@ -26,20 +26,31 @@ catkin_package(
 set(MLPS_WARNINGS -Wall -Wextra -Werror)
 set(MLPS_BENCH_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)
 
-# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file).
+# mlps_sim's core library alone (catkin_LIBRARIES would bring mlps_sim_ros and roscpp): its
+# target in a catkin_make workspace, else its file from mlps_sim_LIBRARIES.
+if(TARGET mlps_sim_core)
+  set(MLPS_SIM_CORE mlps_sim_core)
+else()
+  set(MLPS_SIM_CORE ${mlps_sim_LIBRARIES})
+  list(FILTER MLPS_SIM_CORE INCLUDE REGEX "mlps_sim_core")
+  include_directories(${mlps_sim_INCLUDE_DIRS})
+endif()
+
+# ROS-free core: everything in src/ except src/ros/ (nodes) and src/tools/ (one CLI per file), in
+# rooms: learning/ (networks, SAC, encoders, losses, trainer, replay), artifacts/ (weights and
+# artifact files), runtime/ (skills, skill runner, scripted controllers), analysis/ (DTW CV,
+# z-sweep); registries.cpp registers the skill kinds and scripted controllers.
 file(GLOB_RECURSE CORE_SOURCES src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/ros/.*")
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
 add_library(mlps_skills_core ${CORE_SOURCES})
 # src/: the private headers of the rooms (artifacts/binary_io.h, artifacts/artifact_yaml.h).
-target_include_directories(mlps_skills_core PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)
+target_include_directories(mlps_skills_core PUBLIC include PRIVATE src)
 # libtorch and Eigen headers warn under -Wextra: include them as system headers.
 target_include_directories(mlps_skills_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(mlps_skills_core PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(mlps_skills_core PUBLIC ${MLPS_SIM_CORE} ${TORCH_LIBRARIES} yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(mlps_skills_core PRIVATE ${MLPS_WARNINGS})
-if(TARGET mlps_sim_core)  # same-workspace build: make sure it is built first
-  add_dependencies(mlps_skills_core mlps_sim_core)
-endif()
+mlps_check_ros_free(mlps_skills_core)
 
 # One CLI per src/tools/<name>.cpp, named <name> (mlps_train, mlps_eval, ...).
 file(GLOB TOOL_SOURCES src/tools/*.cpp)

@@ -13,7 +13,7 @@
 
 #include "hps_conversions.h"
 #include "mlps_sim/ros/conversions.h"
-#include "node_params.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_hps {
 
@@ -52,7 +52,7 @@ struct HpsNode::Pending {
 };
 
 HpsNodeConfig HpsNode::loadConfig(const ros::NodeHandle& pnh) {
-  return loadNodeConfig(pnh, "hps_node", &readHpsNodeConfig);
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "hps_node", &readHpsNodeConfig);
 }
 
 HpsNode::HpsNode(ros::NodeHandle nh, ros::NodeHandle pnh, HpsNodeConfig cfg)

@@ -4,12 +4,12 @@
 #include <chrono>
 
 #include "hps_conversions.h"
-#include "node_params.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_hps {
 
 HpsTrainerNodeConfig HpsTrainerNode::loadConfig(const ros::NodeHandle& pnh) {
-  return loadNodeConfig(pnh, "hps_trainer_node", &readHpsTrainerNodeConfig);
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "hps_trainer_node", &readHpsTrainerNodeConfig);
 }
 
 HpsTrainerNode::HpsTrainerNode(ros::NodeHandle nh, HpsTrainerNodeConfig cfg) : cfg_(std::move(cfg)) {

@@ -8,20 +8,14 @@
 #include <cmath>
 
 #include "mlps_sim/ros/conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_sim {
 
 SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = ros_conv::xmlRpcToYaml(params);
-  if (root.IsMap()) root.remove(kClockPeriod);  // the node's own (constructor)
-  try {
-    return readSimConfig(ConfigReader(root, ""));
-  } catch (const ConfigError& e) {
-    throw ConfigError("sim_node parameters under " + pnh.getNamespace() + ": " + e.what());
-  }
+  // kClockPeriod is the node's own (constructor), not part of the simulator's config.
+  return ros_conv::loadNodeConfig(
+      pnh, "sim_node", [](const ConfigReader& r) { return readSimConfig(r); }, {kClockPeriod});
 }
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)

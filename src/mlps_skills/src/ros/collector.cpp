@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "mlps_sim/ros/conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_skills {
 
@@ -38,15 +38,7 @@ CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r) {
 }
 
 CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readCollectorConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("collector parameters under " + pnh.getNamespace() + ": " +
-                                e.what());
-  }
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "collector", &readCollectorConfig);
 }
 
 Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)

@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "mlps_sim/ros/conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_sim/ros/node_params.h"
 #include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
@@ -21,14 +21,7 @@ Clock::time_point after(double seconds) {
 }  // namespace
 
 ros_conv::SkillServerConfig SkillServer::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return ros_conv::readSkillServerConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("skill_server parameters under " + pnh.getNamespace() + ": " + e.what());
-  }
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "skill_server", &ros_conv::readSkillServerConfig);
 }
 
 SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::SkillServerConfig cfg)

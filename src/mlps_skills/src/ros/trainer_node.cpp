@@ -9,7 +9,7 @@
 
 #include <filesystem>
 
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_sim/ros/node_params.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
 
 namespace mlps_skills {
@@ -35,15 +35,7 @@ TrainerNodeConfig readTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
 }
 
 TrainerNodeConfig TrainerNode::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readTrainerNodeConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("trainer_node parameters under " + pnh.getNamespace() + ": " +
-                                e.what());
-  }
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "trainer_node", &readTrainerNodeConfig);
 }
 
 TrainerNode::TrainerNode(ros::NodeHandle nh, TrainerNodeConfig cfg)
