@@ -4,8 +4,6 @@
 #include <cstdlib>
 #include <iomanip>
 
-#include "mlps_sim/families/corridor.h"
-
 namespace mlps_hps {
 
 namespace {
@@ -110,16 +108,15 @@ std::vector<GeometryRow> sceneGeometry(const mlps_sim::Env& env) {
     g.name = p.name;
     rows.push_back(std::move(g));
   }
-  if (const auto* c = dynamic_cast<const mlps_sim::CorridorTask*>(&env.task())) {
-    for (int i = 0; i < c->subtaskCount(); ++i) {
-      GeometryRow g;
-      g.kind = "segment";
-      g.barrier = i;
-      g.y0 = c->origin(i);
-      g.y1 = c->origin(i) + c->barrier(i).length();
-      g.name = c->barrier(i).family();
-      rows.push_back(std::move(g));
-    }
+  const std::vector<mlps_sim::SubtaskSegment> segments = env.task().subtaskSegments();
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    GeometryRow g;
+    g.kind = "segment";
+    g.barrier = i;
+    g.y0 = segments[i].y0;
+    g.y1 = segments[i].y1;
+    g.name = segments[i].family;
+    rows.push_back(std::move(g));
   }
   const Eigen::Vector3d start = env.task().robotStart();  // before reset noise
   rows.push_back({"start", -1, start.x(), start.y(), start.x(), start.y(), "start"});

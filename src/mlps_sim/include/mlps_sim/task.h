@@ -32,6 +32,13 @@ struct World {
   const Robot& robot;
 };
 
+// Where one subtask (barrier) of a task lies along the course (y, world frame), for traces and
+// plots of an episode.
+struct SubtaskSegment {
+  double y0 = 0.0, y1 = 0.0;
+  std::string family;  // the barrier's task family
+};
+
 struct TaskStep {
   double reward = 0.0;
   bool done = false;
@@ -60,6 +67,9 @@ class Task {
   virtual void observe(const World& world, double* out) const = 0;
   // Number of subtasks (barriers) in the task; 1 for single-family tasks.
   virtual int subtaskCount() const { return 1; }
+  // One per subtask, in order, for tasks laid out along a course (corridor tasks); empty (the
+  // default) for tasks that have no such layout.
+  virtual std::vector<SubtaskSegment> subtaskSegments() const { return {}; }
 };
 
 class TaskFamily {

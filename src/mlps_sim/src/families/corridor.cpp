@@ -104,6 +104,15 @@ std::vector<std::unique_ptr<Barrier>> CorridorTask::releaseBarriers() {
   return out;
 }
 
+std::vector<SubtaskSegment> CorridorTask::subtaskSegments() const {
+  std::vector<SubtaskSegment> out;
+  for (int i = 0; i < subtaskCount(); ++i) {
+    out.push_back({origins_.at(i), origins_.at(i) + barriers_.at(i)->length(),
+                   barriers_.at(i)->family()});
+  }
+  return out;
+}
+
 void CorridorTask::buildScene(Scene& scene) const {
   const double w = cfg_.half_width, t = cfg_.wall_thickness;
   const double end = origins_.back() + barriers_.back()->length();

@@ -74,6 +74,7 @@ class CorridorTask : public Task {
   TaskStep afterStep(World& world) override;
   void observe(const World& world, double* out) const override;
   int subtaskCount() const override { return static_cast<int>(barriers_.size()); }
+  std::vector<SubtaskSegment> subtaskSegments() const override;
 
   // Hands the barriers over, so that a course can be composed from single-family tasks made by
   // their own families (one validation path); this task is unusable afterwards.
