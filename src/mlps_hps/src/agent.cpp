@@ -4,22 +4,7 @@
 
 #include <stdexcept>
 
-#include "mlps_hps/hps_agent.h"
-#include "mlps_hps/hyar_agent.h"
-#include "mlps_hps/pdqn_agent.h"
-
 namespace mlps_hps {
-
-AgentRegistry& agentRegistry() {
-  static AgentRegistry* r = [] {
-    auto* reg = new AgentRegistry("PAMDP algorithm");
-    reg->add("hps", &HpsAgent::create);
-    reg->add("pdqn", &PdqnAgent::create);
-    reg->add("hyar", &HyarAgent::create);
-    return reg;
-  }();
-  return *r;
-}
 
 torch::Tensor toTensor(const std::vector<double>& v) {
   torch::Tensor t = torch::empty({1, static_cast<int64_t>(v.size())});

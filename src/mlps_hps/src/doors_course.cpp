@@ -39,9 +39,4 @@ std::unique_ptr<mlps_sim::Task> DoorsFamily::makeTask(const mlps_sim::TaskParams
   return std::make_unique<mlps_sim::CorridorTask>(std::move(b), corridor_, reward_, rewards_);
 }
 
-void registerHpsFamilies() {
-  auto& reg = mlps_sim::taskFamilyRegistry();
-  if (!reg.contains("doors")) reg.add("doors", &DoorsFamily::create);
-}
-
 }  // namespace mlps_hps

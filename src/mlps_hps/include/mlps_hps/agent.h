@@ -74,7 +74,7 @@ class PamdpAgent {
 
 using AgentRegistry =
     mlps_sim::Registry<PamdpAgent, const AgentContext&, const mlps_sim::ConfigReader&>;
-// hps (incl. the epsilon-greedy and HHQN ablations), pdqn, hyar.
+// hps (incl. the epsilon-greedy and HHQN ablations), pdqn, hyar (registries.cpp).
 AgentRegistry& agentRegistry();
 
 // Helpers shared by the agents.

@@ -27,7 +27,7 @@ class DoorsFamily : public mlps_sim::TaskFamily {
   mlps_sim::ParamSpec spec_;
 };
 
-// Adds `doors` to mlps_sim's task family registry (idempotent).
+// Adds `doors` to mlps_sim's task family registry (idempotent; registries.cpp).
 void registerHpsFamilies();
 
 }  // namespace mlps_hps
