@@ -3,22 +3,24 @@
      learned artifacts from skill_dir) and hps_node, which chooses (k, z) each high-level step and
      calls /skills/<name>. Start a solve with the action /hps_node/solve (mlps_msgs/Solve), or
      solve_on_start:=true to solve once and end the launch; train:=true adds hps_trainer_node,
-     which trains on the transitions hps_node records (e.g. with explore:=true). Defaults: the point robot on the
-     2-barrier course with the four scripted skills and the fixture artifact of the hps_solve
-     rostest. Example:
+     which trains on the transitions hps_node records (e.g. with explore:=true). Defaults: what
+     `make demo` runs, all shipped: the point robot on the paper's obstacle course 10b-3c (coin
+     barriers gather-one-coin), the shipped MLPS skills (artifacts/point/) and the HPS policy
+     trained over them (artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90).
+     Example:
        roslaunch launch/solve.launch solve_on_start:=true
        roslaunch launch/solve.launch artifact:=runs/hps/artifact headless:=false -->
 <launch>
-  <arg name="artifact" default="$(dirname)/../src/mlps_hps/test/fixtures/point_course_2b_small"/>
+  <arg name="artifact" default="$(dirname)/../artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"/>
   <!-- sim_node: a config/sim-style file, optionally with another robot / family on top -->
-  <arg name="sim_config" default="$(dirname)/../config/hps/solve/point_course_2b_sim.yaml"/>
+  <arg name="sim_config" default="$(dirname)/../config/hps/solve/point_course_10b3c_one_coin_sim.yaml"/>
   <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>  <!-- base of its relative paths -->
   <arg name="robot" default=""/>            <!-- e.g. point, ant -->
   <arg name="robot_config" default=""/>     <!-- e.g. $(dirname)/../config/robots/ant.yaml -->
   <arg name="family" default=""/>           <!-- e.g. course -->
   <arg name="family_config" default=""/>    <!-- e.g. $(dirname)/../config/families/course_10b3c.yaml -->
   <!-- skill_server: a YAML list of skills, or a directory of learned skill artifacts -->
-  <arg name="skill_config" default="$(dirname)/../config/hps/solve/point_course_2b_skills.yaml"/>
+  <arg name="skill_config" default="$(dirname)/../config/hps/solve/point_course_learned_skills.yaml"/>
   <arg name="skill_dir" default=""/>
   <arg name="skill_order" default=""/>      <!-- with skill_dir, e.g. "[doorway, bridge, gather, box]" -->
   <!-- hps_node -->
@@ -30,7 +32,7 @@
   <arg name="startup_timeout" default="120.0"/>
   <!-- hps_trainer_node: train on the transitions hps_node records (turns record on) -->
   <arg name="train" default="false"/>
-  <arg name="experiment" default="$(dirname)/../config/hps/point_course_2b_scripted.yaml"/>
+  <arg name="experiment" default="$(dirname)/../config/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90.yaml"/>
   <arg name="train_out" default="/tmp/hps_trainer"/>  <!-- writes <train_out>/artifact -->
   <arg name="artifact_every" default="50"/>
   <!-- graph -->
