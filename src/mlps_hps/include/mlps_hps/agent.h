@@ -14,7 +14,7 @@
 #include "mlps_hps/replay.h"
 #include "mlps_sim/config_reader.h"
 #include "mlps_sim/registry.h"
-#include "mlps_skills/skill.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_hps {
 
@@ -74,7 +74,7 @@ class PamdpAgent {
 
 using AgentRegistry =
     mlps_sim::Registry<PamdpAgent, const AgentContext&, const mlps_sim::ConfigReader&>;
-// hps (incl. the epsilon-greedy and HHQN ablations), pdqn, hyar.
+// hps (incl. the epsilon-greedy and HHQN ablations), pdqn, hyar (registries.cpp).
 AgentRegistry& agentRegistry();
 
 // Helpers shared by the agents.

@@ -1,19 +1,19 @@
 #include "hps_trainer_node.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <chrono>
 
 #include "hps_conversions.h"
-#include "node_params.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_hps {
 
 HpsTrainerNodeConfig HpsTrainerNode::loadConfig(const ros::NodeHandle& pnh) {
-  return loadNodeConfig(pnh, "hps_trainer_node", &readHpsTrainerNodeConfig);
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "hps_trainer_node", &readHpsTrainerNodeConfig);
 }
 
 HpsTrainerNode::HpsTrainerNode(ros::NodeHandle nh, HpsTrainerNodeConfig cfg) : cfg_(std::move(cfg)) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   trainer_ = std::make_unique<HpsStreamTrainer>(loadExperiment(cfg_.experiment), cfg_.out_dir, cfg_.artifact_every);
   for (const auto& t : cfg_.topics) subs_.push_back(nh.subscribe(t, 1000, &HpsTrainerNode::onTransition, this));
   ROS_INFO("hps_trainer_node: %s from [%s], artifact %s every %d transitions", cfg_.experiment.c_str(),

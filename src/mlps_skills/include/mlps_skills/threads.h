@@ -1,30 +1,13 @@
+// Forwarding header, only for src/mlps_hps/src/tools/hps_train.cpp (edited on another branch of
+// issue 26): the compute settings live in mlps_sim/common/threads.h. Delete this file once that
+// tool includes the new header and calls mlps_sim::configureComputeProcess.
 #pragma once
-#include <string>
 
-// Process-wide compute settings for training and inference processes. Parallelism comes from
-// processes on these machines (DESIGN.md), so each process computes on one thread.
+#include "mlps_sim/common/threads.h"
+
 namespace mlps_skills {
-
-// torch::set_num_threads(1) plus OpenBLAS's own pool: libopenblas0-pthread starts one thread per
-// core and ignores libtorch's setting, and on two shared cores those threads spin against the
-// other processes (measured: bench_mlps_sac 8.0 -> 17.2 updates/s with one BLAS thread, same run).
-// Safe to call more than once; a BLAS without openblas_set_num_threads is left alone.
-void useOneComputeThread();
-
-// Keeps freed tensor memory in the heap instead of returning it to the kernel. glibc serves
-// blocks above its mmap threshold (activations of a 256 x 256 layer are 256 kB) with a fresh
-// mmap and trims the heap top on free, so every update paid page faults for the same buffers
-// (measured idle, bench_mlps_sac back to back: 67-72 -> 95-110 updates/s, sys time 2.0 -> 0.1 s).
-// The cost is that a process's resident size stays at its peak.
-void keepFreedMemoryInHeap();
-
-// Both of the above: what every training tool, trainer node and benchmark calls first.
-void configureComputeProcess();
-
-// The kernel set OpenBLAS chose for this process ("Haswell", "Cooperlake", ...; set by the
-// OPENBLAS_CORETYPE the Makefile and scripts/compute_env.sh export), or "unknown" under another
-// BLAS. One seed trains other floats with other kernels (docs/RESULTS.md, top), so artifacts
-// record it.
-std::string blasCoreName();
-
+using mlps_sim::blasCoreName;
+using mlps_sim::configureComputeProcess;
+using mlps_sim::keepFreedMemoryInHeap;
+using mlps_sim::useOneComputeThread;
 }  // namespace mlps_skills

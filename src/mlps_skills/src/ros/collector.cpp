@@ -1,6 +1,6 @@
 #include "collector.h"
-#include "mlps_skills/rollout.h"
-#include "mlps_skills/threads.h"
+#include "mlps_skills/learning/rollout.h"
+#include "mlps_sim/common/threads.h"
 
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>
@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "mlps_sim/ros/conversions.h"
-#include "mlps_sim/ros/xmlrpc_yaml.h"
+#include "mlps_sim/ros/node_params.h"
 
 namespace mlps_skills {
 
@@ -38,15 +38,7 @@ CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r) {
 }
 
 CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readCollectorConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("collector parameters under " + pnh.getNamespace() + ": " +
-                                e.what());
-  }
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "collector", &readCollectorConfig);
 }
 
 Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
@@ -54,7 +46,7 @@ Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
       cfg_(std::move(cfg)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)),
       rng_(cfg_.seed) {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   cmd_pub_ = nh_.advertise<mlps_msgs::Command>(cfg_.sim + "/command", 10);
   obs_sub_ = nh_.subscribe(cfg_.sim + "/observation", 10, &Collector::onObservation, this,
                            ros::TransportHints().tcpNoDelay());

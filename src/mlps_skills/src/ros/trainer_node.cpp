@@ -1,5 +1,5 @@
 #include "trainer_node.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/threads.h"
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -9,8 +9,8 @@
 
 #include <filesystem>
 
-#include "mlps_sim/ros/xmlrpc_yaml.h"
-#include "mlps_skills/artifact_tools.h"
+#include "mlps_sim/ros/node_params.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
 
 namespace mlps_skills {
 
@@ -35,15 +35,7 @@ TrainerNodeConfig readTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
 }
 
 TrainerNodeConfig TrainerNode::loadConfig(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (ros::param::get(pnh.getNamespace(), params)) root = mlps_sim::ros_conv::xmlRpcToYaml(params);
-  try {
-    return readTrainerNodeConfig(mlps_sim::ConfigReader(root, ""));
-  } catch (const mlps_sim::ConfigError& e) {
-    throw mlps_sim::ConfigError("trainer_node parameters under " + pnh.getNamespace() + ": " +
-                                e.what());
-  }
+  return mlps_sim::ros_conv::loadNodeConfig(pnh, "trainer_node", &readTrainerNodeConfig);
 }
 
 TrainerNode::TrainerNode(ros::NodeHandle nh, TrainerNodeConfig cfg)
@@ -135,7 +127,7 @@ std::string TrainerNode::writeArtifact() {
 }
 
 int TrainerNode::run() {
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   readBags();
   const bool live = !cfg_.topics.empty();
   ros::WallTime last_wait_log;

@@ -1,0 +1,204 @@
+// MlpsTrainer: meta-test, weight export, checkpoint and resume.
+#include <ATen/CPUGeneratorImpl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mlps_sim/settings_diff.h"
+#include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_skills/artifacts/torch_weights.h"
+
+namespace mlps_skills {
+
+namespace fs = std::filesystem;
+
+MetaTestResult MlpsTrainer::metaTest(const std::vector<mlps_sim::TaskParams>& tasks,
+                                     std::uint64_t seed) {
+  return mlps_skills::metaTest(*env_, *policy_, encoder_.get(), spec_, cfg_.mlps.meta_test, tasks,
+                               seed, policy_idx_);
+}
+
+void MlpsTrainer::describeInputs(SkillMeta& meta) const {
+  meta.observation = SkillMeta::entriesOf(env_layout_);
+  meta.policy_inputs.clear();
+  for (const auto& e : layout_.entries()) meta.policy_inputs.push_back(e.name);
+  meta.encoder_inputs.clear();
+  if (cfg_.mlps.latent_dim > 0) meta.encoder_inputs = cfg_.mlps.encoder_dims;
+}
+
+WeightFile MlpsTrainer::actorWeights() const {
+  WeightFile w;
+  exportModule(*sac_->actor, "actor.", w);
+  setActionScale(w, cfg_.mlps.action_scale);
+  return w;
+}
+
+WeightFile MlpsTrainer::exportWeights() const {
+  WeightFile w = actorWeights();
+  if (encoder_) exportModule(*encoder_, "encoder.", w);
+  return w;
+}
+
+namespace {
+
+std::string rngString(const std::mt19937_64& rng) {
+  std::ostringstream os;
+  os << rng;
+  return os.str();
+}
+
+// The mlps settings of a checkpoint or config as key -> value, without the keys that may change
+// on resume (they do not alter the training trajectory). Keyed by name, so a reformatted config
+// file with the same settings still resumes. `in_effect`: the values readMlpsConfig uses,
+// defaults included, so spelling out a default (or dropping one) does not block a resume
+// either; otherwise the values as written. Throws ConfigError (in_effect) for invalid settings.
+mlps_sim::FlatSettings comparableSettings(const YAML::Node& mlps, bool in_effect) {
+  const YAML::Node map = mlps && mlps.IsMap() ? mlps : YAML::Node(YAML::NodeType::Map);
+  mlps_sim::FlatSettings out;
+  if (in_effect) {
+    mlps_sim::ConfigReader r(map, "");
+    readMlpsConfig(r);
+    out = r.valuesRead();
+  } else {
+    out = mlps_sim::flattenSettings(map);
+  }
+  mlps_sim::eraseSettings(out, {"iterations", "checkpoint_every", "meta_test", "bounds"});
+  return out;
+}
+
+// "key: checkpoint value -> config value" for every setting that differs ("(unset)" if absent).
+std::string mlpsSettingsDifference(const YAML::Node& checkpoint, const YAML::Node& config) {
+  try {
+    return mlps_sim::settingsDifference(comparableSettings(checkpoint, true),
+                                        comparableSettings(config, true));
+  } catch (const mlps_sim::ConfigError&) {
+    // Settings this version no longer reads (an older checkpoint): compare them as written.
+    return mlps_sim::settingsDifference(comparableSettings(checkpoint, false),
+                                        comparableSettings(config, false));
+  }
+}
+
+}  // namespace
+
+void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
+  const fs::path final_dir(dir);
+  const fs::path tmp = final_dir.string() + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+
+  torch::serialize::OutputArchive ar;
+  auto put = [&](const std::string& name, const torch::nn::Module& mod) {
+    torch::serialize::OutputArchive sub;
+    mod.save(sub);
+    ar.write(name, sub);
+  };
+  for (auto& [name, mod] : sac_->modules()) put(name, *mod);
+  for (auto& [name, opt] : sac_->optimizers()) {
+    torch::serialize::OutputArchive sub;
+    opt->save(sub);
+    ar.write(name, sub);
+  }
+  ar.write("sac_gen", sac_->generator().get_state());
+  ar.write("enc_gen", gen_.get_state());
+  if (encoder_) {
+    put("encoder", *encoder_);
+    put("target_encoder", *target_encoder_);
+    ar.write("nce_w", nce_w_);
+    torch::serialize::OutputArchive sub;
+    encoder_opt_->save(sub);
+    ar.write("encoder_opt", sub);
+  }
+  ar.save_to((tmp / "nets.pt").string());
+  replay_.save((tmp / "replay.bin").string());
+
+  YAML::Emitter y;
+  y.SetDoublePrecision(17);
+  y << YAML::BeginMap;
+  y << YAML::Key << "iteration" << YAML::Value << iteration_;
+  y << YAML::Key << "env_steps" << YAML::Value << env_steps_;
+  y << YAML::Key << "train_steps" << YAML::Value << train_steps_;
+  y << YAML::Key << "csv_rows" << YAML::Value << csv_rows;
+  y << YAML::Key << "rng" << YAML::Value << rngString(rng_);
+  y << YAML::Key << "train_tasks" << YAML::Value << YAML::BeginSeq;
+  for (const auto& t : train_tasks_) y << YAML::Flow << t;
+  y << YAML::EndSeq;
+  y << YAML::Key << "mlps" << YAML::Value << cfg_.mlps_node;
+  y << YAML::EndMap;
+  {
+    std::ofstream f(tmp / "state.yaml");
+    f << y.c_str() << "\n";
+    if (!f) throw std::runtime_error("cannot write checkpoint state in " + tmp.string());
+  }
+  // Swap in: the previous checkpoint stays readable as <dir>.old until the new one is in place.
+  const fs::path old = final_dir.string() + ".old";
+  fs::remove_all(old);
+  if (fs::exists(final_dir)) fs::rename(final_dir, old);
+  fs::rename(tmp, final_dir);
+  fs::remove_all(old);
+}
+
+long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
+  fs::path dir(dir_in);
+  if (!fs::exists(dir / "state.yaml") && fs::exists(dir_in + ".old/state.yaml"))
+    dir = dir_in + ".old";
+  if (!fs::exists(dir / "state.yaml"))
+    throw std::runtime_error("no checkpoint in '" + dir_in + "' (missing state.yaml)");
+  YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
+  const std::string difference = mlpsSettingsDifference(st["mlps"], cfg_.mlps_node);
+  if (!difference.empty())
+    throw std::runtime_error(
+        "checkpoint '" + dir.string() + "' was written with different mlps settings (" +
+        difference +
+        "); resume needs the same config (only iterations, checkpoint_every, meta_test, bounds "
+        "may change)");
+  iteration_ = st["iteration"].as<int>();
+  env_steps_ = st["env_steps"].as<long>();
+  train_steps_ = st["train_steps"].as<long>();
+  std::istringstream rs(st["rng"].as<std::string>());
+  rs >> rng_;
+  train_tasks_.clear();
+  for (const auto& t : st["train_tasks"]) train_tasks_.push_back(t.as<std::vector<double>>());
+  if (static_cast<int>(train_tasks_.size()) != cfg_.mlps.train_tasks)
+    throw std::runtime_error("checkpoint has " + std::to_string(train_tasks_.size()) +
+                             " training tasks, config says " +
+                             std::to_string(cfg_.mlps.train_tasks));
+
+  torch::serialize::InputArchive ar;
+  ar.load_from((dir / "nets.pt").string());
+  auto get = [&](const std::string& name, torch::nn::Module& mod) {
+    torch::serialize::InputArchive sub;
+    ar.read(name, sub);
+    mod.load(sub);
+  };
+  for (auto& [name, mod] : sac_->modules()) get(name, *mod);
+  for (auto& [name, opt] : sac_->optimizers()) {
+    torch::serialize::InputArchive sub;
+    ar.read(name, sub);
+    opt->load(sub);
+  }
+  torch::Tensor g;
+  ar.read("sac_gen", g);
+  sac_->generator().set_state(g);
+  ar.read("enc_gen", g);
+  gen_.set_state(g);
+  if (encoder_) {
+    get("encoder", *encoder_);
+    get("target_encoder", *target_encoder_);
+    torch::Tensor w;
+    ar.read("nce_w", w);
+    {
+      torch::NoGradGuard ng;
+      nce_w_.copy_(w);
+    }
+    torch::serialize::InputArchive sub;
+    ar.read("encoder_opt", sub);
+    encoder_opt_->load(sub);
+  }
+  replay_ = MultiTaskReplay::load((dir / "replay.bin").string());
+  refreshPolicy();
+  return st["csv_rows"].as<long>();
+}
+
+}  // namespace mlps_skills
