@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mlps_hps/doors_course.h"
+#include "mlps_sim/config_layers.h"
 
 namespace mlps_hps {
 
@@ -75,17 +76,40 @@ Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) 
   return e;
 }
 
-Experiment loadExperiment(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& ex) {
-    throw mlps_sim::ConfigError("experiment file '" + file + "': " + ex.what());
+namespace {
+
+// env.family_config / env.robot_config given as a path (relative to the experiment file): the
+// section read in, so the run records the course it trained on, not a file name.
+void readSectionFiles(YAML::Node& root, const std::filesystem::path& dir) {
+  YAML::Node env = root.IsMap() ? root["env"] : YAML::Node();
+  if (!env || !env.IsMap()) return;
+  for (const char* key : {"family_config", "robot_config"}) {
+    if (!env[key] || !env[key].IsScalar()) continue;
+    std::filesystem::path p = env[key].as<std::string>();
+    if (p.is_relative()) p = dir / p;
+    try {
+      env[key] = mlps_sim::loadConfigFile(p.string());
+    } catch (const mlps_sim::ConfigError& ex) {
+      throw mlps_sim::ConfigError(std::string("config key 'env.") + key + "': value '" +
+                                  env[key].as<std::string>() + "' is invalid; allowed: a map or " +
+                                  "a readable config file (" + ex.what() + ")");
+    }
+  }
+}
+
+}  // namespace
+
+Experiment loadExperiment(const std::string& file, const std::vector<std::string>& overrides) {
+  const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+  YAML::Node root = mlps_sim::loadConfigFile(file);  // its errors name the file
+  readSectionFiles(root, base);
+  if (!overrides.empty()) {
+    mlps_sim::applyOverrides(root, overrides);
+    readSectionFiles(root, base);  // an override may name another section file
   }
   Experiment e = parseExperiment(root, file);
   // A learned skill's relative `artifact` path is relative to the experiment file, like the other
   // file references in config/, so an experiment runs from any working directory.
-  const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
   if (e.skills && e.skills.IsSequence())
     for (YAML::Node s : e.skills)
       if (s.IsMap() && s["artifact"] && s["artifact"].IsScalar()) {
@@ -141,8 +165,8 @@ mlps_sim::TaskParams experimentTask(const Experiment& e, const mlps_sim::TaskFam
   return family.sample(rng);
 }
 
-ExperimentRun openExperiment(const std::string& file) {
-  return openExperiment(loadExperiment(file));
+ExperimentRun openExperiment(const std::string& file, const std::vector<std::string>& overrides) {
+  return openExperiment(loadExperiment(file, overrides));
 }
 
 ExperimentRun openExperiment(Experiment e) {

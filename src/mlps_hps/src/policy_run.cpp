@@ -7,7 +7,7 @@ namespace mlps_hps {
 
 PolicyRun openPolicyRun(const std::string& config, const std::string& artifact,
                         const RunOverrides& overrides) {
-  Experiment experiment = loadExperiment(config);
+  Experiment experiment = loadExperiment(config, overrides.set);
   if (overrides.max_decisions >= 0) experiment.tpamdp.max_decisions = overrides.max_decisions;
   // Edited first, so an invalid override fails before the (slower) skill artifacts load.
   Experiment edited = withSkillDurations(experiment, overrides.skill_durations);

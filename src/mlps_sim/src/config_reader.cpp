@@ -2,8 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "mlps_sim/config_layers.h"
 
 namespace mlps_sim {
 
@@ -25,13 +26,7 @@ ConfigReader::ConfigReader(YAML::Node node, std::string path)
 }
 
 ConfigReader ConfigReader::fromFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError("cannot open config file '" + file + "'");
-  try {
-    return ConfigReader(YAML::LoadFile(file), "");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("config file '" + file + "': " + e.what());
-  }
+  return ConfigReader(loadConfigFile(file), "");  // its errors name the file
 }
 
 ConfigReader ConfigReader::fromString(const std::string& yaml, const std::string& path) {

@@ -3,6 +3,8 @@
 #include <climits>
 #include <sstream>
 
+#include "mlps_sim/config_layers.h"
+
 namespace mlps_sim {
 
 const char* toString(SimMode mode) { return mode == SimMode::Lockstep ? "lockstep" : "realtime"; }
@@ -28,7 +30,8 @@ void readComponent(const ConfigReader& r, const std::string& section, const std:
                    const Registry& registry, std::string& name, YAML::Node& config) {
   ConfigReader s = r.child(section);
   s.get("name", name);
-  if (!registry.contains(name)) s.fail("name", name, "valid choices: " + joinStrings(registry.names()));
+  if (!registry.contains(name))
+    s.fail("name", name, "valid choices: " + joinStrings(registry.names()));
   std::string file;
   s.get("config_file", file);
   ConfigReader inline_cfg = s.child("config");
@@ -36,13 +39,14 @@ void readComponent(const ConfigReader& r, const std::string& section, const std:
   YAML::Node merged(YAML::NodeType::Map);
   if (!file.empty()) {
     if (file[0] != '/' && base_dir.empty()) {
-      s.fail("config_file", file, "a relative path needs config_dir (or a config loaded from a file)");
+      s.fail("config_file", file,
+             "a relative path needs config_dir (or a config loaded from a file)");
     }
     const std::string path = resolvePath(base_dir, file);
     YAML::Node from_file;
     try {
-      from_file = YAML::LoadFile(path);
-    } catch (const YAML::Exception& e) {
+      from_file = loadConfigFile(path);  // a family or robot file may name a base
+    } catch (const ConfigError& e) {
       s.fail("config_file", file, std::string("cannot read '") + path + "': " + e.what());
     }
     if (from_file && !from_file.IsNull()) {
@@ -50,7 +54,8 @@ void readComponent(const ConfigReader& r, const std::string& section, const std:
       for (const auto& kv : from_file) merged[kv.first.as<std::string>()] = YAML::Clone(kv.second);
     }
   }
-  for (const auto& kv : inline_cfg.node()) merged[kv.first.as<std::string>()] = YAML::Clone(kv.second);
+  for (const auto& kv : inline_cfg.node())
+    merged[kv.first.as<std::string>()] = YAML::Clone(kv.second);
   // Constructing validates the section (ranges and unknown keys, named as <section>.config.*).
   try {
     registry.create(name, ConfigReader(merged, inline_cfg.path()));
@@ -81,7 +86,8 @@ SimConfig readSimConfig(const ConfigReader& r, const std::string& base_dir) {
   c.task_id = static_cast<std::uint32_t>(task_id);
   task.rejectUnknownKeys();
   if (!c.hidden_params.empty()) {
-    auto family = taskFamilyRegistry().create(c.family, ConfigReader(c.family_config, "family.config"));
+    auto family =
+        taskFamilyRegistry().create(c.family, ConfigReader(c.family_config, "family.config"));
     try {
       family->validate(c.hidden_params);
     } catch (const ConfigError& e) {
@@ -105,7 +111,8 @@ SimConfig readSimConfig(const ConfigReader& r, const std::string& base_dir) {
   r.get("base_frame", c.base_frame);
   if (c.world_frame.empty()) r.fail("world_frame", "", "allowed: a non-empty frame id");
   if (c.base_frame.empty()) c.base_frame = c.robot + "_base";
-  if (c.base_frame == c.world_frame) r.fail("base_frame", c.base_frame, "must differ from world_frame");
+  if (c.base_frame == c.world_frame)
+    r.fail("base_frame", c.base_frame, "must differ from world_frame");
   r.rejectUnknownKeys();
   return c;
 }

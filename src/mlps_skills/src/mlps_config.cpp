@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "mlps_sim/config_layers.h"
 
 namespace mlps_skills {
 
@@ -26,17 +26,6 @@ void getLayers(const ConfigReader& r, const std::string& key, std::vector<int>& 
   out = layers;
 }
 
-// b's keys replace a's, recursively for maps.
-YAML::Node merge(const YAML::Node& a, const YAML::Node& b) {
-  if (!a || !a.IsMap() || !b.IsMap()) return YAML::Clone(b);
-  YAML::Node out = YAML::Clone(a);
-  for (const auto& kv : b) {
-    const std::string k = kv.first.as<std::string>();
-    out[k] = merge(out[k], kv.second);
-  }
-  return out;
-}
-
 // A section given inline (map) or as a path to a YAML file (relative to the config's folder).
 YAML::Node section(const ConfigReader& top, const std::string& key, const std::string& base_dir) {
   if (!top.has(key)) {
@@ -50,8 +39,8 @@ YAML::Node section(const ConfigReader& top, const std::string& key, const std::s
     std::filesystem::path p(file);
     if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
     try {
-      return YAML::LoadFile(p.string());
-    } catch (const YAML::Exception& e) {
+      return mlps_sim::loadConfigFile(p.string());  // a family file may name a base
+    } catch (const ConfigError& e) {
       top.fail(key, file, std::string("expected a readable YAML file (") + e.what() + ")");
     }
   }
@@ -147,9 +136,10 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   return c;
 }
 
-SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::string& profile,
-                                            const std::string& base_dir) {
-  ConfigReader top = ConfigReader::fromString(yaml, "");
+namespace {
+
+SkillTrainConfig readSkillTrainConfigNode(const ConfigReader& top, const std::string& profile,
+                                          const std::string& base_dir) {
   SkillTrainConfig c;
   top.get("robot", c.robot);
   top.get("family", c.family);
@@ -172,7 +162,7 @@ SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::
       throw ConfigError("unknown profile '" + c.profile + "'; profiles in this config: " +
                         (names.empty() ? std::string("none") : mlps_sim::joinStrings(names)));
     }
-    mlps = merge(mlps, profiles.node()[c.profile]);
+    mlps = mlps_sim::mergeConfig(mlps, profiles.node()[c.profile]);  // as a base and overlay
   }
   for (const auto& kv : profiles.node()) profiles.child(kv.first.as<std::string>());
   top.rejectUnknownKeys();
@@ -181,48 +171,27 @@ SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::
   return c;
 }
 
+}  // namespace
+
+SkillTrainConfig readSkillTrainConfigString(const std::string& yaml, const std::string& profile,
+                                            const std::string& base_dir) {
+  return readSkillTrainConfigNode(ConfigReader::fromString(yaml, ""), profile, base_dir);
+}
+
 void applyMlpsOverrides(SkillTrainConfig& cfg, const std::vector<std::string>& overrides) {
   if (overrides.empty()) return;
   YAML::Node mlps = YAML::Clone(cfg.mlps_node);
-  for (const std::string& o : overrides) {
-    const size_t eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ConfigError("override '" + o + "': expected key=value (e.g. train_tasks=100)");
-    const std::string key = o.substr(0, eq);
-    YAML::Node value;
-    try {
-      value = YAML::Load(o.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw ConfigError("override '" + o + "': the value is not YAML: " + e.what());
-    }
-    // Walk the dotted path, creating maps as needed; the validation below rejects unknown keys.
-    std::vector<std::string> parts;
-    for (size_t b = 0, d; b <= key.size(); b = d + 1) {
-      d = key.find('.', b);
-      if (d == std::string::npos) d = key.size();
-      parts.push_back(key.substr(b, d - b));
-    }
-    std::vector<YAML::Node> path{mlps};
-    for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      YAML::Node child = path.back()[parts[i]];
-      if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
-      path.back()[parts[i]] = child;
-      path.push_back(child);
-    }
-    path.back()[parts.back()] = value;
-  }
+  mlps_sim::applyOverrides(mlps, overrides);  // hps_train --set's walker
   cfg.mlps = readMlpsConfig(ConfigReader(mlps, "mlps"));
   cfg.mlps_node = mlps;
 }
 
 SkillTrainConfig readSkillTrainConfig(const std::string& file, const std::string& profile) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError("cannot open config file '" + file + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
   std::string dir = std::filesystem::path(file).parent_path().string();
+  // The file with its base chain merged; its errors name the file.
+  ConfigReader top(mlps_sim::loadConfigFile(file), "");
   try {
-    return readSkillTrainConfigString(ss.str(), profile, dir.empty() ? "." : dir);
+    return readSkillTrainConfigNode(top, profile, dir.empty() ? "." : dir);
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + file + "': " + e.what());
   }

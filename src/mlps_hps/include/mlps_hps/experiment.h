@@ -1,6 +1,8 @@
-// An HPS experiment file (config/hps/<name>.yaml): env (robot x family, fixed task), ordered
-// skills, TPAMDP, agent (algorithm + its keys) and training schedule. Every key is documented in
-// config/hps/README.md; unknown keys are errors.
+// An HPS experiment file (config/hps/<course>/<name>.yaml): env (robot x family, fixed task),
+// ordered skills, TPAMDP, agent (algorithm + its keys) and training schedule. Every key is
+// documented in config/hps/README.md; unknown keys are errors. A file may name `base:` and
+// override its keys (mlps_sim/config_layers.h); env.family_config and env.robot_config are maps or
+// paths to config/families/*.yaml and config/robots/*.yaml.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -50,10 +52,15 @@ struct Experiment {
   YAML::Node agent;  // {algorithm, ...} for agentRegistry()
   std::string algorithm = "hps";
   TrainConfig train;
-  YAML::Node raw;  // the whole file (copied into checkpoints and artifacts)
+  // The resolved experiment (copied into checkpoints and artifacts): the file over its bases,
+  // family and robot sections read in, with the command line's overrides; artifact paths as
+  // written (relative to the file).
+  YAML::Node raw;
 };
 
-Experiment loadExperiment(const std::string& file);
+// `overrides`: hps_train --set entries "KEY=VALUE" (mlps_sim::applyOverride), applied after the
+// base chain and before validation.
+Experiment loadExperiment(const std::string& file, const std::vector<std::string>& overrides = {});
 Experiment parseExperiment(const YAML::Node& root, const std::string& where);
 
 std::unique_ptr<Tpamdp> makeTpamdp(const Experiment& e);
@@ -69,7 +76,8 @@ struct ExperimentRun {
   std::unique_ptr<Tpamdp> tpamdp;
   mlps_sim::TaskParams task;
 };
-ExperimentRun openExperiment(const std::string& file);
+ExperimentRun openExperiment(const std::string& file,
+                             const std::vector<std::string>& overrides = {});
 // The same from a parsed experiment, e.g. one whose tpamdp.max_decisions an evaluation overrides.
 ExperimentRun openExperiment(Experiment e);
 

@@ -17,6 +17,9 @@ namespace mlps_hps {
 struct RunOverrides {
   int max_decisions = -1;  // >= 0: tpamdp.max_decisions (0 = only the env's horizon); -1: as is
   std::vector<std::pair<std::string, int>> skill_durations;  // (skill name, low-level steps)
+  // --set KEY=VALUE entries: part of the experiment as configured (the artifact is checked
+  // against them), e.g. the skill artifacts a run of scripts/run_hps_comparisons.sh swapped.
+  std::vector<std::string> set;
 };
 
 struct PolicyRun {

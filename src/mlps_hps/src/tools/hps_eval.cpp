@@ -1,12 +1,14 @@
-// hps_eval --config config/hps/<experiment>.yaml --artifact <dir> [--episodes N] [--seed S]
-//          [--explore] [--max-decisions D] [--skill-duration NAME=T ...]
+// hps_eval --config config/hps/<course>/<experiment>.yaml --artifact <dir> [--episodes N] [--seed
+// S]
+//          [--explore] [--max-decisions D] [--skill-duration NAME=T ...] [--set KEY=VALUE ...]
 // Runs a trained policy (deterministic unless --explore) N episodes on the experiment's task and
 // prints the success rate and mean return. Refuses an artifact that does not match the skills.
 // --max-decisions evaluates at another high-level horizon than the experiment's
 // tpamdp.max_decisions (0 = only the env's horizon), e.g. how many calls a policy needs.
 // --skill-duration box=500 runs the policy with skill `box` calls of up to 500 low-level steps
 // instead of the T it was trained with (the artifact is checked against the configured skills
-// first); each override is printed with the result (skill_duration_<name> T).
+// first); each override is printed with the result (skill_duration_<name> T). --set KEY=VALUE
+// as in hps_train: the experiment the policy was trained with, if it was trained with --set.
 #include <torch/torch.h>
 
 #include <iostream>
@@ -27,7 +29,8 @@ int main(int argc, char** argv) {
   mlps_skills::CommandLine cli(
       "hps_eval",
       "usage: hps_eval --config <experiment.yaml> --artifact <dir> [--episodes N >= 1] "
-      "[--seed S] [--explore] [--max-decisions D >= 0] [--skill-duration NAME=T ...]");
+      "[--seed S] [--explore] [--max-decisions D >= 0] [--skill-duration NAME=T ...] [--set "
+      "KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--artifact", &artifact, /*required=*/true);
   cli.number("--episodes", &episodes, 1);
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   cli.each("--skill-duration", [&overrides](const std::string& v) {
     overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
   });
+  cli.texts("--set", &overrides.set);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {

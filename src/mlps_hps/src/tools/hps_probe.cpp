@@ -1,11 +1,11 @@
-// hps_probe --config config/hps/<experiment>.yaml --skill K [--grid N] [--seed S]
+// hps_probe --config config/hps/<course>/<experiment>.yaml --skill K [--grid N] [--seed S]
 //           [--call k:u0,u1 ...] [--skill-duration NAME=T ...]
 // Replays the --call prefix (skill k with unit z u in [-1, 1]^d, in order) from the episode's
 // reset, then runs skill K with every z of an N-per-dimension grid over [-1, 1]^d from the state
 // the prefix reached, and prints each outcome and how many grid z passed a barrier
 // (mlps_hps/skill_probe.h). Example: can the bridge skill pass barrier 1 of the 2-barrier course
 // after the goal skill passed barrier 0 with z_unit (-0.5, 0)?
-//   hps_probe --config config/hps/point_course_2b_learned.yaml --call 0:-0.5,0 --skill 1
+//   hps_probe --config config/hps/point_2b/learned.yaml --call 0:-0.5,0 --skill 1
 // --skill-duration as in hps_eval: skill NAME's calls (prefix and grid) run up to T low-level
 // steps, e.g. would a longer box call pass the barrier?
 #include <iostream>
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   mlps_skills::CommandLine cli("hps_probe",
                                "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
                                "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...] "
-                               "[--skill-duration NAME=T ...]");
+                               "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.number("--skill", &skill, 0, 1000, /*required=*/true);
   cli.number("--grid", &grid, 1, 1000);
@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
   cli.each("--skill-duration", [&durations](const std::string& v) {
     durations.push_back(mlps_hps::parseSkillDuration(v));
   });
+  std::vector<std::string> overrides;  // --set as in hps_train
+  cli.texts("--set", &overrides);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   std::vector<mlps_hps::ProbeCall> prefix;
   try {
@@ -74,7 +76,7 @@ int main(int argc, char** argv) {
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
     mlps_hps::ExperimentRun run = mlps_hps::openExperiment(
-        mlps_hps::withSkillDurations(mlps_hps::loadExperiment(config), durations));
+        mlps_hps::withSkillDurations(mlps_hps::loadExperiment(config, overrides), durations));
     auto& tp = run.tpamdp;
     const mlps_hps::ProbeResult r = mlps_hps::probeSkill(*tp, run.task, seed, prefix, skill, grid);
     for (const auto& [name, steps] : durations)

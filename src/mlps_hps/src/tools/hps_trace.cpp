@@ -1,12 +1,15 @@
-// hps_trace --config config/hps/<experiment>.yaml --artifact <dir> --out <trace.csv> [--seed S]
+// hps_trace --config config/hps/<course>/<experiment>.yaml --artifact <dir> --out <trace.csv>
+// [--seed S]
 //           [--geometry <layout.csv>] [--explore] [--skill-duration NAME=T ...]
+//           [--set KEY=VALUE ...]
 // Runs a trained policy for one episode (deterministic unless --explore; seed S as the first
 // episode of hps_eval --seed S) and writes one row per low-level step (mlps_hps/episode_trace.h);
 // --geometry also writes the task's layout. Draw both with scripts/plot_course.py. Prints the
 // episode's result and one line per call: the barrier it starts at (and its family, for a course),
 // skill, z, steps, reward, barriers passed after it, the env's reason and the critic's Q of every
 // skill at that state (HPS and P-DQN; for HPS also pi_d's probability). --skill-duration as in
-// hps_eval: the same policy with skill NAME's calls of up to T low-level steps.
+// hps_eval: the same policy with skill NAME's calls of up to T low-level steps; --set as in
+// hps_train.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
   mlps_skills::CommandLine cli("hps_trace",
                                "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
                                "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore] "
-                               "[--skill-duration NAME=T ...]");
+                               "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--artifact", &artifact, /*required=*/true);
   cli.text("--out", &out_file, /*required=*/true);
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
   cli.each("--skill-duration", [&overrides](const std::string& v) {
     overrides.skill_durations.push_back(mlps_hps::parseSkillDuration(v));
   });
+  cli.texts("--set", &overrides.set);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {

@@ -1,5 +1,5 @@
-// hps_train --config config/hps/<experiment>.yaml --out <dir> [--resume | --resume-with-changes]
-//           [--steps N] [--seed S]
+// hps_train --config config/hps/<course>/<experiment>.yaml --out <dir>
+//           [--resume | --resume-with-changes] [--steps N] [--seed S] [--set KEY=VALUE ...]
 // Trains HPS or a baseline (agent.algorithm) on the experiment's TPAMDP; writes progress.csv,
 // eval.csv, checkpoint/ and artifact/ under --out. --resume continues from the checkpoint, and
 // refuses (naming each key) if the experiment or seed differs from the checkpoint's in more than
@@ -7,10 +7,15 @@
 // the new settings anyway, printing the differences and appending them to <out>/resume_changes.txt.
 // --seed overrides the experiment's `seed` (the learner's: initialisation, exploration, episode
 // resets; the task stays the file's) and is recorded in <out>/config.yaml.
+// --set KEY=VALUE (repeatable) overrides a key of the experiment after its base chain: a dotted
+// path (agent.gamma=0.9, train.steps=2000; a list entry by its name: skills.box.duration=500),
+// a YAML value (`~` removes the key). The experiment so resolved is what <out>/config.yaml and the
+// checkpoint record, so --resume compares it like a key written in the file.
 #include <torch/torch.h>
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "mlps_hps/trainer.h"
 #include "mlps_skills/command_line.h"
@@ -24,17 +29,19 @@ int main(int argc, char** argv) {
   mlps_skills::CommandLine cli(
       "hps_train",
       "usage: hps_train --config <experiment.yaml> --out <dir> [--resume | "
-      "--resume-with-changes] [--steps N >= 1] [--seed S >= 0]");
+      "--resume-with-changes] [--steps N >= 1] [--seed S >= 0] [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--out", &out, /*required=*/true);
   cli.flag("--resume", &resume);
   cli.flag("--resume-with-changes", &resume_with_changes);
   cli.number("--steps", &steps, 1);
   cli.number("--seed", &seed, 0LL);
+  std::vector<std::string> overrides;
+  cli.texts("--set", &overrides);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   try {
-    mlps_hps::Experiment e = mlps_hps::loadExperiment(config);
+    mlps_hps::Experiment e = mlps_hps::loadExperiment(config, overrides);
     if (steps > 0) e.train.steps = steps;
     if (seed >= 0) {
       e.seed = static_cast<std::uint64_t>(seed);

@@ -23,6 +23,7 @@ class ConfigReader {
  public:
   ConfigReader(YAML::Node node, std::string path);
 
+  // The file with its `base:` chain merged (mlps_sim/config_layers.h).
   static ConfigReader fromFile(const std::string& file);
   static ConfigReader fromString(const std::string& yaml, const std::string& path = "");
 
