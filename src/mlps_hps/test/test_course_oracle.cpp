@@ -62,7 +62,7 @@ OracleRun runOracle(const std::string& file, std::uint64_t seed) {
 
 TEST(CourseOracle, RightSkillAndZPerBarrierSolves10b3cInTenDecisions) {
   for (std::uint64_t seed : {0u, 1u}) {
-    OracleRun r = runOracle("point_course_10b3c_scripted.yaml", seed);
+    OracleRun r = runOracle("point_10b3c_scripted/base.yaml", seed);
     if (std::getenv("MLPS_ORACLE_LOG")) std::printf("%s", r.log.c_str());
     EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.barriers << " barriers\n" << r.log;
     EXPECT_EQ(r.decisions, 10) << r.log;
@@ -71,7 +71,7 @@ TEST(CourseOracle, RightSkillAndZPerBarrierSolves10b3cInTenDecisions) {
 }
 
 TEST(CourseOracle, RightSkillAndZPerBarrierSolves15b4cInFifteenDecisions) {
-  OracleRun r = runOracle("point_course_15b4c_scripted.yaml", 0);
+  OracleRun r = runOracle("point_15b4c/scripted.yaml", 0);
   if (std::getenv("MLPS_ORACLE_LOG")) std::printf("%s", r.log.c_str());
   EXPECT_TRUE(r.success) << r.barriers << " barriers\n" << r.log;
   EXPECT_EQ(r.decisions, 15) << r.log;

@@ -7,6 +7,7 @@
 
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/tpamdp.h"
+#include "mlps_sim/config_layers.h"
 #include "test_helpers.h"
 
 namespace fs = std::filesystem;
@@ -35,8 +36,8 @@ TEST(ExperimentFile, RelativeArtifactPathsResolveAgainstTheFile) {
 TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirectory) {
   const fs::path cwd = fs::current_path();
   fs::current_path(fs::temp_directory_path());
-  for (const char* name : {"point_course_2b_learned.yaml", "point_course_10b3c_learned.yaml",
-                           "point_course_10b3c_learned_opml.yaml"}) {
+  for (const char* name :
+       {"point_2b/learned.yaml", "point_10b3c/base.yaml", "point_10b3c/opml.yaml"}) {
     SCOPED_TRACE(name);
     const Experiment e = loadExperiment((kRoot / "config" / "hps" / name).string());
     auto tp = makeTpamdp(e);
@@ -49,9 +50,8 @@ TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirec
 
 TEST(ExperimentFile, AnEditedHorizonIsTheOneTheOpenedRunEndsAt) {
   // hps_eval --max-decisions: a 15-call experiment evaluated with 30 calls allowed.
-  Experiment e = loadExperiment(
-      (kRoot / "config" / "hps" / "point_course_15b4c_one_coin_learned_epsgreedy_h30_g90.yaml")
-          .string());
+  Experiment e =
+      loadExperiment((kRoot / "config" / "hps" / "point_15b4c_one_coin" / "base.yaml").string());
   ASSERT_EQ(e.tpamdp.max_decisions, 15);
   e.tpamdp.max_decisions = 30;
   const ExperimentRun run = openExperiment(std::move(e));
@@ -62,9 +62,8 @@ TEST(ExperimentFile, AnEditedHorizonIsTheOneTheOpenedRunEndsAt) {
 
 TEST(ExperimentFile, ASkillDurationOverrideReachesTheRunAndLeavesTheExperimentAlone) {
   // hps_eval --skill-duration box=500: the same policy with box calls of up to 500 steps.
-  const Experiment e = loadExperiment(
-      (kRoot / "config" / "hps" / "point_course_15b4c_one_coin_learned_epsgreedy_h30_g90.yaml")
-          .string());
+  const Experiment e =
+      loadExperiment((kRoot / "config" / "hps" / "point_15b4c_one_coin" / "base.yaml").string());
   const ExperimentRun run = openExperiment(withSkillDurations(e, {{"box", 500}}));
   const auto infos = run.tpamdp->skills().infos();
   ASSERT_EQ(infos.size(), 4u);
@@ -85,19 +84,56 @@ TEST(ExperimentFile, ASkillDurationOverrideReachesTheRunAndLeavesTheExperimentAl
   EXPECT_EQ(e.skills[3]["duration"].as<int>(), 300);
 }
 
-TEST(ExperimentFile, EveryShippedExperimentBuildsItsTaskAndAgent) {
-  // A typo in any key of config/hps/*.yaml is a ConfigError here, not after a long run starts.
+TEST(ExperimentFile, EveryShippedExperimentResolvesAndBuildsItsTaskAndAgent) {
+  // A typo in any key of config/hps/<folder>/*.yaml or a broken base chain is a ConfigError
+  // here, not after a long run starts. solve/ holds node configs, not experiments.
   int files = 0;
-  for (const auto& entry : fs::directory_iterator(kRoot / "config" / "hps")) {
-    if (entry.path().extension() != ".yaml") continue;
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& entry : fs::recursive_directory_iterator(kRoot / "config" / "hps")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "solve")
+      continue;
+    SCOPED_TRACE(entry.path().string());
     ++files;
     const Experiment e = loadExperiment(entry.path().string());
+    EXPECT_FALSE(e.raw["base"]);
+    EXPECT_TRUE(e.family_config.IsMap());  // a referenced family file is read in
     auto tp = makeTpamdp(e);
     EXPECT_GT(tp->numSkills(), 0);
     EXPECT_NE(makeAgent(e, agentContext(e, *tp)), nullptr);
   }
-  EXPECT_GE(files, 20);
+  EXPECT_GE(files, 49);
+}
+
+TEST(ExperimentFile, AFamilyFileByReferenceIsReadInAndRecorded) {
+  const Experiment e =
+      loadExperiment((kRoot / "config" / "hps" / "point_10b3c" / "base.yaml").string());
+  const YAML::Node family =
+      mlps_sim::loadConfigFile((kRoot / "config" / "families" / "course_10b3c.yaml").string());
+  EXPECT_EQ(YAML::Dump(e.family_config), YAML::Dump(family));
+  EXPECT_EQ(YAML::Dump(e.raw["env"]["family_config"]), YAML::Dump(family));
+  EXPECT_THROW(parseExperiment(YAML::Load("skills: []
+base: x.yaml
+"), "inline"),
+               mlps_sim::ConfigError);  // `base` only means something in a file
+}
+
+TEST(ExperimentFile, AnOverlayEqualsItsBaseWithTheChangeSetOnTheCommandLine) {
+  const fs::path dir = kRoot / "config" / "hps" / "point_10b3c";
+  const Experiment overlay = loadExperiment((dir / "epsgreedy_h20_g90.yaml").string());
+  const Experiment set = loadExperiment((dir / "epsgreedy_h20.yaml").string(), {"agent.gamma=0.9"});
+  EXPECT_EQ(YAML::Dump(overlay.raw), YAML::Dump(set.raw));
+  EXPECT_EQ(YAML::Dump(overlay.skills), YAML::Dump(set.skills));
+  // A list entry by its name, a train key, and the validation of what --set wrote.
+  const Experiment e =
+      loadExperiment((dir / "base.yaml").string(), {"skills.box.duration=500", "train.steps=2000"});
+  EXPECT_EQ(e.skills[3]["duration"].as<int>(), 500);
+  EXPECT_EQ(e.train.steps, 2000);
+  EXPECT_EQ(e.raw["train"]["steps"].as<int>(), 2000);  // recorded as the run's experiment
+  try {
+    loadExperiment((dir / "base.yaml").string(), {"train.stepz=2000"});
+    ADD_FAILURE() << "a misspelt --set key was accepted";
+  } catch (const mlps_sim::ConfigError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("train.stepz"), std::string::npos) << ex.what();
+  }
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
 // Every shipped HPS policy (artifacts/hps/<name>/) against the experiment it was trained with
-// (config/hps/<name>.yaml): its metadata must match the skills that file loads today (names,
+// (kExperimentOf below; the artifact names are the experiment files' names before config/hps/ was
+// split into folders): its metadata must match the skills that file loads today (names,
 // kinds, z dims, bounds, durations; a retrained skill changes its bounds, and hps_node would then
 // refuse the artifact), and it must still solve its course in-process, as hps_eval measured.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/experiment.h"
@@ -19,6 +22,16 @@ namespace mlps_hps {
 namespace {
 
 const fs::path kRoot = test::kRepoRoot;
+
+// config/hps/<file> of each shipped policy.
+const std::map<std::string, std::string> kExperimentOf = {
+    {"point_course_10b3c_learned_epsgreedy_h20", "point_10b3c/epsgreedy_h20.yaml"},
+    {"point_course_10b3c_one_coin_learned_epsgreedy_h20_g90", "point_10b3c_one_coin/base.yaml"},
+    {"point_course_10b3c_scripted", "point_10b3c_scripted/base.yaml"},
+    {"point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle",
+     "point_15b4c_one_coin_gentle/base.yaml"},
+    {"point_course_2b_learned", "point_2b/learned.yaml"},
+};
 
 std::vector<fs::path> shippedArtifacts() {
   std::vector<fs::path> out;
@@ -35,7 +48,8 @@ TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
   for (const fs::path& dir : dirs) {
     const std::string name = dir.filename().string();
     SCOPED_TRACE(name);
-    const fs::path config = kRoot / "config" / "hps" / (name + ".yaml");
+    ASSERT_TRUE(kExperimentOf.count(name)) << "no experiment file named for " << name;
+    const fs::path config = kRoot / "config" / "hps" / kExperimentOf.at(name);
     ASSERT_TRUE(fs::exists(config)) << "no experiment file " << config;
     ExperimentRun run = openExperiment(config.string());  // as hps_eval opens it
     const Experiment& e = run.experiment;
