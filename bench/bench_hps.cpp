@@ -4,7 +4,7 @@
 //   hps.baseline_critic_steps_per_s  one Adam step of a single 2 x 300 critic, batch 128 (the
 //                                unit of work; same run): an HPS update is about 4-6 of these
 //   hps.high_level_steps_per_s   TPAMDP decisions on the 2-door point course in-process with the
-//                                scripted skills (config/hps/course_2b_scripted.yaml), uniform
+//                                scripted skills (config/hps/doors_2b/base.yaml), uniform
 //                                random (k, z)
 //   hps.low_level_steps_per_s    primitive steps inside those decisions, and
 //   hps.baseline_env_steps_per_s the bare Env::step rate of the same env (same run)
@@ -54,7 +54,7 @@ mlps_hps::Batch batch(int n, int ds, int dz, int K) {
 int main(int argc, char** argv) {
   mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
   torch::manual_seed(0);
-  const std::string config = argc > 1 ? argv[1] : "config/hps/course_2b_scripted.yaml";
+  const std::string config = argc > 1 ? argv[1] : "config/hps/doors_2b/base.yaml";
 
   // Updates at paper sizes.
   mlps_hps::AgentContext ctx;

@@ -30,7 +30,7 @@
   <arg name="startup_timeout" default="120.0"/>
   <!-- hps_trainer_node: train on the transitions hps_node records (turns record on) -->
   <arg name="train" default="false"/>
-  <arg name="experiment" default="$(dirname)/../config/hps/point_course_2b_scripted.yaml"/>
+  <arg name="experiment" default="$(dirname)/../config/hps/point_2b/base.yaml"/>
   <arg name="train_out" default="/tmp/hps_trainer"/>  <!-- writes <train_out>/artifact -->
   <arg name="artifact_every" default="50"/>
   <!-- graph -->

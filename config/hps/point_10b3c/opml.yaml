@@ -1,0 +1,8 @@
+# OPML+HPS: base.yaml with the OPML goal skill (beta = 0). Bridge and gather have no OPML
+# artifact yet, so only the goal skill differs.
+base: base.yaml
+skills:
+  - {name: goal, kind: learned, artifact: ../../../artifacts/point/goal_opml, duration: 200}
+  - {name: bridge, kind: learned, artifact: ../../../artifacts/point/bridge, duration: 150}
+  - {name: gather, kind: learned, artifact: ../../../artifacts/point/gather, duration: 250}
+  - {name: box, kind: learned, artifact: ../../../artifacts/point/box, duration: 300}
