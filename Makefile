@@ -5,7 +5,7 @@ export PATH := /usr/bin:/bin:$(PATH)
 export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 # OpenBLAS's AVX2 kernels on every CPU, so that runs and tests reproduce across machines (the
-# AVX-512 kernels sum in another order; scripts/compute_env.sh says more). Override on the command line.
+# AVX-512 kernels sum in another order; scripts/lib/compute_env.sh says more). Override on the command line.
 OPENBLAS_CORETYPE ?= Haswell
 export OPENBLAS_CORETYPE
 JOBS ?= 2
@@ -17,22 +17,26 @@ SETUP := source devel/setup.bash
 .PHONY: deps build test demo bench report clean format
 
 deps:
-	@bash scripts/ensure_deps.sh
+	@bash scripts/lib/ensure_deps.sh
 
 build: deps
 	@$(CATKIN) --force-cmake > build.log 2>&1 || { tail -n 80 build.log; echo "build failed (full log: build.log)"; exit 1; }
 	@ln -sf build/compile_commands.json compile_commands.json
 	@echo "build ok"
 
-# Builds every unit (gtest) and integration (rostest) test, runs them all and prints
-# one closing line `N passed, M failed`; exits non-zero on any failure or when nothing ran.
+# Builds every unit (gtest) and integration (rostest) test, runs them all, then the two habit
+# checks (clang-format over src/ and bench/, copy-paste against its committed baseline; one line
+# and one test each) and prints one closing line `N passed, M failed`; exits non-zero on any
+# failure or when nothing ran.
 test: build
 	@rm -rf build/test_results
 	@# Re-configure with devel/setup.bash sourced: catkin bakes PYTHONPATH into the test
 	@# environment at configure time, and rostest nodes import the generated mlps_msgs module.
 	@$(SETUP) && $(CATKIN) --force-cmake tests > build-tests.log 2>&1 || { tail -n 80 build-tests.log; echo "test build failed"; exit 1; }
 	@$(SETUP) && $(CATKIN) run_tests -j1 > test.log 2>&1; true
-	@/usr/bin/python3 scripts/test_summary.py build/test_results test.log
+	@bash scripts/lib/check_format.sh build/test_results/habits/clang_format.xml; true
+	@/usr/bin/python3 scripts/lib/check_duplicates.py --junit build/test_results/habits/duplicates.xml; true
+	@/usr/bin/python3 scripts/lib/test_summary.py build/test_results test.log
 
 demo: build
 	@$(SETUP) && bash scripts/demo.sh
@@ -40,8 +44,8 @@ demo: build
 bench: build
 	@$(SETUP) && bash bench/run_all.sh
 
-# The figures and numbers of docs/RESULTS.md from the committed CSVs under docs/results/ (no
-# training; the runs' commands are in docs/RESULTS.md).
+# The figures and numbers of the results pages (docs/results.md, docs/experiments/) from the
+# committed CSVs under docs/results/ (no training; docs/experiments/<page>.sh reruns a page).
 report: deps
 	@/usr/bin/python3 scripts/make_report.py --results docs/results --figures docs/figures
 

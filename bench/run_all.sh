@@ -4,7 +4,7 @@
 # build, but a crashed benchmark is reported.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-source scripts/compute_env.sh
+source scripts/lib/compute_env.sh
 status=0
 for b in devel/lib/*/bench_*; do
   [ -x "$b" ] || continue

@@ -19,7 +19,7 @@ port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0
 export ROS_MASTER_URI=http://127.0.0.1:$port
 # Loopback only: a machine whose hostname does not resolve must still run the graph.
 [ -n "${ROS_IP:-}" ] || export ROS_HOSTNAME=${ROS_HOSTNAME:-127.0.0.1}
-source "$here/scripts/compute_env.sh"
+source "$here/scripts/lib/compute_env.sh"
 log=$(mktemp /tmp/mlps_demo.XXXXXX.log)
 trap 'rm -f "$log"' EXIT
 course=()

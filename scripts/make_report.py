@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The figures and numbers of docs/RESULTS.md, from the CSVs the runs committed under
+"""The figures and numbers of the results pages (docs/experiments/), from the CSVs the runs committed under
 docs/results/ (run with /usr/bin/python3: Debian's python3-matplotlib). `make report` runs it.
 
   scripts/make_report.py [--results docs/results] [--figures docs/figures]
@@ -279,7 +279,7 @@ def gather_tasks(results):
 
 
 def gather_one_coin_900(results):
-    """gather_one_coin trained on to 900 iterations, 2 seeds (scripts/gather_one_coin_900.sh): each
+    """gather_one_coin trained on to 900 iterations, 2 seeds (docs/experiments/skills_point.sh gather_900): each
     policy's mlps_eval success on the selection seed (100 tasks) and on the 400 report tasks."""
     d = os.path.join(results, "gather_one_coin_900")
     for sel in sorted(glob.glob(os.path.join(d, "*_tasks100_seed1.txt"))):
@@ -291,7 +291,7 @@ def gather_one_coin_900(results):
 
 
 def box_action_scale(results):
-    """The box skill at full and at 3/4 force, per seed (scripts/box_action_scale.sh): mlps_eval's
+    """The box skill at full and at 3/4 force, per seed (docs/experiments/skills_point.sh box_scale): mlps_eval's
     success on 200 tasks of the selection seed and of the default (reported) seed."""
     d = os.path.join(results, "box_action_scale")
     if not os.path.isdir(d):

@@ -11,7 +11,7 @@
 # (~4 min of one core each); a killed run resumes from its checkpoint when started again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/compute_env.sh
+source scripts/lib/compute_env.sh
 RUNS=${1:-runs/skills}
 shift || true
 SKILLS=("$@")
@@ -22,7 +22,7 @@ for s in "${SKILLS[@]}"; do
   base=${s%_opml}
   extra=()
   [ "$s" != "$base" ] && extra=(--beta 0)   # OPML: the same config without the smoothness loss
-  # box_gentle: seed 2, the best of seeds 0-5 on a selection seed (scripts/box_action_scale.sh)
+  # box_gentle: seed 2, the best of seeds 0-5 on a selection seed (docs/experiments/skills_point.sh box_scale)
   if [ "$s" = box_gentle ]; then base=box; extra=(--set action_scale=0.75 --seed 2); fi
   [ -n "${ITERATIONS:-}" ] && extra+=(--iterations "$ITERATIONS")
   out="$RUNS/$s"

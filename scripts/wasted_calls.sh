@@ -6,22 +6,24 @@
 # for HPS, how many calls the critic rated another skill above (pi_d stopped following Q there;
 # P-DQN calls its critic's argmax, so 0 there).
 # SKILL_DURATION=NAME=T replays them with skill NAME's calls of up to T steps (hps_trace
-# --skill-duration; the policy as trained).
-# Usage: [HPS_BIN=DIR] [SKILL_DURATION=box=500] scripts/wasted_calls.sh CONFIG ARTIFACT
+# --skill-duration; the policy as trained). SET="KEY=VALUE ..." as for scripts/run_hps_comparisons.sh
+# (hps_trace --set: the experiment the policy was trained with).
+# Usage: [HPS_BIN=DIR] [SKILL_DURATION=box=500] [SET=...] scripts/wasted_calls.sh CONFIG ARTIFACT
 #        [FIRST (default 100)] [N (default 40)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/compute_env.sh
-[ $# -ge 2 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
+source scripts/lib/compute_env.sh
+[ $# -ge 2 ] || { sed -n '2,11p' "$0" >&2; exit 2; }
 cfg=$1 artifact=$2 first=${3:-100} n=${4:-40}
 TRACE=${HPS_BIN:-devel/lib/mlps_hps}/hps_trace
 [ -x "$TRACE" ] || { echo "build first (make build): $TRACE missing" >&2; exit 1; }
-duration=()
-[ -n "${SKILL_DURATION:-}" ] && duration=(--skill-duration "$SKILL_DURATION")
+options=()
+[ -n "${SKILL_DURATION:-}" ] && options=(--skill-duration "$SKILL_DURATION")
+for kv in ${SET:-}; do options+=(--set "$kv"); done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for ((s = first; s < first + n; ++s)); do
-  "$TRACE" --config "$cfg" --artifact "$artifact" --out "$tmp/trace.csv" --seed "$s" "${duration[@]}" > "$tmp/$s.txt"
+  "$TRACE" --config "$cfg" --artifact "$artifact" --out "$tmp/trace.csv" --seed "$s" "${options[@]}" > "$tmp/$s.txt"
 done
 echo "episodes $n solved $(cat "$tmp"/[0-9]*.txt | grep -c '^success 1' || true)"
 # call lines: call C at_barrier B (family) skill NAME [z ...] low_steps L reward R barriers P reason X

@@ -1,5 +1,5 @@
 # Sourced by the scripts that train, evaluate or benchmark (after their cd to the repository root):
-# the process environment every run of this repository assumes (DESIGN.md, "Machine facts").
+# the process environment every run of this repository assumes (docs/architecture.md, "Machine facts").
 # - Debian's python3 and tools first (a pyenv shim would shadow them).
 # - One BLAS / OpenMP thread per process: parallelism comes from processes.
 # - OpenBLAS's Haswell (AVX2) kernels on every x86-64 CPU that has them. OpenBLAS picks its kernels

@@ -7,6 +7,7 @@
 #   eval100_seed777.txt / best_eval100_seed777.txt with EVAL100=1: 100 other episodes
 #   *_<name><T>.txt       with SKILL_DURATION=NAME=T: each of the above with skill NAME's calls
 #                         running up to T low-level steps (--skill-duration NAME=T)
+# Every hps_eval also gets the array EVAL_EXTRA if set (the runs' --set entries).
 # copy_run_results OUT RESULTS PREFIX: copies eval.csv, done (as _wall.txt) and every file above to
 # RESULTS/PREFIX_<file>.
 
@@ -15,7 +16,7 @@ evaluate_policy() {  # OUT CFG POLICY FILE EPISODES [hps_eval options]
   shift 5
   [ -d "$out/$policy" ] || return 0
   [ -f "$out/$file" ] || "$EVAL" --config "$cfg" --artifact "$out/$policy" --episodes "$episodes" \
-    "$@" > "$out/$file"
+    ${EVAL_EXTRA[@]+"${EVAL_EXTRA[@]}"} "$@" > "$out/$file"
 }
 
 evaluate_run() {  # OUT CFG

@@ -2,7 +2,7 @@
 # Installs the Debian packages listed in .ci/debian-packages.txt that are missing.
 # Idempotent: when everything is installed it does nothing (no apt-get update).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+here=$(cd "$(dirname "$0")/../.." && pwd)
 mapfile -t pkgs < <(grep -v '^\s*#' "$here/.ci/debian-packages.txt" | sed '/^\s*$/d')
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,23 +1,26 @@
 #!/bin/bash
-# DTW vs pointwise Euclidean distance (the paper's appendix figure) for the shipped point skills:
-# dtw_cv on each skill for several seeds (each seed = another meta-test posterior z and other
-# rollouts), the pairs in OUT_DIR/<skill>_s<seed>.csv, then the mean CV over the seeds.
-# Usage: [SEEDS="0 1 2"] [EPISODES=10] [TASKS=5] [DTW_CV=path] scripts/dtw_cv.sh [OUT_DIR] [skill ...]
-# Skills: goal bridge gather (default: goal); artifacts/point/<skill>, config/skills/point_<skill>.yaml.
+# Reproduces docs/experiments/dtw_vs_euclidean.md: DTW vs pointwise Euclidean distance (the
+# paper's appendix figure) for the shipped point skills: dtw_cv on each skill for several seeds
+# (each seed = another meta-test posterior z and other rollouts), the pairs in
+# OUT_DIR/<skill>_s<seed>.csv, then the mean CV over the seeds (the page: SEEDS 0 1 2, skills goal
+# bridge gather, pairs committed under docs/results/dtw_cv/; then make report).
+# Usage: [SEEDS="0 1 2"] [EPISODES=10] [TASKS=5] [DTW_CV=path] docs/experiments/dtw_vs_euclidean.sh
+#        [OUT_DIR (default runs/dtw_cv)] [skill ... (default goal bridge gather)]
+# Skills: artifacts/point/<skill>, config/skills/point_<skill>.yaml.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-source scripts/compute_env.sh
+cd "$(dirname "$0")/../.."
+source scripts/lib/compute_env.sh
 OUT=${1:-runs/dtw_cv}
 shift || true
 SKILLS=("$@")
-[ ${#SKILLS[@]} -eq 0 ] && SKILLS=(goal)
+[ ${#SKILLS[@]} -eq 0 ] && SKILLS=(goal bridge gather)
 DTW_CV=${DTW_CV:-devel/lib/mlps_skills/dtw_cv}
 [ -x "$DTW_CV" ] || { echo "build first (make build) or set DTW_CV: $DTW_CV missing" >&2; exit 1; }
 mkdir -p "$OUT"
 for s in "${SKILLS[@]}"; do
   log="$OUT/$s.log"
   : > "$log"
-  for seed in ${SEEDS:-0 1 2 3 4}; do
+  for seed in ${SEEDS:-0 1 2}; do
     echo "== $s seed $seed" | tee -a "$log"
     "$DTW_CV" --config "config/skills/point_$s.yaml" --artifact "artifacts/point/$s" \
       --tasks "${TASKS:-5}" --episodes "${EPISODES:-10}" --seed "$seed" \
