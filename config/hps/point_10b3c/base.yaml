@@ -26,7 +26,7 @@ agent:
   discrete_update: expected
   discrete_entropy: 1.0
 train:
-  steps: 10000             # the budget of point_course_10b3c_scripted.yaml
+  steps: 10000             # the budget of point_10b3c_scripted/base.yaml
   start_steps: 256
   eval_every: 1000
   eval_episodes: 5

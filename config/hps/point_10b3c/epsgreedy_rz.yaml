@@ -1,5 +1,5 @@
 # Exploration variant: epsilon-greedy k with a random k's z drawn uniformly (epsilon_random_z),
-# epsilon 1 -> 0.25 over 5k calls, and 30k calls. Results: docs/RESULTS.md section 3.
+# epsilon 1 -> 0.25 over 5k calls, and 30k calls. Results: docs/experiments/hps_10b3c.md.
 base: base.yaml
 train:
   steps: 30000

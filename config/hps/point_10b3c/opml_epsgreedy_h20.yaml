@@ -1,5 +1,5 @@
 # OPML+HPS with the exploration that solved 10b-3c over the MLPS skills: epsgreedy_h20.yaml with
-# the OPML goal skill (beta = 0). Results: docs/RESULTS.md section 3.
+# the OPML goal skill (beta = 0). Results: docs/experiments/hps_10b3c.md.
 base: epsgreedy_h20.yaml
 skills:
   - {name: goal, kind: learned, artifact: ../../../artifacts/point/goal_opml, duration: 200}

@@ -3,10 +3,10 @@
 # point_10b3c/epsgreedy_h20_g90.yaml (epsilon-greedy k, uniform z for a random k, 20-call training
 # episodes, 30k calls, gamma 0.9). The skills are the shipped two-coin ones: the gather skill
 # serves the one-coin barriers (their second coin at x = 0; some grid z solves 98% of one-coin
-# tasks, 73% of two-coin ones: docs/RESULTS.md); `--set skills.gather.artifact=artifacts/point/
+# tasks, 73% of two-coin ones: docs/experiments/skills_point.md); `--set skills.gather.artifact=artifacts/point/
 # gather_one_coin` runs it over the gather-one-coin skill. The files beside it change one thing.
 # Skill artifacts: paths relative to this file. Every key is documented in config/hps/README.md.
-# Results: docs/RESULTS.md section 3.
+# Results: docs/experiments/hps_10b3c.md.
 seed: 0
 env:
   robot: point

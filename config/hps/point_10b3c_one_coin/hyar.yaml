@@ -1,6 +1,6 @@
 # MLPS+HyAR: the task, skills, budget (30k calls), 20-call training episodes and gamma 0.9 of
 # base.yaml, with HyAR (TD3 in a learned latent action space) as the high-level learner.
-# Results: docs/RESULTS.md section 3.
+# Results: docs/experiments/hps_10b3c.md.
 base: base.yaml
 agent:
   algorithm: hyar

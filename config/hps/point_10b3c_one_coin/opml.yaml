@@ -1,5 +1,5 @@
 # OPML+HPS: base.yaml with the OPML goal skill (artifacts/point/goal_opml, beta = 0). Results:
-# docs/RESULTS.md section 3.
+# docs/experiments/hps_10b3c.md.
 base: base.yaml
 skills:
   - {name: goal, kind: learned, artifact: ../../../artifacts/point/goal_opml, duration: 200}

@@ -3,7 +3,7 @@
 # k, a uniform z for a random k, epsilon 1 -> 0.1 over 5k calls, 30-call training episodes) and
 # gamma 0.9 (as point_10b3c_one_coin/base.yaml). The files beside it change one thing.
 # Skill artifacts: paths relative to this file. Every key is documented in config/hps/README.md.
-# Results: docs/RESULTS.md section 3.
+# Results: docs/experiments/hps_15b4c.md.
 seed: 0
 env:
   robot: point

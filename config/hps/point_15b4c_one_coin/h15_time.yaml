@@ -3,7 +3,7 @@
 # calls are left; without `decisions` the state cannot say so, and the critic averages over them
 # (the h15 runs still spent a second call on some barriers). Time in the state is the standard
 # remedy for a fixed horizon (Pardo et al., 'Time Limits in Reinforcement Learning', ICML 2018);
-# the paper's state has none. Results: docs/RESULTS.md section 3.
+# the paper's state has none. Results: docs/experiments/hps_15b4c.md.
 base: h15.yaml
 tpamdp:
   state: [x, y_course, barriers, decisions]

@@ -3,7 +3,7 @@
 # had run its 300 steps, and the same policies evaluated with 500 (hps_eval --skill-duration
 # box=500) solve more courses within 15 calls; this trains with the duration they are evaluated
 # at. The course's step budget (steps_per_barrier 400, 6000 for 15 barriers) is unchanged.
-# Results: docs/RESULTS.md section 3.
+# Results: docs/experiments/hps_15b4c.md.
 base: idle5.yaml
 skills:
   - {name: goal, kind: learned, artifact: ../../../artifacts/point/goal, duration: 200}

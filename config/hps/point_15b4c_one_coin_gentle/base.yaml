@@ -5,7 +5,7 @@
 # place of gather and box, seed 1, 30k calls. Written out in full (not as an overlay) because the
 # shipped policy was trained on it.
 # Skill artifacts: paths relative to this file. Every key is documented in config/hps/README.md.
-# Results: docs/RESULTS.md section 3.
+# Results: docs/experiments/hps_15b4c.md.
 seed: 1
 env:
   robot: point

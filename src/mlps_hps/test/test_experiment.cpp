@@ -110,9 +110,7 @@ TEST(ExperimentFile, AFamilyFileByReferenceIsReadInAndRecorded) {
       mlps_sim::loadConfigFile((kRoot / "config" / "families" / "course_10b3c.yaml").string());
   EXPECT_EQ(YAML::Dump(e.family_config), YAML::Dump(family));
   EXPECT_EQ(YAML::Dump(e.raw["env"]["family_config"]), YAML::Dump(family));
-  EXPECT_THROW(parseExperiment(YAML::Load("skills: []
-base: x.yaml
-"), "inline"),
+  EXPECT_THROW(parseExperiment(YAML::Load("skills: []\nbase: x.yaml\n"), "inline"),
                mlps_sim::ConfigError);  // `base` only means something in a file
 }
 

@@ -13,9 +13,11 @@
 namespace mlps_hps {
 namespace test {
 
-// The repository root (config/, artifacts/), from this file's location.
+// The repository root (config/, artifacts/), from this file's location; absolute, since __FILE__
+// is relative under ccache's CCACHE_BASEDIR and a test may change the working directory.
 inline const std::filesystem::path kRepoRoot =
-    (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "..").lexically_normal();
+    std::filesystem::absolute(std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "..")
+        .lexically_normal();
 
 // Doors at x = 6 and x = -4; skills: doorway (k 0, z in [-1, 1] -> door x = 10 z), waypoint
 // (k 1). Sparse reward: +5 per barrier, +100 at the end.
