@@ -11,7 +11,7 @@
 # in hps_eval, so about 1 run in 20 fails); DEMO=10b3c_two_coin runs our two-coin variant of
 # the course (artifacts/hps/point_course_10b3c_learned_epsgreedy_h20); DEMO=10b3c_scripted that
 # one over the scripted course skills (artifacts/hps/point_course_10b3c_scripted); DEMO=2b the 2-barrier course with the rostest's
-# fixture artifact (solve.launch's defaults); DEMO=2b_learned the 2-barrier course with the
+# fixture artifact; DEMO=2b_learned the 2-barrier course with the
 # shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,10 +34,14 @@ case "${DEMO:-10b3c}" in
                  "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
                  "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10") ;;
   10b3c_scripted) course=("artifact:=$here/artifacts/hps/point_course_10b3c_scripted"
+                          "skill_config:=$here/config/hps/solve/point_course_2b_skills.yaml"
                           "sim_config:=$here/config/hps/solve/point_course_10b3c_sim.yaml" "max_decisions:=10") ;;
   2b_learned) course=("artifact:=$here/artifacts/hps/point_course_2b_learned"
-                      "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml" "max_decisions:=4") ;;
-  2b) ;;
+                      "skill_config:=$here/config/hps/solve/point_course_learned_skills.yaml"
+                      "sim_config:=$here/config/hps/solve/point_course_2b_sim.yaml" "max_decisions:=4") ;;
+  2b) course=("artifact:=$here/src/mlps_hps/test/fixtures/point_course_2b_small"
+              "skill_config:=$here/config/hps/solve/point_course_2b_skills.yaml"
+              "sim_config:=$here/config/hps/solve/point_course_2b_sim.yaml" "max_decisions:=10") ;;
   *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b or 2b_learned, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch launch/solve.launch solve_on_start:=true ${course[*]#$here/} (roscore on port $port)"

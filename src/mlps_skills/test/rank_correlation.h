@@ -47,8 +47,8 @@ inline double bestDimSpearman(const MetaTestResult& r) {
 }
 
 // Over all task pairs: Spearman(|param_i - param_j|, |z_i - z_j|). Unlike a single z dim, it does
-// not depend on the direction in z-space along which the encoder orders the tasks (RESULTS.md's
-// embedding number, make_report.py's distance_spearman).
+// not depend on the direction in z-space along which the encoder orders the tasks
+// (docs/experiments/embedding.md's embedding number, make_report.py's distance_spearman).
 inline double pairwiseDistanceSpearman(const MetaTestResult& r) {
   std::vector<double> param_dist, z_dist;
   for (size_t i = 0; i < r.tasks.size(); ++i)

@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "mlps_hps/experiment.h"
-#include "mlps_skills/command_line.h"
+#include "mlps_sim/common/command_line.h"
 
 int main(int argc, char** argv) {
   std::string config;
   std::vector<std::string> overrides;
-  mlps_skills::CommandLine cli(
-      "hps_config", "usage: hps_config --config <experiment.yaml> [--set KEY=VALUE ...]");
+  mlps_sim::CommandLine cli("hps_config",
+                            "usage: hps_config --config <experiment.yaml> [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.texts("--set", &overrides);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;

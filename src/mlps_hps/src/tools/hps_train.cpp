@@ -18,15 +18,15 @@
 #include <vector>
 
 #include "mlps_hps/trainer.h"
-#include "mlps_skills/command_line.h"
-#include "mlps_skills/threads.h"
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
 
 int main(int argc, char** argv) {
   std::string config, out;
   bool resume = false, resume_with_changes = false;
   int steps = -1;       // -1: the experiment's train.steps
   long long seed = -1;  // -1: the experiment's seed
-  mlps_skills::CommandLine cli(
+  mlps_sim::CommandLine cli(
       "hps_train",
       "usage: hps_train --config <experiment.yaml> --out <dir> [--resume | "
       "--resume-with-changes] [--steps N >= 1] [--seed S >= 0] [--set KEY=VALUE ...]");
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   cli.texts("--set", &overrides);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
-  mlps_skills::configureComputeProcess();  // one compute thread per process (DESIGN.md)
+  mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
   try {
     mlps_hps::Experiment e = mlps_hps::loadExperiment(config, overrides);
     if (steps > 0) e.train.steps = steps;

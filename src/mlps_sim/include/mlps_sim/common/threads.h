@@ -24,9 +24,9 @@ void keepFreedMemoryInHeap();
 void configureComputeProcess();
 
 // The kernel set OpenBLAS chose for this process ("Haswell", "Cooperlake", ...; set by the
-// OPENBLAS_CORETYPE the Makefile and scripts/compute_env.sh export), or "unknown" under another
-// BLAS. One seed trains other floats with other kernels (docs/RESULTS.md, top), so artifacts
-// record it.
+// OPENBLAS_CORETYPE the Makefile and scripts/lib/compute_env.sh export), or "unknown" under another
+// BLAS. One seed trains other floats with other kernels (docs/architecture.md, Machine facts), so
+// artifacts record it.
 std::string blasCoreName();
 
 }  // namespace mlps_sim
