@@ -15,8 +15,8 @@
 #include <random>
 
 #include "mlps_hps/experiment.h"
-#include "mlps_sim/common/threads.h"
 #include "mlps_hps/hps_agent.h"
+#include "mlps_sim/common/threads.h"
 
 namespace {
 
@@ -76,12 +76,14 @@ int main(int argc, char** argv) {
   mlps_skills::Critic critic(3, 2, 4, std::vector<int>{300, 300});
   torch::optim::Adam opt(critic->parameters(), torch::optim::AdamOptions(3e-4));
   torch::Tensor onehot = torch::one_hot(b.k, 4).to(torch::kFloat);
-  const double cps = rate([&] {
-    torch::Tensor l = (critic->forward(b.s, b.z, onehot) - b.r).pow(2).mean();
-    opt.zero_grad();
-    l.backward();
-    opt.step();
-  }, 2.0);
+  const double cps = rate(
+      [&] {
+        torch::Tensor l = (critic->forward(b.s, b.z, onehot) - b.r).pow(2).mean();
+        opt.zero_grad();
+        l.backward();
+        opt.step();
+      },
+      2.0);
   std::printf("BENCH hps.baseline_critic_steps_per_s %.1f steps/s\n", cps);
 
   // TPAMDP decisions with scripted skills.
@@ -89,7 +91,8 @@ int main(int argc, char** argv) {
   try {
     e = mlps_hps::loadExperiment(config);
   } catch (const std::exception& ex) {
-    std::fprintf(stderr, "bench_hps: %s (run from the workspace root or pass the config)\n", ex.what());
+    std::fprintf(stderr, "bench_hps: %s (run from the workspace root or pass the config)\n",
+                 ex.what());
     return 1;
   }
   auto tp = mlps_hps::makeTpamdp(e);
@@ -115,10 +118,12 @@ int main(int argc, char** argv) {
   auto& env = tp->env();
   env.reset(task, 0);
   const std::vector<double> a{0.0, 1.0};
-  const double eps = rate([&] {
-    if (env.done()) env.reset(task, 0);
-    env.step(a);
-  }, 2.0);
+  const double eps = rate(
+      [&] {
+        if (env.done()) env.reset(task, 0);
+        env.step(a);
+      },
+      2.0);
   std::printf("BENCH hps.baseline_env_steps_per_s %.0f steps/s\n", eps);
   return 0;
 }

@@ -21,10 +21,10 @@
 #include <random>
 
 #include "mlps_skills/analysis/dtw.h"
-#include "mlps_skills/learning/networks.h"
-#include "mlps_skills/runtime/policy_eigen.h"
-#include "mlps_skills/learning/replay_buffer.h"
 #include "mlps_skills/artifacts/torch_weights.h"
+#include "mlps_skills/learning/networks.h"
+#include "mlps_skills/learning/replay_buffer.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace {
 
@@ -130,7 +130,8 @@ void benchSgemm() {
   if (!lib) lib = dlopen("libblas.so.3", RTLD_NOW);
   auto sgemm = lib ? reinterpret_cast<SgemmFn>(dlsym(lib, "cblas_sgemm")) : nullptr;
   // OpenBLAS read OPENBLAS_NUM_THREADS when it was loaded; force one thread in any case.
-  if (auto set = lib ? reinterpret_cast<void (*)(int)>(dlsym(lib, "openblas_set_num_threads")) : nullptr)
+  if (auto set =
+          lib ? reinterpret_cast<void (*)(int)>(dlsym(lib, "openblas_set_num_threads")) : nullptr)
     set(1);
   if (sgemm) {
     // CblasColMajor = 102, CblasNoTrans = 111.

@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <random>
 
+#include "mlps_sim/common/threads.h"
 #include "mlps_skills/learning/encoder.h"
 #include "mlps_skills/learning/losses.h"
 #include "mlps_skills/learning/sac.h"
-#include "mlps_sim/common/threads.h"
 
 using mlps_skills::Sac;
 using mlps_skills::SacBatch;
@@ -94,7 +94,8 @@ int main() {
   torch::optim::Adam enc_opt(ep, torch::optim::AdamOptions(3e-4));
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(1);
   SacBatch mb = randomBatch(tasks * n, obs, act);
-  torch::Tensor ctx1 = torch::randn({tasks, emb, enc_in}), ctx2 = torch::randn({tasks, emb, enc_in});
+  torch::Tensor ctx1 = torch::randn({tasks, emb, enc_in}),
+                ctx2 = torch::randn({tasks, emb, enc_in});
   std::vector<Eigen::MatrixXd> trajs;
   std::mt19937_64 rng(3);
   for (int i = 0; i < tasks; ++i) trajs.push_back(Eigen::MatrixXd::Random(50, 2));

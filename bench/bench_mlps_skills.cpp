@@ -2,16 +2,16 @@
 // (SkillRun::observe -> LearnedSkill::act -> the Eigen policy) at batch 1, for an actor of the
 // paper's size (2 x 300 hidden, point-goal observation, z dim 2; target <= 10 us). Baseline in
 // the same run: the bare EigenTanhGaussianPolicy::act on the same weights.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 #include "mlps_sim/env.h"
+#include "mlps_skills/artifacts/synthetic_artifact.h"
 #include "mlps_skills/runtime/learned_skill.h"
 #include "mlps_skills/runtime/skill_runner.h"
-#include "mlps_skills/artifacts/synthetic_artifact.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   Client c;
   c.cmd = nh.advertise<mlps_msgs::Command>(sim + "/command", 10);
-  c.obs = nh.subscribe(sim + "/observation", 10, &Client::onObs, &c, ros::TransportHints().tcpNoDelay());
+  c.obs = nh.subscribe(sim + "/observation", 10, &Client::onObs, &c,
+                       ros::TransportHints().tcpNoDelay());
   auto reset = nh.serviceClient<mlps_msgs::ResetEnv>(sim + "/reset");
   const auto wait_until = Clock::now() + std::chrono::seconds(30);
   while (ros::ok() && (c.cmd.getNumSubscribers() == 0 || c.obs.getNumPublishers() == 0)) {

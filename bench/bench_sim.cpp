@@ -64,8 +64,8 @@ double median(std::vector<double> v) {
 
 // Returns the median env step time (s).
 double run(const BenchCase& c) {
-  auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"),
-                               c.family, mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
+  auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"), c.family,
+                               mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
   std::uint64_t seed = 1;
   env->resetSampled(seed);
   // Resets keep the task, so that the compiled model (and the raw mjData for it) stays the same.

@@ -1,5 +1,6 @@
-// skills.ros_call_overhead_ratio and skills.calls_per_s against a running graph (bench/skills_ros.sh
-// starts roscore, a lockstep sim_node and skill_server serving a 2 x 300 synthetic artifact):
+// skills.ros_call_overhead_ratio and skills.calls_per_s against a running graph
+// (bench/skills_ros.sh starts roscore, a lockstep sim_node and skill_server serving a 2 x 300
+// synthetic artifact):
 //   skills_ros_client <action server> <sim ns> <sim config> <artifact dir> [name suffix]
 // (the suffix, e.g. _nodelet, is appended to every BENCH name: bench/skills_ros.sh runs the
 // client once per graph).
@@ -13,8 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <cstdio>
+#include <vector>
 
 #include "mlps_sim/sim_config.h"
 #include "mlps_skills/runtime/learned_skill.h"
@@ -25,7 +26,9 @@ using Client = actionlib::SimpleActionClient<mlps_msgs::ExecuteSkillAction>;
 
 namespace {
 
-double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Sim time only moves when the sim steps: every deadline here is wall-clock.
 bool waitResult(Client& c, double wall_s) {
@@ -42,7 +45,8 @@ bool call(Client& c, int steps) {
   c.sendGoal(g);
   if (!waitResult(c, 60.0)) return false;
   const auto r = c.getResult();
-  return r && r->outcome == mlps_msgs::ExecuteSkillResult::TIMED_OUT && r->steps == static_cast<unsigned>(steps);
+  return r && r->outcome == mlps_msgs::ExecuteSkillResult::TIMED_OUT &&
+         r->steps == static_cast<unsigned>(steps);
 }
 
 }  // namespace
@@ -50,7 +54,9 @@ bool call(Client& c, int steps) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "skills_ros_client", ros::init_options::AnonymousName);
   if (argc < 5) {
-    std::fprintf(stderr, "usage: skills_ros_client <action server> <sim ns> <sim config> <artifact> [suffix]\n");
+    std::fprintf(
+        stderr,
+        "usage: skills_ros_client <action server> <sim ns> <sim config> <artifact> [suffix]\n");
     return 2;
   }
   const std::string server = argv[1], sim = argv[2], config = argv[3], artifact = argv[4];

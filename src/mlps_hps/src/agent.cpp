@@ -24,7 +24,8 @@ void saveModule(torch::serialize::OutputArchive& a, const std::string& prefix,
   for (const auto& b : m.named_buffers()) a.write(prefix + "." + b.key(), b.value(), true);
 }
 
-void loadModule(torch::serialize::InputArchive& a, const std::string& prefix, torch::nn::Module& m) {
+void loadModule(torch::serialize::InputArchive& a, const std::string& prefix,
+                torch::nn::Module& m) {
   torch::NoGradGuard ng;
   for (auto& p : m.named_parameters()) {
     torch::Tensor t;

@@ -8,7 +8,8 @@
 
 namespace mlps_hps {
 
-std::vector<int> readWidths(const mlps_sim::ConfigReader& r, const std::string& key, const std::vector<int>& def) {
+std::vector<int> readWidths(const mlps_sim::ConfigReader& r, const std::string& key,
+                            const std::vector<int>& def) {
   std::vector<double> h(def.begin(), def.end());
   r.get(key, h);
   std::vector<int> out;
@@ -47,7 +48,8 @@ double linearEpsilon(double start, double end, int decay_steps, std::int64_t ste
   return start + f * (end - start);
 }
 
-double minimize(const torch::Tensor& loss, std::initializer_list<torch::optim::Optimizer*> optimizers) {
+double minimize(const torch::Tensor& loss,
+                std::initializer_list<torch::optim::Optimizer*> optimizers) {
   for (auto* o : optimizers)
     if (o) o->zero_grad();
   loss.backward();
@@ -119,10 +121,11 @@ void AgentBase::loadState(torch::serialize::InputArchive& a) {
   torch::Tensor c;
   a.read("counters", c);
   if (c.numel() != static_cast<int64_t>(counters_.size())) {
-    throw std::runtime_error("checkpoint has " + std::to_string(c.numel()) + " counters; the agent keeps " +
-                             std::to_string(counters_.size()));
+    throw std::runtime_error("checkpoint has " + std::to_string(c.numel()) +
+                             " counters; the agent keeps " + std::to_string(counters_.size()));
   }
-  for (std::size_t i = 0; i < counters_.size(); ++i) *counters_[i] = c[static_cast<int64_t>(i)].item<int64_t>();
+  for (std::size_t i = 0; i < counters_.size(); ++i)
+    *counters_[i] = c[static_cast<int64_t>(i)].item<int64_t>();
 }
 
 }  // namespace mlps_hps

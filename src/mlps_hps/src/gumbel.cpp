@@ -10,7 +10,8 @@ torch::Tensor straightThrough(const torch::Tensor& soft) {
   return (hard - soft).detach() + soft;
 }
 
-torch::Tensor gumbelSoftmax(const torch::Tensor& logits, double tau, bool hard, at::Generator& gen) {
+torch::Tensor gumbelSoftmax(const torch::Tensor& logits, double tau, bool hard,
+                            at::Generator& gen) {
   if (!(tau > 0)) throw std::invalid_argument("gumbel-softmax temperature must be > 0");
   // U in (0, 1): keep away from 0 and 1 so that -log(-log U) stays finite.
   torch::Tensor u = torch::rand(logits.sizes(), gen, logits.options()).clamp(1e-10, 1.0 - 1e-7);

@@ -4,7 +4,8 @@
 
 namespace mlps_hps {
 
-std::unique_ptr<PamdpAgent> HyarAgent::create(const AgentContext& ctx, const mlps_sim::ConfigReader& r) {
+std::unique_ptr<PamdpAgent> HyarAgent::create(const AgentContext& ctx,
+                                              const mlps_sim::ConfigReader& r) {
   std::string algorithm = "hyar";
   r.getChoice("algorithm", algorithm, {"hyar"});
   HyarConfig c;
@@ -55,8 +56,10 @@ HyarAgent::HyarAgent(const AgentContext& ctx, HyarConfig cfg)
   std::vector<torch::Tensor> vae_params = enc_->parameters();
   for (auto& p : dec_->parameters()) vae_params.push_back(p);
   vae_params.push_back(emb_);
-  opt_vae_ = std::make_unique<torch::optim::Adam>(vae_params, torch::optim::AdamOptions(cfg_.lr_vae));
-  opt_actor_ = std::make_unique<torch::optim::Adam>(actor_->parameters(), torch::optim::AdamOptions(cfg_.lr_actor));
+  opt_vae_ =
+      std::make_unique<torch::optim::Adam>(vae_params, torch::optim::AdamOptions(cfg_.lr_vae));
+  opt_actor_ = std::make_unique<torch::optim::Adam>(actor_->parameters(),
+                                                    torch::optim::AdamOptions(cfg_.lr_actor));
   std::vector<torch::Tensor> qp = q1_->parameters();
   for (auto& p : q2_->parameters()) qp.push_back(p);
   opt_q_ = std::make_unique<torch::optim::Adam>(qp, torch::optim::AdamOptions(cfg_.lr_critic));
@@ -83,25 +86,28 @@ torch::Tensor HyarAgent::embUnit(const torch::Tensor& k) const {
 }
 
 torch::Tensor HyarAgent::nearest(const torch::Tensor& e_unit) const {
-  torch::Tensor table = torch::tanh(emb_).detach();                      // [K, de]
+  torch::Tensor table = torch::tanh(emb_).detach();                             // [K, de]
   torch::Tensor d = (e_unit.unsqueeze(1) - table.unsqueeze(0)).pow(2).sum(-1);  // [N, K]
   return d.argmin(-1);
 }
 
-torch::Tensor HyarAgent::encodeUnit(const torch::Tensor& sn, const torch::Tensor& k, const torch::Tensor& x) {
+torch::Tensor HyarAgent::encodeUnit(const torch::Tensor& sn, const torch::Tensor& k,
+                                    const torch::Tensor& x) {
   torch::NoGradGuard ng;
   torch::Tensor h = enc_->forward(torch::cat({sn, x, embUnit(k)}, 1));
   torch::Tensor mu = h.narrow(1, 0, cfg_.latent_dim);
   return ((mu - lat_center_) / lat_half_).clamp(-1.0, 1.0);
 }
 
-torch::Tensor HyarAgent::decode(const torch::Tensor& sn, const torch::Tensor& k, const torch::Tensor& l_unit) {
+torch::Tensor HyarAgent::decode(const torch::Tensor& sn, const torch::Tensor& k,
+                                const torch::Tensor& l_unit) {
   torch::Tensor l = lat_center_ + lat_half_ * l_unit;
   torch::Tensor out = dec_->forward(torch::cat({sn, l, embUnit(k)}, 1));
   return torch::tanh(out.narrow(1, 0, masks_.size(1))) * masks_.index_select(0, k);
 }
 
-torch::Tensor HyarAgent::critic(mlps_skills::Mlp& q, const torch::Tensor& sn, const torch::Tensor& a) {
+torch::Tensor HyarAgent::critic(mlps_skills::Mlp& q, const torch::Tensor& sn,
+                                const torch::Tensor& a) {
   return q->forward(torch::cat({sn, a}, 1));
 }
 
@@ -112,7 +118,8 @@ Decision HyarAgent::act(const std::vector<double>& state, bool explore) {
   if (explore && cfg_.exploration_noise > 0) {
     a = (a + cfg_.exploration_noise * torch::randn(a.sizes(), gen_)).clamp(-1.0, 1.0);
   }
-  torch::Tensor e = a.narrow(1, 0, cfg_.embedding_dim), l = a.narrow(1, cfg_.embedding_dim, cfg_.latent_dim);
+  torch::Tensor e = a.narrow(1, 0, cfg_.embedding_dim),
+                l = a.narrow(1, cfg_.embedding_dim, cfg_.latent_dim);
   torch::Tensor k = nearest(e);
   torch::Tensor x = decode(sn, k, l);
   Decision d;
@@ -148,8 +155,10 @@ Losses HyarAgent::vaeUpdate(const Batch& b) {
     torch::NoGradGuard ng;
     const double q = (100.0 - cfg_.central_range) / 200.0;
     torch::Tensor m = mu.detach();
-    torch::Tensor lo = std::get<0>(m.kthvalue(std::max<int64_t>(1, std::llround(q * m.size(0))), 0));
-    torch::Tensor hi = std::get<0>(m.kthvalue(std::max<int64_t>(1, std::llround((1 - q) * m.size(0))), 0));
+    torch::Tensor lo =
+        std::get<0>(m.kthvalue(std::max<int64_t>(1, std::llround(q * m.size(0))), 0));
+    torch::Tensor hi =
+        std::get<0>(m.kthvalue(std::max<int64_t>(1, std::llround((1 - q) * m.size(0))), 0));
     lat_center_ = (lo + hi) / 2;
     lat_half_ = ((hi - lo) / 2).clamp_min(1e-3);
   }
@@ -161,7 +170,8 @@ Losses HyarAgent::update(const Batch& b) {
   if (updates_ % cfg_.vae_every == 0) out = vaeUpdate(b);
   torch::Tensor sn = norm(b.s), sn2 = norm(b.s2);
   torch::Tensor x = dz_ > 0 ? b.z : torch::zeros({b.s.size(0), 1});
-  torch::Tensor a = torch::cat({embUnit(b.k).detach(), encodeUnit(sn, b.k, x * masks_.index_select(0, b.k))}, 1);
+  torch::Tensor a =
+      torch::cat({embUnit(b.k).detach(), encodeUnit(sn, b.k, x * masks_.index_select(0, b.k))}, 1);
   torch::Tensor target;
   {
     torch::NoGradGuard ng;

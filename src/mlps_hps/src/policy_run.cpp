@@ -22,11 +22,11 @@ std::pair<std::string, int> parseSkillDuration(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw mlps_sim::UsageError("--skill-duration '" + arg +
-                                  "' is invalid; allowed: NAME=T (a skill name, T >= 1 steps)");
+                               "' is invalid; allowed: NAME=T (a skill name, T >= 1 steps)");
   }
   const std::string name = arg.substr(0, eq);
-  return {name, mlps_sim::parseNumber<int>("--skill-duration " + name, arg.substr(eq + 1), 1,
-                                              1000000)};
+  return {name,
+          mlps_sim::parseNumber<int>("--skill-duration " + name, arg.substr(eq + 1), 1, 1000000)};
 }
 
 }  // namespace mlps_hps

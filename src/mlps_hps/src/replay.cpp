@@ -41,13 +41,13 @@ void Replay::add(const std::vector<double>& s, int k, const std::vector<double>&
 Batch Replay::sample(int n, at::Generator& gen) const {
   if (size_ == 0) throw std::logic_error("replay: sample from an empty buffer");
   torch::Tensor idx = torch::randint(size_, {n}, gen, torch::kLong);
-  return {s_.index_select(0, idx), k_.index_select(0, idx), z_.index_select(0, idx),
+  return {s_.index_select(0, idx), k_.index_select(0, idx),  z_.index_select(0, idx),
           r_.index_select(0, idx), s2_.index_select(0, idx), terminal_.index_select(0, idx)};
 }
 
 std::vector<std::pair<const char*, torch::Tensor*>> Replay::fields() {
-  return {{"replay.s", &s_},   {"replay.k", &k_},   {"replay.z", &z_},
-          {"replay.r", &r_},   {"replay.s2", &s2_}, {"replay.terminal", &terminal_}};
+  return {{"replay.s", &s_}, {"replay.k", &k_},   {"replay.z", &z_},
+          {"replay.r", &r_}, {"replay.s2", &s2_}, {"replay.terminal", &terminal_}};
 }
 
 void Replay::save(torch::serialize::OutputArchive& a) const {
@@ -61,7 +61,8 @@ void Replay::load(torch::serialize::InputArchive& a) {
   torch::Tensor meta;
   a.read("replay.meta", meta);
   if (meta[2].item<int64_t>() != capacity_) {
-    throw std::runtime_error("checkpoint replay capacity " + std::to_string(meta[2].item<int64_t>()) +
+    throw std::runtime_error("checkpoint replay capacity " +
+                             std::to_string(meta[2].item<int64_t>()) +
                              " differs from the configured " + std::to_string(capacity_));
   }
   for (const auto& [name, t] : fields()) a.read(name, *t);

@@ -9,7 +9,8 @@ namespace mlps_hps {
 HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r) {
   HpsNodeConfig c;
   r.get("artifact", c.artifact);
-  if (c.artifact.empty()) r.fail("artifact", "''", "an HPS artifact directory (hps_train's <out>/artifact)");
+  if (c.artifact.empty())
+    r.fail("artifact", "''", "an HPS artifact directory (hps_train's <out>/artifact)");
   r.get("state", c.state);
   r.get("sim", c.sim);
   r.get("action_ns", c.action_ns);
@@ -32,23 +33,26 @@ HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r) {
 }
 
 namespace {
-std::vector<int> indicesOrRefuse(const mlps_sim::ObsLayout& layout, const std::vector<std::string>& names) {
+std::vector<int> indicesOrRefuse(const mlps_sim::ObsLayout& layout,
+                                 const std::vector<std::string>& names) {
   try {
     return layout.indices(names);
   } catch (const std::invalid_argument& e) {
     throw ArtifactError("HPS artifact does not match the observation: its state layout [" +
-                        mlps_sim::joinStrings(names) + "] needs an entry the simulator does not publish: " +
-                        e.what());
+                        mlps_sim::joinStrings(names) +
+                        "] needs an entry the simulator does not publish: " + e.what());
   }
 }
 }  // namespace
 
-HighLevelPolicy::HighLevelPolicy(const std::string& artifact_dir, const std::vector<std::string>& expected_state,
+HighLevelPolicy::HighLevelPolicy(const std::string& artifact_dir,
+                                 const std::vector<std::string>& expected_state,
                                  const std::vector<mlps_skills::SkillInfo>& served,
                                  const mlps_sim::ObsLayout& layout, std::uint64_t seed)
     : meta_(readArtifactMeta(artifact_dir)), layout_(layout) {
   const std::vector<std::string>& state = expected_state.empty() ? meta_.state : expected_state;
-  if (state != meta_.state) checkArtifact(meta_, state, meta_.state_dim, served);  // throws: names both
+  if (state != meta_.state)
+    checkArtifact(meta_, state, meta_.state_dim, served);  // throws: names both
   // The dim of the state as this simulator lays it out goes into the check below, so a layout
   // whose entries have other sizes than at training time is refused too.
   state_idx_ = indicesOrRefuse(layout_, state);
@@ -98,20 +102,30 @@ PlannedCall HighLevelPolicy::decide(const std::vector<double>& state, bool explo
 
 const char* outcomeName(int outcome) {
   switch (outcome) {
-    case 0: return "SUCCEEDED";
-    case 1: return "TIMED_OUT";
-    case 2: return "FAILED";
-    case 3: return "PREEMPTED";
-    case 4: return "REJECTED";
-    case 5: return "ABORTED";
-    case CallResult::kNoResult: return "NO_RESULT";
-    default: return "UNKNOWN";
+    case 0:
+      return "SUCCEEDED";
+    case 1:
+      return "TIMED_OUT";
+    case 2:
+      return "FAILED";
+    case 3:
+      return "PREEMPTED";
+    case 4:
+      return "REJECTED";
+    case 5:
+      return "ABORTED";
+    case CallResult::kNoResult:
+      return "NO_RESULT";
+    default:
+      return "UNKNOWN";
   }
 }
 
 HighLevelTransition SolveEpisode::record(const PlannedCall& call, const std::vector<double>& state,
-                                         const CallResult& res, const std::vector<double>& next_state) {
-  if (finished_) throw std::logic_error("SolveEpisode::record after the episode finished (" + reason_ + ")");
+                                         const CallResult& res,
+                                         const std::vector<double>& next_state) {
+  if (finished_)
+    throw std::logic_error("SolveEpisode::record after the episode finished (" + reason_ + ")");
   HighLevelTransition t;
   t.state = state;
   t.k = call.k;

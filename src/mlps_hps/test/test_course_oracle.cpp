@@ -49,9 +49,10 @@ OracleRun runOracle(const std::string& file, std::uint64_t seed) {
     char line[256];
     std::string params;
     for (double p : b.params) params += (params.empty() ? "" : ", ") + std::to_string(p);
-    std::snprintf(line, sizeof line, "  %s (%s) k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
-                  b.family.c_str(), params.c_str(), k, h.reward, h.low_steps, h.subtasks_completed, s[0], s[1],
-                  h.reason.c_str());
+    std::snprintf(line, sizeof line,
+                  "  %s (%s) k %d: reward %.0f, %d low steps, barriers %d, x %.2f, y %.2f, %s\n",
+                  b.family.c_str(), params.c_str(), k, h.reward, h.low_steps, h.subtasks_completed,
+                  s[0], s[1], h.reason.c_str());
     out.log += line;
   }
   out.success = h.success;

@@ -23,8 +23,8 @@ class Solver : public ::testing::Test {
     served = tp->skills().infos();
     layout = tp->env().layout();
   }
-  std::string refusal(const std::vector<mlps_skills::SkillInfo>& skills, const mlps_sim::ObsLayout& l,
-                      const std::vector<std::string>& state = {}) {
+  std::string refusal(const std::vector<mlps_skills::SkillInfo>& skills,
+                      const mlps_sim::ObsLayout& l, const std::vector<std::string>& state = {}) {
     try {
       HighLevelPolicy p(kFixture, state, skills, l);
     } catch (const ArtifactError& ex) {
@@ -111,7 +111,8 @@ TEST_F(Solver, RefusesServedSkillsThatDifferNamingTheMismatch) {
 TEST_F(Solver, RefusesAnotherStateLayoutOrDimNamingIt) {
   std::string msg = refusal(served, layout, {"x", "y_course"});
   EXPECT_NE(msg.find("state layout is [x, y_course, barriers] in the artifact but [x, y_course]"),
-            std::string::npos) << msg;
+            std::string::npos)
+      << msg;
 
   mlps_sim::ObsLayout no_barriers;
   no_barriers.add("x", 1);
@@ -146,7 +147,8 @@ PlannedCall call(int k) {
   return c;
 }
 
-CallResult result(int outcome, double reward, bool done, const std::string& reason = "", bool success = false) {
+CallResult result(int outcome, double reward, bool done, const std::string& reason = "",
+                  bool success = false) {
   CallResult r;
   r.outcome = outcome;
   r.reward = reward;
@@ -204,7 +206,8 @@ TEST(SolveEpisode, SuccessIsTerminalTheEnvTimeoutAndTheHorizonAreCuts) {
 }
 
 TEST(HpsNodeConfig, ReadsKeysAndRefusesBadOnesNamingThem) {
-  YAML::Node n = YAML::Load("{artifact: /a, max_decisions: 4, skill_timeout: 2.5, subtask_entries: [subtask]}");
+  YAML::Node n = YAML::Load(
+      "{artifact: /a, max_decisions: 4, skill_timeout: 2.5, subtask_entries: [subtask]}");
   HpsNodeConfig c = readHpsNodeConfig(mlps_sim::ConfigReader(n, ""));
   EXPECT_EQ(c.artifact, "/a");
   EXPECT_EQ(c.max_decisions, 4);

@@ -50,11 +50,11 @@ TEST_F(TwoDoors, RightDoorwayCallsEndAtEachBarrierAndSumTheSparseReward) {
   ASSERT_EQ(h1.z.size(), 1u);
   EXPECT_NEAR(h1.z[0], 0.6, 1e-12);  // bounds [-1, 1]: identity
   EXPECT_FALSE(h1.done);
-  EXPECT_DOUBLE_EQ(h1.reward, 5.0);           // one barrier, summed over the call
-  EXPECT_LT(h1.low_steps, 120);               // ended early on subtask_done, not by T
+  EXPECT_DOUBLE_EQ(h1.reward, 5.0);  // one barrier, summed over the call
+  EXPECT_LT(h1.low_steps, 120);      // ended early on subtask_done, not by T
   EXPECT_EQ(h1.subtasks_completed, 1);
-  EXPECT_DOUBLE_EQ(h1.state[2], 1.0);         // barriers passed
-  EXPECT_NEAR(h1.state[1], 25.0, 1.5);        // at the first barrier's goal
+  EXPECT_DOUBLE_EQ(h1.state[2], 1.0);   // barriers passed
+  EXPECT_NEAR(h1.state[1], 25.0, 1.5);  // at the first barrier's goal
   HighLevelStep h2 = tp->step(0, {-0.4});
   EXPECT_TRUE(h2.done);
   EXPECT_FALSE(h2.truncated);

@@ -7,25 +7,38 @@ namespace mlps_sim {
 
 const char* toString(PrimitiveKind kind) {
   switch (kind) {
-    case PrimitiveKind::Floor: return "floor";
-    case PrimitiveKind::Wall: return "wall";
-    case PrimitiveKind::Bridge: return "bridge";
-    case PrimitiveKind::Door: return "door";
-    case PrimitiveKind::Coin: return "coin";
-    case PrimitiveKind::Box: return "box";
-    case PrimitiveKind::Goal: return "goal";
-    case PrimitiveKind::Table: return "table";
-    case PrimitiveKind::Machine: return "machine";
-    case PrimitiveKind::Button: return "button";
-    case PrimitiveKind::Mug: return "mug";
-    case PrimitiveKind::Marker: return "marker";
+    case PrimitiveKind::Floor:
+      return "floor";
+    case PrimitiveKind::Wall:
+      return "wall";
+    case PrimitiveKind::Bridge:
+      return "bridge";
+    case PrimitiveKind::Door:
+      return "door";
+    case PrimitiveKind::Coin:
+      return "coin";
+    case PrimitiveKind::Box:
+      return "box";
+    case PrimitiveKind::Goal:
+      return "goal";
+    case PrimitiveKind::Table:
+      return "table";
+    case PrimitiveKind::Machine:
+      return "machine";
+    case PrimitiveKind::Button:
+      return "button";
+    case PrimitiveKind::Mug:
+      return "mug";
+    case PrimitiveKind::Marker:
+      return "marker";
   }
   return "unknown";
 }
 
 Primitive& Scene::add(Primitive p) {
   for (const auto& q : primitives) {
-    if (q.name == p.name) throw std::invalid_argument("scene already has a primitive '" + p.name + "'");
+    if (q.name == p.name)
+      throw std::invalid_argument("scene already has a primitive '" + p.name + "'");
   }
   primitives.push_back(std::move(p));
   return primitives.back();
@@ -34,10 +47,14 @@ Primitive& Scene::add(Primitive p) {
 namespace {
 const char* shapeName(Shape s) {
   switch (s) {
-    case Shape::Box: return "box";
-    case Shape::Sphere: return "sphere";
-    case Shape::Cylinder: return "cylinder";
-    case Shape::Plane: return "plane";
+    case Shape::Box:
+      return "box";
+    case Shape::Sphere:
+      return "sphere";
+    case Shape::Cylinder:
+      return "cylinder";
+    case Shape::Plane:
+      return "plane";
   }
   return "box";
 }
@@ -48,10 +65,14 @@ std::string primitiveToMjcf(const Primitive& p) {
   os.precision(10);
   auto geom = [&](bool at_origin) {
     os << "<geom name=\"" << p.name << "\" type=\"" << shapeName(p.shape) << "\" size=\"";
-    if (p.shape == Shape::Box) os << p.size.x() << " " << p.size.y() << " " << p.size.z();
-    else if (p.shape == Shape::Sphere) os << p.size.x();
-    else if (p.shape == Shape::Plane) os << p.size.x() << " " << p.size.y() << " 1";
-    else os << p.size.x() << " " << p.size.y();
+    if (p.shape == Shape::Box)
+      os << p.size.x() << " " << p.size.y() << " " << p.size.z();
+    else if (p.shape == Shape::Sphere)
+      os << p.size.x();
+    else if (p.shape == Shape::Plane)
+      os << p.size.x() << " " << p.size.y() << " 1";
+    else
+      os << p.size.x() << " " << p.size.y();
     os << "\" rgba=\"" << p.rgba[0] << " " << p.rgba[1] << " " << p.rgba[2] << " " << p.rgba[3]
        << "\" friction=\"" << p.friction << " 0.005 0.0001\"";
     if (!at_origin) os << " pos=\"" << p.pos.x() << " " << p.pos.y() << " " << p.pos.z() << "\"";

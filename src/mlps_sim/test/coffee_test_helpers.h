@@ -30,8 +30,8 @@ struct Waypoint {
   std::function<Eigen::Vector3d(const Env&)> target;
   double grip = -1.0;
   double tol = 0.005;
-  int hold = 0;         // > 0: run exactly this many steps instead of waiting for tol
-  double speed = 1.0;   // action saturation (1 = 1 cm per step); carry a grasped mug at <= 0.3
+  int hold = 0;        // > 0: run exactly this many steps instead of waiting for tol
+  double speed = 1.0;  // action saturation (1 = 1 cm per step); carry a grasped mug at <= 0.3
 };
 
 inline StepResult runWaypoints(Env& env, const std::vector<Waypoint>& wps,

@@ -35,7 +35,8 @@ struct Episode {
 };
 
 // Runs until done or max_steps with action = controller(observation before the step).
-inline Episode runEpisode(Env& env, const std::function<std::vector<double>(const CorridorObs&)>& ctl,
+inline Episode runEpisode(Env& env,
+                          const std::function<std::vector<double>(const CorridorObs&)>& ctl,
                           int max_steps = 1 << 30) {
   Episode e;
   for (int t = 0; t < max_steps && !env.done(); ++t) {

@@ -44,7 +44,8 @@ class ProbeTask : public Task {
 
 class ProbeFamily : public TaskFamily {
  public:
-  ProbeFamily(bool floor, int at_step = -1, std::function<void(const mjModel*, mjData*)> tamper = {})
+  ProbeFamily(bool floor, int at_step = -1,
+              std::function<void(const mjModel*, mjData*)> tamper = {})
       : floor_(floor), at_step_(at_step), tamper_(std::move(tamper)) {}
   std::string name() const override { return "probe"; }
   const ParamSpec& paramSpec() const override { return spec_; }
@@ -87,7 +88,8 @@ TEST(AntRobot, ModelMatchesTheGymAnt) {
     EXPECT_DOUBLE_EQ(m->dof_armature[m->jnt_dofadr[j]], 1.0) << name;
     EXPECT_DOUBLE_EQ(m->dof_damping[m->jnt_dofadr[j]], 1.0) << name;
   };
-  for (const char* hip : {"ant_fl_hip", "ant_fr_hip", "ant_bl_hip", "ant_br_hip"}) range(hip, -30, 30);
+  for (const char* hip : {"ant_fl_hip", "ant_fr_hip", "ant_bl_hip", "ant_br_hip"})
+    range(hip, -30, 30);
   range("ant_fl_ankle", 30, 70);
   range("ant_br_ankle", 30, 70);
   range("ant_fr_ankle", -70, -30);
@@ -165,10 +167,12 @@ TEST(AntRobot, TorsoAboveTheHealthyRangeEndsTheEpisode) {
 
 TEST(AntRobot, HealthyRangeIsConfigurable) {
   auto robot = AntRobot::create(ConfigReader::fromString("{healthy_z_max: 2.0}", "robot"));
-  Env env = probeEnv(std::move(robot), true, 0, [](const mjModel*, mjData* d) { d->qpos[2] = 1.5; });
+  Env env =
+      probeEnv(std::move(robot), true, 0, [](const mjModel*, mjData* d) { d->qpos[2] = 1.5; });
   env.reset({}, 1);
   EXPECT_FALSE(env.step(std::vector<double>(8, 0.0)).done);
-  EXPECT_THROW(AntRobot::create(ConfigReader::fromString("{healthy_z_min: 1.5}", "robot")), ConfigError);
+  EXPECT_THROW(AntRobot::create(ConfigReader::fromString("{healthy_z_min: 1.5}", "robot")),
+               ConfigError);
 }
 
 // Env-level: a non-finite or exploding state ends the episode as "unstable", for every robot,

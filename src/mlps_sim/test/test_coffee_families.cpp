@@ -10,7 +10,7 @@ namespace mlps_sim {
 namespace {
 
 const std::vector<std::string> kFamilies{"coffee_push", "coffee_pull", "coffee_button", "reach",
-                                         "return", "make_coffee", "coffee_smooth"};
+                                         "return",      "make_coffee", "coffee_smooth"};
 
 TEST(CoffeeFamilies, EachResetsAndStepsWithNamedEntries) {
   for (const auto& name : kFamilies) {
@@ -196,7 +196,8 @@ TEST(CoffeeFamilies, ConfigFilesMatchTheStructDefaults) {
     EXPECT_EQ(from_file->family().paramSpec().upper, defaults->family().paramSpec().upper);
     EXPECT_EQ(from_file->mjcf(), defaults->mjcf());
     for (int t = 0; t < 20; ++t) {
-      ASSERT_EQ(from_file->step({0.3, -0.2, 0.1, 1.0}).reward, defaults->step({0.3, -0.2, 0.1, 1.0}).reward);
+      ASSERT_EQ(from_file->step({0.3, -0.2, 0.1, 1.0}).reward,
+                defaults->step({0.3, -0.2, 0.1, 1.0}).reward);
     }
   }
 }

@@ -36,12 +36,14 @@ TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
     if ((hand - mug).norm() < 0.04 && r.reward > 1.0) near_bonus = std::max(near_bonus, r.reward);
     if (r.reward > 0.5 && (mug - goal).norm() > 0.1) grasp_paid = true;
   };
-  auto r = test::runWaypoints(*env, {
-      Waypoint{atMug({0, 0, 0}), -1.0},
-      Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
-      Waypoint{mugTo(goal), 1.0, 0.003, 0, 0.3},
-      Waypoint{mugTo(goal), 1.0, 0.0, 20, 0.3},
-  }, on);
+  auto r = test::runWaypoints(*env,
+                              {
+                                  Waypoint{atMug({0, 0, 0}), -1.0},
+                                  Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+                                  Waypoint{mugTo(goal), 1.0, 0.003, 0, 0.3},
+                                  Waypoint{mugTo(goal), 1.0, 0.0, 20, 0.3},
+                              },
+                              on);
   EXPECT_FALSE(r.done);  // end_on_success: false runs to the horizon
   EXPECT_TRUE(r.success);
   EXPECT_LT((test::obsVec3(*env, "mug") - goal).norm(), 0.025);
@@ -54,10 +56,10 @@ TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
   auto ended = test::coffeeEnv("coffee_push");
   ended->reset({goal.x(), goal.y()}, 3);
   auto e = test::runWaypoints(*ended, {
-      Waypoint{atMug({0, 0, 0}), -1.0},
-      Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
-      Waypoint{mugTo(goal), 1.0, 0.003, 0, 0.3},
-  });
+                                          Waypoint{atMug({0, 0, 0}), -1.0},
+                                          Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+                                          Waypoint{mugTo(goal), 1.0, 0.003, 0, 0.3},
+                                      });
   EXPECT_TRUE(e.done);
   EXPECT_TRUE(e.success);
   EXPECT_EQ(e.reason, "success");
@@ -77,11 +79,13 @@ TEST(CoffeeScripted, PullHooksTheMugBackToTheGoal) {
     const Eigen::Vector3d hand = test::obsVec3(*env, "hand"), mug = test::obsVec3(*env, "mug");
     if ((hand - mug).norm() < 0.04) near_bonus = std::max(near_bonus, r.reward);
   };
-  auto r = test::runWaypoints(*env, {
-      Waypoint{atMug({0, 0, 0}), -1.0},
-      Waypoint{at({goal.x(), goal.y() - 0.02, 0.025}), -1.0, 0.002},
-      Waypoint{at({goal.x(), goal.y() - 0.02, 0.025}), -1.0, 0.0, 20},
-  }, on);
+  auto r = test::runWaypoints(*env,
+                              {
+                                  Waypoint{atMug({0, 0, 0}), -1.0},
+                                  Waypoint{at({goal.x(), goal.y() - 0.02, 0.025}), -1.0, 0.002},
+                                  Waypoint{at({goal.x(), goal.y() - 0.02, 0.025}), -1.0, 0.0, 20},
+                              },
+                              on);
   const Eigen::Vector3d mug = test::obsVec3(*env, "mug");
   EXPECT_TRUE(r.success) << "mug " << mug.transpose();
   EXPECT_LE((mug - goal).norm(), 0.07);
@@ -109,10 +113,13 @@ TEST(CoffeeScripted, ButtonCountsAsPressedOnlyPastTwoCentimetres) {
     }
     if (r.reward > 2.0) near_paid = true;
   };
-  auto r = test::runWaypoints(*env, {
-      Waypoint{at(rest + Eigen::Vector3d(0, -0.05, 0)), 1.0, 0.003},
-      Waypoint{at(rest + Eigen::Vector3d(0, 0.06, 0)), 1.0, 0.0, 120, 0.1},  // 1 mm per step
-  }, on);
+  auto r = test::runWaypoints(
+      *env,
+      {
+          Waypoint{at(rest + Eigen::Vector3d(0, -0.05, 0)), 1.0, 0.003},
+          Waypoint{at(rest + Eigen::Vector3d(0, 0.06, 0)), 1.0, 0.0, 120, 0.1},  // 1 mm per step
+      },
+      on);
   EXPECT_TRUE(r.success) << r.reason;
   EXPECT_EQ(r.reason, "success");
   EXPECT_GT(max_unpressed, 0.017);  // pressed almost 2 cm without counting

@@ -73,10 +73,11 @@ TEST(ConfigFiles, FilesMatchTheStructDefaults) {
   // The YAML files restate the defaults: loading one must give the same family as no config.
   for (const char* name : {"goal", "bridge", "gather", "gather_one_coin", "box"}) {
     SCOPED_TRACE(name);
-    auto from_file = makeEnv("point", ConfigReader::fromString("{}"), name,
-                             ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/families/" +
-                                                    name + ".yaml"));
-    auto defaults = makeEnv("point", ConfigReader::fromString("{}"), name, ConfigReader::fromString("{}"));
+    auto from_file = makeEnv(
+        "point", ConfigReader::fromString("{}"), name,
+        ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/families/" + name + ".yaml"));
+    auto defaults =
+        makeEnv("point", ConfigReader::fromString("{}"), name, ConfigReader::fromString("{}"));
     from_file->resetSampled(3);
     defaults->resetSampled(3);
     EXPECT_EQ(from_file->horizon(), defaults->horizon());

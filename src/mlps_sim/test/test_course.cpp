@@ -16,17 +16,21 @@ std::unique_ptr<Env> twoBarrierCourse() {
                  ConfigReader::fromFile(std::string(MLPS_CONFIG_DIR) + "/families/course_2b.yaml"));
 }
 
-const CourseFamily& course(const Env& env) { return dynamic_cast<const CourseFamily&>(env.family()); }
+const CourseFamily& course(const Env& env) {
+  return dynamic_cast<const CourseFamily&>(env.family());
+}
 
 // A scripted point controller for courses of doorways and bridges: through the current door
 // (its x from the course's barrier list), or counter-steering across the bridge.
 std::function<std::vector<double>(const CorridorObs&)> courseController(const Env& env) {
   const auto* specs = &course(env).barriers();
   return [specs](const CorridorObs& o) {
-    const auto& spec = specs->at(std::min<size_t>(static_cast<size_t>(o.barriers), specs->size() - 1));
+    const auto& spec =
+        specs->at(std::min<size_t>(static_cast<size_t>(o.barriers), specs->size() - 1));
     Eigen::Vector2d p(o.x, o.y);
     if (spec.family == "goal") {
-      Eigen::Vector2d target = o.y < 0.5 ? Eigen::Vector2d(spec.params[0], 1.0) : Eigen::Vector2d(0.0, 15.0);
+      Eigen::Vector2d target =
+          o.y < 0.5 ? Eigen::Vector2d(spec.params[0], 1.0) : Eigen::Vector2d(0.0, 15.0);
       return test::towards(p, target, 2.0);
     }
     return std::vector<double>{std::clamp(-4.0 * o.x, -1.0, 1.0), 1.0};
@@ -62,15 +66,16 @@ TEST(CourseFamily, PaysFivePerBarrierAndAHundredAtTheEndInOrder) {
   EXPECT_EQ(e.last().subtasks_completed, 2);
   EXPECT_EQ(e.obs[k - 1].barriers, 0.0);
   EXPECT_EQ(e.obs[k].barriers, 1.0);
-  EXPECT_GT(e.obs[k - 1].y, 13.0);   // near the doorway's goal, 15 past its midlane
-  EXPECT_LT(e.obs[k].y, -9.0);       // at the start of the bridge, 10 before its midlane
+  EXPECT_GT(e.obs[k - 1].y, 13.0);  // near the doorway's goal, 15 past its midlane
+  EXPECT_LT(e.obs[k].y, -9.0);      // at the start of the bridge, 10 before its midlane
   EXPECT_NEAR(e.obs[k].y_course, e.obs[k - 1].y_course, 0.6);  // <= 5 m/s x 0.1 s
   EXPECT_GT(e.obs.back().y_course, 25.0 + 26.0 - 1.5);
 }
 
 TEST(CourseFamily, DenseVariantAddsEachBarriersOwnReward) {
-  auto env = test::makeEnv(
-      "point", "course", "{families: [goal, bridge], order: [goal, bridge], seed: 0, reward: dense}");
+  auto env =
+      test::makeEnv("point", "course",
+                    "{families: [goal, bridge], order: [goal, bridge], seed: 0, reward: dense}");
   env->resetSampled(1);
   auto e = test::runEpisode(*env, courseController(*env));
   ASSERT_TRUE(e.last().success) << e.last().reason;
@@ -85,7 +90,8 @@ TEST(CourseFamily, SeedFixesOrderAndParameters) {
   const char* yaml = "{families: [goal, bridge, gather], n_barriers: 10, seed: 7}";
   auto a = test::makeEnv("point", "course", yaml);
   auto b = test::makeEnv("point", "course", yaml);
-  auto c = test::makeEnv("point", "course", "{families: [goal, bridge, gather], n_barriers: 10, seed: 8}");
+  auto c = test::makeEnv("point", "course",
+                         "{families: [goal, bridge, gather], n_barriers: 10, seed: 8}");
   const auto& sa = course(*a).barriers();
   const auto& sb = course(*b).barriers();
   ASSERT_EQ(sa.size(), 10u);
@@ -110,11 +116,13 @@ TEST(CourseFamily, SeedFixesOrderAndParameters) {
   a->resetSampled(2);
   EXPECT_EQ(a->mjcf(), scene);
   const auto& task = test::corridorTask(*a);
-  for (size_t i = 0; i < sa.size(); ++i) EXPECT_EQ(task.barrier(static_cast<int>(i)).family(), sa[i].family);
+  for (size_t i = 0; i < sa.size(); ++i)
+    EXPECT_EQ(task.barrier(static_cast<int>(i)).family(), sa[i].family);
 }
 
 TEST(CourseFamily, FifteenBarriersFromFourFamiliesIncludeTheBox) {
-  auto env = test::makeEnv("point", "course", "{families: [goal, bridge, gather, box], n_barriers: 15}");
+  auto env =
+      test::makeEnv("point", "course", "{families: [goal, bridge, gather, box], n_barriers: 15}");
   std::set<std::string> seen;
   for (const auto& s : course(*env).barriers()) seen.insert(s.family);
   EXPECT_EQ(seen.size(), 4u);

@@ -15,7 +15,9 @@ struct Snapshot {
   double time;
   std::vector<double> obs, qpos;
   explicit Snapshot(const Env& e)
-      : step(e.episodeStep()), time(e.data()->time), obs(e.observation()),
+      : step(e.episodeStep()),
+        time(e.data()->time),
+        obs(e.observation()),
         qpos(e.data()->qpos, e.data()->qpos + e.model()->nq) {}
   bool operator==(const Snapshot& o) const {
     return step == o.step && time == o.time && obs == o.obs && qpos == o.qpos;

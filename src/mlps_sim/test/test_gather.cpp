@@ -36,7 +36,8 @@ TEST(GatherFamily, CoinsCountOnlyInOrder) {
   // The first visit to coin 2 (before coin 1) earned nothing and counted nothing.
   size_t first_at_coin2 = 0;
   while ((Eigen::Vector2d(e.obs[first_at_coin2].x, e.obs[first_at_coin2].y) -
-          Eigen::Vector2d(3.0, kCoin2Y)).norm() > 0.5)
+          Eigen::Vector2d(3.0, kCoin2Y))
+             .norm() > 0.5)
     ++first_at_coin2;
   EXPECT_LT(first_at_coin2, bonus_steps[0]);
   EXPECT_EQ(e.obs[first_at_coin2].coins, 0.0);

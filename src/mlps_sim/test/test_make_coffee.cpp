@@ -17,7 +17,9 @@ TEST(MakeCoffee, ConfigSeedFixesTheSetup) {
   auto a = test::coffeeEnv("make_coffee", "{seed: 3}");
   auto b = test::coffeeEnv("make_coffee", "{seed: 3}");
   auto c = test::coffeeEnv("make_coffee", "{seed: 4}");
-  auto setup = [](const Env& e) { return dynamic_cast<const MakeCoffeeFamily&>(e.family()).setup(); };
+  auto setup = [](const Env& e) {
+    return dynamic_cast<const MakeCoffeeFamily&>(e.family()).setup();
+  };
   EXPECT_EQ(setup(*a).push_goal, setup(*b).push_goal);
   EXPECT_EQ(setup(*a).pull_goal, setup(*b).pull_goal);
   EXPECT_NE(setup(*a).push_goal, setup(*c).push_goal);
@@ -29,7 +31,8 @@ TEST(MakeCoffee, ConfigSeedFixesTheSetup) {
   EXPECT_EQ(a->resetSampled(1), a->resetSampled(2));
   // A shuffled order keeps push before button before pull.
   for (unsigned long seed = 0; seed < 10; ++seed) {
-    auto e = test::coffeeEnv("make_coffee", "{shuffle_order: true, seed: " + std::to_string(seed) + "}");
+    auto e =
+        test::coffeeEnv("make_coffee", "{shuffle_order: true, seed: " + std::to_string(seed) + "}");
     const auto& o = setup(*e).order;
     auto pos = [&](const char* k) { return std::find(o.begin(), o.end(), k) - o.begin(); };
     EXPECT_LT(pos("push"), pos("button"));
@@ -45,8 +48,8 @@ TEST(MakeCoffee, ScriptedRunAdvancesSubtasksInOrderAndPaysEachOnce) {
   const Eigen::Vector3d pull(s.pull_goal.x(), s.pull_goal.y(), 0.035);
   const int label = env->layout().entry("subtask").start;
   const int done_at = env->layout().entry("subtasks_done").start;
-  std::vector<int> labels_seen;  // current one-hot index after each step
-  std::vector<int> completed_at; // subtasks_completed when a subtask finished
+  std::vector<int> labels_seen;   // current one-hot index after each step
+  std::vector<int> completed_at;  // subtasks_completed when a subtask finished
   double total = 0;
   auto on = [&](const StepResult& r) {
     total += r.reward;
@@ -64,27 +67,30 @@ TEST(MakeCoffee, ScriptedRunAdvancesSubtasksInOrderAndPaysEachOnce) {
     EXPECT_EQ(o[done_at], r.subtasks_completed);
   };
   const Eigen::Vector3d button(s.push_goal.x(), s.push_goal.y(), 0.3);
-  auto r = test::runWaypoints(*env, {
-      // push: grasp and carry under the spout, let go, back out in front of the machine
-      Waypoint{atMug({0, 0, 0}), -1.0},
-      Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
-      Waypoint{mugTo(push), 1.0, 0.003, 0, 0.3},
-      Waypoint{[](const Env& e) { return test::obsVec3(e, "hand"); }, -1.0, 0.0, 10},  // let go
-      Waypoint{atMug({0, 0, 0.1}), -1.0},  // lift clear of the mug
-      Waypoint{at(push + Eigen::Vector3d(0, -0.12, 0.1)), -1.0},
-      // button: up in front of it, press with closed fingers
-      Waypoint{at(button + Eigen::Vector3d(0, -0.05, 0)), 1.0, 0.003},
-      Waypoint{at(button + Eigen::Vector3d(0, 0.05, 0)), 1.0, 0.003, 0, 0.3},
-      Waypoint{at(button + Eigen::Vector3d(0, -0.08, 0)), 1.0},
-      // return home
-      Waypoint{at({0.0, 0.4, 0.2}), -1.0, 0.003},
-      // reach: above the mug, then down to it
-      Waypoint{atMug({0, 0, 0.12}), -1.0, 0.005},
-      Waypoint{atMug({0, 0, 0}), -1.0, 0.003},
-      // pull: grasp and carry to the target
-      Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
-      Waypoint{mugTo(pull), 1.0, 0.003, 0, 0.3},
-  }, on);
+  auto r = test::runWaypoints(
+      *env,
+      {
+          // push: grasp and carry under the spout, let go, back out in front of the machine
+          Waypoint{atMug({0, 0, 0}), -1.0},
+          Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+          Waypoint{mugTo(push), 1.0, 0.003, 0, 0.3},
+          Waypoint{[](const Env& e) { return test::obsVec3(e, "hand"); }, -1.0, 0.0, 10},  // let go
+          Waypoint{atMug({0, 0, 0.1}), -1.0},  // lift clear of the mug
+          Waypoint{at(push + Eigen::Vector3d(0, -0.12, 0.1)), -1.0},
+          // button: up in front of it, press with closed fingers
+          Waypoint{at(button + Eigen::Vector3d(0, -0.05, 0)), 1.0, 0.003},
+          Waypoint{at(button + Eigen::Vector3d(0, 0.05, 0)), 1.0, 0.003, 0, 0.3},
+          Waypoint{at(button + Eigen::Vector3d(0, -0.08, 0)), 1.0},
+          // return home
+          Waypoint{at({0.0, 0.4, 0.2}), -1.0, 0.003},
+          // reach: above the mug, then down to it
+          Waypoint{atMug({0, 0, 0.12}), -1.0, 0.005},
+          Waypoint{atMug({0, 0, 0}), -1.0, 0.003},
+          // pull: grasp and carry to the target
+          Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+          Waypoint{mugTo(pull), 1.0, 0.003, 0, 0.3},
+      },
+      on);
   EXPECT_TRUE(r.done);
   EXPECT_TRUE(r.success) << r.reason;
   EXPECT_EQ(r.subtasks_completed, 5);
@@ -140,11 +146,15 @@ TEST(CoffeeSmooth, TargetsMoveSmoothlyAndAlternatePushAndPull) {
   // A scripted first push pays the subtask bonus and advances the label to pull.
   const Eigen::Vector3d g0 = *dynamic_cast<const CoffeeTask&>(task).subtask(0).goal();
   StepResult last;
-  auto r = test::runWaypoints(*env, {
-      Waypoint{atMug({0, 0, 0}), -1.0},
-      Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
-      Waypoint{mugTo(g0), 1.0, 0.003, 0, 0.3},
-  }, [&](const StepResult& s) { if (s.subtask_done) last = s; });
+  auto r = test::runWaypoints(*env,
+                              {
+                                  Waypoint{atMug({0, 0, 0}), -1.0},
+                                  Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+                                  Waypoint{mugTo(g0), 1.0, 0.003, 0, 0.3},
+                              },
+                              [&](const StepResult& s) {
+                                if (s.subtask_done) last = s;
+                              });
   EXPECT_TRUE(last.subtask_done);
   EXPECT_EQ(last.subtasks_completed, 1);
   EXPECT_DOUBLE_EQ(last.reward, 5.0);

@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
   int cancel_after = -1;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--cancel-after" && i + 1 < argc) cancel_after = std::stoi(argv[++i]);
-    else goal.z.push_back(std::stod(a));
+    if (a == "--cancel-after" && i + 1 < argc)
+      cancel_after = std::stoi(argv[++i]);
+    else
+      goal.z.push_back(std::stod(a));
   }
   ros::AsyncSpinner spinner(1);
   spinner.start();
@@ -31,19 +33,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   int feedbacks = 0;
-  client.sendGoal(
-      goal, {}, {}, [&](const mlps_msgs::ExecuteSkillFeedbackConstPtr& f) {
-        std::printf("feedback: step %u, return %.3f\n", f->step, f->return_so_far);
-        if (++feedbacks == cancel_after) {
-          std::printf("canceling\n");
-          client.cancelGoal();
-        }
-      });
+  client.sendGoal(goal, {}, {}, [&](const mlps_msgs::ExecuteSkillFeedbackConstPtr& f) {
+    std::printf("feedback: step %u, return %.3f\n", f->step, f->return_so_far);
+    if (++feedbacks == cancel_after) {
+      std::printf("canceling\n");
+      client.cancelGoal();
+    }
+  });
   client.waitForResult(ros::Duration(120));
   const auto r = client.getResult();
-  static const char* names[] = {"SUCCEEDED", "TIMED_OUT", "FAILED", "PREEMPTED", "REJECTED", "ABORTED"};
-  std::printf("state %s, outcome %s: %s (steps %u, return %.3f)\n", client.getState().toString().c_str(),
-              r && r->outcome < 6 ? names[r->outcome] : "?", r ? r->message.c_str() : "",
-              r ? r->steps : 0, r ? r->total_return : 0.0);
+  static const char* names[] = {"SUCCEEDED", "TIMED_OUT", "FAILED",
+                                "PREEMPTED", "REJECTED",  "ABORTED"};
+  std::printf("state %s, outcome %s: %s (steps %u, return %.3f)\n",
+              client.getState().toString().c_str(), r && r->outcome < 6 ? names[r->outcome] : "?",
+              r ? r->message.c_str() : "", r ? r->steps : 0, r ? r->total_return : 0.0);
   return r && r->outcome == mlps_msgs::ExecuteSkillResult::SUCCEEDED ? 0 : 1;
 }

@@ -34,8 +34,7 @@ TEST(DistanceCv, DistancesFollowTheSmoothnessLossAndTheMeanPointwiseGap) {
   // Resampled to 50 steps first, as dtw_length does (a resampled constant offset stays 1.5).
   s.length = 50;
   EXPECT_NEAR(euclideanDistance(a, c, s), 1.5, 1e-12);
-  EXPECT_DOUBLE_EQ(dtwDistance(a, b, s),
-                   dtw(resampleTrajectory(a, 50), resampleTrajectory(b, 50)));
+  EXPECT_DOUBLE_EQ(dtwDistance(a, b, s), dtw(resampleTrajectory(a, 50), resampleTrajectory(b, 50)));
 }
 
 TEST(DistanceCv, CoefficientOfVariationIsPopulationStdOverMean) {

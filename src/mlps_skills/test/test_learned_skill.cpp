@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "mlps_sim/env.h"
+#include "mlps_skills/artifacts/synthetic_artifact.h"
 #include "mlps_skills/runtime/learned_skill.h"
 #include "mlps_skills/runtime/skill_library.h"
-#include "mlps_skills/artifacts/synthetic_artifact.h"
 
 namespace fs = std::filesystem;
 

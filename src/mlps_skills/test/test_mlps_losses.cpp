@@ -7,11 +7,11 @@
 #include <cmath>
 #include <random>
 
+#include "mlps_skills/artifacts/torch_weights.h"
 #include "mlps_skills/learning/encoder.h"
 #include "mlps_skills/learning/losses.h"
 #include "mlps_skills/learning/networks.h"
 #include "mlps_skills/runtime/policy_eigen.h"
-#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 namespace {

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "mlps_skills/artifacts/torch_weights.h"
 #include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_skills/learning/rollout.h"
-#include "mlps_skills/artifacts/torch_weights.h"
 #include "repo_root.h"
 
 namespace mlps_skills {

@@ -5,9 +5,9 @@
 
 #include <unistd.h>
 
+#include "mlps_skills/artifacts/torch_weights.h"
 #include "mlps_skills/learning/networks.h"
 #include "mlps_skills/runtime/policy_eigen.h"
-#include "mlps_skills/artifacts/torch_weights.h"
 
 namespace mlps_skills {
 namespace {
@@ -45,9 +45,13 @@ void expectSameAsTorch(int obs, int z, int act, const std::vector<int>& hidden, 
   }
 }
 
-TEST(EigenPolicyVsTorch, PaperSizesMatchWithin1e5) { expectSameAsTorch(27, 2, 8, {300, 300}, false); }
+TEST(EigenPolicyVsTorch, PaperSizesMatchWithin1e5) {
+  expectSameAsTorch(27, 2, 8, {300, 300}, false);
+}
 TEST(EigenPolicyVsTorch, GenericKernelMatchesToo) { expectSameAsTorch(27, 2, 8, {300, 300}, true); }
-TEST(EigenPolicyVsTorch, DiscreteSkillWithoutZ) { expectSameAsTorch(11, 0, 2, {64, 64, 64}, false); }
+TEST(EigenPolicyVsTorch, DiscreteSkillWithoutZ) {
+  expectSameAsTorch(11, 0, 2, {64, 64, 64}, false);
+}
 
 }  // namespace
 }  // namespace mlps_skills

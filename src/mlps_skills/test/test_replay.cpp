@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 #include "mlps_skills/analysis/dtw.h"
 #include "mlps_skills/learning/replay_buffer.h"

@@ -12,8 +12,8 @@
 #include "mlps_sim/env.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
-#include "mlps_skills/runtime/learned_skill.h"
 #include "mlps_skills/mlps_config.h"
+#include "mlps_skills/runtime/learned_skill.h"
 #include "rank_correlation.h"
 #include "repo_root.h"
 
@@ -137,8 +137,8 @@ TEST(ShippedArtifacts, Goal600MeetsTheNinetyPercentTarget) {
 }
 
 // gather_one_coin continued to 900 iterations, that run's skill_best
-// (scripts/gather_one_coin_900.sh): measured 0.99 and 1.00 on mlps_eval's 200 tasks of seeds 2 and
-// 3; here on 50 tasks of the default seed 0.96, Spearman(coin1_x, z) 0.99.
+// (docs/experiments/skills_point.sh gather_900): measured 0.99 and 1.00 on mlps_eval's 200 tasks of
+// seeds 2 and 3; here on 50 tasks of the default seed 0.96, Spearman(coin1_x, z) 0.99.
 TEST(ShippedArtifacts, GatherOneCoin900MeetsTheNinetyPercentTarget) {
   expectPosteriorOrdersAndSolves("gather_one_coin_900", 50, 0.9, 0.9);
 }

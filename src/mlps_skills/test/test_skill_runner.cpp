@@ -21,16 +21,21 @@ const char* kLib = R"([
 std::unique_ptr<mlps_sim::Env> pointGoal(int horizon = 400) {
   YAML::Node fam(YAML::NodeType::Map);
   fam["horizon"] = horizon;
-  return mlps_sim::makeEnv("point", mlps_sim::ConfigReader(YAML::Node(YAML::NodeType::Map), "robot"),
-                           "goal", mlps_sim::ConfigReader(fam, "family"));
+  return mlps_sim::makeEnv("point",
+                           mlps_sim::ConfigReader(YAML::Node(YAML::NodeType::Map), "robot"), "goal",
+                           mlps_sim::ConfigReader(fam, "family"));
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 TEST(CheckGoal, RejectsBadGoalsSayingWhatWasExpected) {
   const SkillLibrary lib = SkillLibrary::fromString(kLib);
   const SkillRunnerConfig cfg;
-  auto check = [&](GoalRequest g, const std::string& server = "") { return checkGoal(lib, g, cfg, server); };
+  auto check = [&](GoalRequest g, const std::string& server = "") {
+    return checkGoal(lib, g, cfg, server);
+  };
 
   CheckedGoal g = check({"go", 0, {0.1}, 0});
   EXPECT_FALSE(g.ok);
@@ -156,7 +161,8 @@ TEST(SkillRun, PreemptFeedbackAndAbortBookkeeping) {
   EXPECT_EQ(st.outcome, SkillOutcome::Preempted);
   EXPECT_TRUE(contains(st.message, "after 10 steps")) << st.message;
   EXPECT_EQ(run.abort("late").outcome, SkillOutcome::Preempted);  // the first outcome stays
-  EXPECT_THROW(SkillRun(lib.at(0), checkGoal(lib, {"door", 0, {}, 0}, {}), 1), std::invalid_argument);
+  EXPECT_THROW(SkillRun(lib.at(0), checkGoal(lib, {"door", 0, {}, 0}, {}), 1),
+               std::invalid_argument);
 }
 
 // What a server sees over ROS (Observation.subtask_done): a course barrier passed mid-episode

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/artifacts/artifact.h"
-#include "mlps_skills/mlps_config.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/learning/train_run.h"
+#include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {
 namespace {

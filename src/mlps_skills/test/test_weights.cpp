@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "mlps_skills/artifacts/weights.h"
 
@@ -50,7 +50,8 @@ TEST(WeightFile, RoundTripKeepsNamesShapesAndBits) {
   EXPECT_EQ(r.get("actor.trunk.0.weight").shape, (std::vector<int64_t>{3, 2}));
   EXPECT_EQ(r.get("actor.trunk.0.weight").data[5], 6.0f);
   EXPECT_EQ(r.get("encoder.scale").numel(), 1);
-  EXPECT_EQ(r.names("actor."), (std::vector<std::string>{"actor.trunk.0.bias", "actor.trunk.0.weight"}));
+  EXPECT_EQ(r.names("actor."),
+            (std::vector<std::string>{"actor.trunk.0.bias", "actor.trunk.0.weight"}));
   std::remove(path.c_str());
 }
 
@@ -67,7 +68,9 @@ TEST(WeightFile, SaveLeavesNoTemporaryFiles) {
 
 TEST(WeightFile, SetRejectsDataThatDoesNotFitTheShape) {
   WeightFile w;
-  EXPECT_NE(errorOf([&] { w.set("a", {2, 2}, std::vector<float>{1, 2, 3}); }).find("needs 4 values, got 3"),
+  EXPECT_NE(errorOf([&] {
+              w.set("a", {2, 2}, std::vector<float>{1, 2, 3});
+            }).find("needs 4 values, got 3"),
             std::string::npos);
   EXPECT_THROW(w.set("", {1}, std::vector<float>{1}), WeightFileError);
 }

@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "mlps_sim/env.h"
+#include "mlps_skills/analysis/z_sweep.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_skills/analysis/z_sweep.h"
 #include "repo_root.h"
 
 namespace fs = std::filesystem;

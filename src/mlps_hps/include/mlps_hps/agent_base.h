@@ -15,7 +15,8 @@
 namespace mlps_hps {
 
 // Layer widths under `key`: positive integers, at least one layer.
-std::vector<int> readWidths(const mlps_sim::ConfigReader& r, const std::string& key, const std::vector<int>& def);
+std::vector<int> readWidths(const mlps_sim::ConfigReader& r, const std::string& key,
+                            const std::vector<int>& def);
 // Optional input normalisation: `state_mean` / `state_std`, empty or state_dim entries (std > 0).
 void readStateNorm(const mlps_sim::ConfigReader& r, int state_dim, std::vector<double>& mean,
                    std::vector<double>& std);
@@ -25,7 +26,8 @@ void readEpsilon(const mlps_sim::ConfigReader& r, double& start, double& end, in
 double linearEpsilon(double start, double end, int decay_steps, std::int64_t steps);
 // One gradient step on `loss`: zero_grad, backward, step of every optimiser given (null ones
 // are skipped); returns the loss value.
-double minimize(const torch::Tensor& loss, std::initializer_list<torch::optim::Optimizer*> optimizers);
+double minimize(const torch::Tensor& loss,
+                std::initializer_list<torch::optim::Optimizer*> optimizers);
 
 class AgentBase : public PamdpAgent {
  public:
@@ -37,7 +39,8 @@ class AgentBase : public PamdpAgent {
 
  protected:
   // Throws std::invalid_argument for an empty skill set.
-  AgentBase(const AgentContext& ctx, const std::vector<double>& state_mean, const std::vector<double>& state_std);
+  AgentBase(const AgentContext& ctx, const std::vector<double>& state_mean,
+            const std::vector<double>& state_std);
 
   torch::Tensor norm(const torch::Tensor& s) const { return (s - mean_) / std_; }
   int maxZDim() const;
@@ -47,8 +50,12 @@ class AgentBase : public PamdpAgent {
   // Registration, once per member in the constructor (names are the archive keys). The members
   // must not be reassigned afterwards (tensors may: they are held by address and loaded in place).
   void addModule(const std::string& name, torch::nn::Module& m) { modules_.emplace_back(name, &m); }
-  void addTensor(const std::string& name, torch::Tensor& t, bool buffer) { tensors_.push_back({name, &t, buffer}); }
-  void addOptimizer(const std::string& name, torch::optim::Optimizer& o) { optimizers_.emplace_back(name, &o); }
+  void addTensor(const std::string& name, torch::Tensor& t, bool buffer) {
+    tensors_.push_back({name, &t, buffer});
+  }
+  void addOptimizer(const std::string& name, torch::optim::Optimizer& o) {
+    optimizers_.emplace_back(name, &o);
+  }
   void addCounter(std::int64_t& c) { counters_.push_back(&c); }
 
   int ds_, K_;

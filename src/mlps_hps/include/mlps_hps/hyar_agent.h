@@ -18,7 +18,7 @@
 namespace mlps_hps {
 
 struct HyarConfig {
-  std::vector<int> hidden{300, 300};   // actor and critics
+  std::vector<int> hidden{300, 300};  // actor and critics
   std::vector<int> vae_hidden{256, 256};
   int embedding_dim = 4;
   int latent_dim = 4;
@@ -43,7 +43,8 @@ struct HyarConfig {
 class HyarAgent : public AgentBase {
  public:
   HyarAgent(const AgentContext& ctx, HyarConfig cfg);
-  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx, const mlps_sim::ConfigReader& r);
+  static std::unique_ptr<PamdpAgent> create(const AgentContext& ctx,
+                                            const mlps_sim::ConfigReader& r);
   std::string algorithm() const override { return "hyar"; }
   Decision act(const std::vector<double>& state, bool explore) override;
   int storedZDim() const override { return dz_; }
@@ -53,7 +54,8 @@ class HyarAgent : public AgentBase {
 
   Losses vaeUpdate(const Batch& b);
   // Decoded unit parameters of skill k at latent l (unit), for tests.
-  torch::Tensor decode(const torch::Tensor& sn, const torch::Tensor& k, const torch::Tensor& l_unit);
+  torch::Tensor decode(const torch::Tensor& sn, const torch::Tensor& k,
+                       const torch::Tensor& l_unit);
 
  private:
   torch::Tensor nearest(const torch::Tensor& e_unit) const;  // [N] long

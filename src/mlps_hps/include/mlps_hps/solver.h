@@ -19,24 +19,24 @@
 namespace mlps_hps {
 
 struct HpsNodeConfig {
-  std::string artifact;                 // HPS artifact directory (hps_train's <out>/artifact)
-  std::vector<std::string> state;       // expected high-level state layout; [] = the artifact's
-  std::string sim = "/sim";             // sim_node's namespace (observation, reset)
-  std::string action_ns = "/skills";    // skill action servers: <action_ns>/<name>
+  std::string artifact;               // HPS artifact directory (hps_train's <out>/artifact)
+  std::vector<std::string> state;     // expected high-level state layout; [] = the artifact's
+  std::string sim = "/sim";           // sim_node's namespace (observation, reset)
+  std::string action_ns = "/skills";  // skill action servers: <action_ns>/<name>
   std::string list_skills = "/skill_server/list_skills";  // mlps_msgs/ListSkills service
-  int max_decisions = 10;               // high-level horizon of one solve (a goal may lower it)
-  bool explore = false;                 // default of a solve: greedy (false) or sampled
-  std::uint64_t seed = 0;               // the agent's sampling generator (explore only)
-  double startup_timeout = 60.0;        // s to wait for the first observation and ListSkills
-  double server_timeout = 10.0;         // s to wait for a skill action server to connect
-  double skill_timeout = 60.0;          // s per call before it counts as NO_RESULT (canceled)
-  double cancel_timeout = 5.0;          // s to wait for the result of a canceled call
+  int max_decisions = 10;         // high-level horizon of one solve (a goal may lower it)
+  bool explore = false;           // default of a solve: greedy (false) or sampled
+  std::uint64_t seed = 0;         // the agent's sampling generator (explore only)
+  double startup_timeout = 60.0;  // s to wait for the first observation and ListSkills
+  double server_timeout = 10.0;   // s to wait for a skill action server to connect
+  double skill_timeout = 60.0;    // s per call before it counts as NO_RESULT (canceled)
+  double cancel_timeout = 5.0;    // s to wait for the result of a canceled call
   // Observation entries whose change ends a call, as the TPAMDP ends a skill at its subtask's
   // end (those absent from the layout are ignored).
   std::vector<std::string> subtask_entries{"barriers", "subtask"};
-  bool record = false;                  // publish ~transition (mlps_msgs/HpsTransition)
-  bool solve_on_start = false;          // solve once at start-up, then exit (launch without client)
-  std::string frame_id = "world";       // of the rviz markers
+  bool record = false;             // publish ~transition (mlps_msgs/HpsTransition)
+  bool solve_on_start = false;     // solve once at start-up, then exit (launch without client)
+  std::string frame_id = "world";  // of the rviz markers
 };
 // Keys: the fields above. Throws ConfigError naming key, value and what is allowed.
 HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r);
@@ -57,8 +57,8 @@ class HighLevelPolicy {
   // bounds, durations) vs `served`, its state layout vs `expected_state` (when not empty), or a
   // state entry the observation layout lacks / a state dim that differs.
   HighLevelPolicy(const std::string& artifact_dir, const std::vector<std::string>& expected_state,
-                  const std::vector<mlps_skills::SkillInfo>& served, const mlps_sim::ObsLayout& layout,
-                  std::uint64_t seed = 0);
+                  const std::vector<mlps_skills::SkillInfo>& served,
+                  const mlps_sim::ObsLayout& layout, std::uint64_t seed = 0);
 
   // The high-level state of an observation of the checked layout.
   std::vector<double> state(const std::vector<double>& obs) const;
@@ -87,7 +87,7 @@ struct CallResult {
   double reward = 0.0;
   int low_steps = 0;
   bool subtask_done = false;
-  bool have_obs = false;                 // obs is the last observation of the call
+  bool have_obs = false;  // obs is the last observation of the call
   std::vector<double> obs;
   bool done = false;
   bool success = false;
@@ -101,10 +101,11 @@ struct HighLevelTransition {
   std::vector<double> stored;
   double reward = 0.0;
   std::vector<double> next_state;
-  bool terminal = false;  // true end (no bootstrap): done, but not by the env's timeout or the horizon
+  bool terminal =
+      false;  // true end (no bootstrap): done, but not by the env's timeout or the horizon
   bool done = false;
   bool success = false;
-  std::string reason;     // env reason, or "decisions"
+  std::string reason;  // env reason, or "decisions"
 };
 
 class SolveEpisode {

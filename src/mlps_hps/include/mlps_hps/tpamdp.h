@@ -34,14 +34,14 @@ struct HighLevelStep {
   std::vector<double> state;
   double reward = 0.0;
   bool done = false;
-  bool truncated = false;   // ended by a horizon (env or decisions), not by a terminal state
-  bool terminal = false;    // no bootstrap from state: an env end that is not a cut, or the
-                            // decisions horizon with decisions_terminal
+  bool truncated = false;  // ended by a horizon (env or decisions), not by a terminal state
+  bool terminal = false;   // no bootstrap from state: an env end that is not a cut, or the
+                           // decisions horizon with decisions_terminal
   bool success = false;
-  std::string reason;       // env reason, or "decisions" for the high-level horizon
-  int low_steps = 0;        // primitive steps this call took
+  std::string reason;  // env reason, or "decisions" for the high-level horizon
+  int low_steps = 0;   // primitive steps this call took
   int subtasks_completed = 0;
-  std::vector<double> z;    // the skill-space z that was executed (after mapping)
+  std::vector<double> z;  // the skill-space z that was executed (after mapping)
 };
 
 // Affine map of u in [-1, 1]^dz into [lower, upper] (u clipped first).

@@ -22,7 +22,8 @@ std::vector<mlps_skills::SkillInfo> skillsFromList(const std::vector<mlps_msgs::
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (list[i].k != i) {
       throw std::invalid_argument("ListSkills entry " + std::to_string(i) + " ('" + list[i].name +
-                                  "') has k = " + std::to_string(list[i].k) + "; expected the skills in k order");
+                                  "') has k = " + std::to_string(list[i].k) +
+                                  "; expected the skills in k order");
     }
     out.push_back(skillInfoFromMsg(list[i]));
   }
@@ -57,7 +58,8 @@ CallResult callResultFromMsg(const mlps_msgs::ExecuteSkillResult& r, int obs_siz
 
 mlps_msgs::HpsDecision toDecisionMsg(const PlannedCall& call, const std::vector<double>& state,
                                      const CallResult& res, const HighLevelTransition& t,
-                                     std::uint64_t episode, std::uint32_t step, const ros::Time& stamp) {
+                                     std::uint64_t episode, std::uint32_t step,
+                                     const ros::Time& stamp) {
   mlps_msgs::HpsDecision m;
   m.header.stamp = stamp;
   m.episode = episode;
@@ -81,7 +83,8 @@ mlps_msgs::HpsDecision toDecisionMsg(const PlannedCall& call, const std::vector<
 }
 
 mlps_msgs::HpsTransition toTransitionMsg(const HighLevelTransition& t, const std::string& algorithm,
-                                         std::uint64_t episode, std::uint32_t step, const ros::Time& stamp) {
+                                         std::uint64_t episode, std::uint32_t step,
+                                         const ros::Time& stamp) {
   mlps_msgs::HpsTransition m;
   m.header.stamp = stamp;
   m.algorithm = algorithm;
@@ -111,16 +114,20 @@ HighLevelTransition transitionFromMsg(const mlps_msgs::HpsTransition& m) {
   return t;
 }
 
-visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call, const std::vector<double>& obs,
-                                                const mlps_sim::ObsLayout& layout, std::uint32_t step,
-                                                const std::string& frame_id, const ros::Time& stamp) {
+visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
+                                                const std::vector<double>& obs,
+                                                const mlps_sim::ObsLayout& layout,
+                                                std::uint32_t step, const std::string& frame_id,
+                                                const ros::Time& stamp) {
   double x = 0.0, y = 0.0;
-  if (layout.has("x") && layout.entry("x").start < static_cast<int>(obs.size())) x = obs[layout.entry("x").start];
+  if (layout.has("x") && layout.entry("x").start < static_cast<int>(obs.size()))
+    x = obs[layout.entry("x").start];
   if (layout.has("y_course") && layout.entry("y_course").start < static_cast<int>(obs.size()))
     y = obs[layout.entry("y_course").start];
   else if (layout.has("y") && layout.entry("y").start < static_cast<int>(obs.size()))
     y = obs[layout.entry("y").start];
-  std::string label = std::to_string(step) + ": " + call.skill + " (k " + std::to_string(call.k) + ") z=[";
+  std::string label =
+      std::to_string(step) + ": " + call.skill + " (k " + std::to_string(call.k) + ") z=[";
   char buf[32];
   for (std::size_t i = 0; i < call.z.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%s%.2f", i ? ", " : "", call.z[i]);

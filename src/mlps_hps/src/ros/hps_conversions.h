@@ -21,7 +21,8 @@ namespace ros_conv {
 
 // Throws std::invalid_argument for an unknown kind.
 mlps_skills::SkillInfo skillInfoFromMsg(const mlps_msgs::SkillInfo& m);
-// The served skills in k order; throws std::invalid_argument if the list's k are not 0..K-1 in order.
+// The served skills in k order; throws std::invalid_argument if the list's k are not 0..K-1 in
+// order.
 std::vector<mlps_skills::SkillInfo> skillsFromList(const std::vector<mlps_msgs::SkillInfo>& list);
 
 // The goal for <action_ns>/<call.skill>: the skill by name, z already mapped into its bounds,
@@ -32,16 +33,20 @@ CallResult callResultFromMsg(const mlps_msgs::ExecuteSkillResult& r, int obs_siz
 
 mlps_msgs::HpsDecision toDecisionMsg(const PlannedCall& call, const std::vector<double>& state,
                                      const CallResult& res, const HighLevelTransition& t,
-                                     std::uint64_t episode, std::uint32_t step, const ros::Time& stamp);
+                                     std::uint64_t episode, std::uint32_t step,
+                                     const ros::Time& stamp);
 mlps_msgs::HpsTransition toTransitionMsg(const HighLevelTransition& t, const std::string& algorithm,
-                                         std::uint64_t episode, std::uint32_t step, const ros::Time& stamp);
+                                         std::uint64_t episode, std::uint32_t step,
+                                         const ros::Time& stamp);
 HighLevelTransition transitionFromMsg(const mlps_msgs::HpsTransition& m);
 
 // A text label "k skill z=[..] Q=.." and a sphere where the decision was taken (x, y_course of
 // the observation when it has them), one id per step so that an episode's decisions stay visible.
-visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call, const std::vector<double>& obs,
-                                                const mlps_sim::ObsLayout& layout, std::uint32_t step,
-                                                const std::string& frame_id, const ros::Time& stamp);
+visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
+                                                const std::vector<double>& obs,
+                                                const mlps_sim::ObsLayout& layout,
+                                                std::uint32_t step, const std::string& frame_id,
+                                                const ros::Time& stamp);
 
 }  // namespace ros_conv
 }  // namespace mlps_hps

@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     mlps_msgs::SolveGoal goal;
     goal.reset = true;
     const auto r = node.solve(goal, [] { return !ros::ok(); });
-    ROS_INFO("hps_node: RESULT %s return %.1f steps %u reason %s", r.success ? "SUCCESS" : "FAILURE",
-             r.total_return, r.steps, r.reason.c_str());
+    ROS_INFO("hps_node: RESULT %s return %.1f steps %u reason %s",
+             r.success ? "SUCCESS" : "FAILURE", r.total_return, r.steps, r.reason.c_str());
     return r.success ? 0 : 3;
   } catch (const std::exception& e) {
     ROS_FATAL("hps_node: %s", e.what());

@@ -33,7 +33,7 @@ mlps_hps::ProbeCall parseCall(const std::string& s) {
     }
   } catch (const mlps_sim::UsageError&) {
     throw mlps_sim::UsageError("--call '" + s +
-                                  "': expected k or k:u0,u1,... (skill index, unit z in [-1, 1])");
+                               "': expected k or k:u0,u1,... (skill index, unit z in [-1, 1])");
   }
   return c;
 }
@@ -52,9 +52,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> calls;
   std::vector<std::pair<std::string, int>> durations;
   mlps_sim::CommandLine cli("hps_probe",
-                               "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
-                               "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...] "
-                               "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
+                            "usage: hps_probe --config <experiment.yaml> --skill K >= 0 "
+                            "[--grid N >= 1] [--seed S] [--call k:u0,u1 ...] "
+                            "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.number("--skill", &skill, 0, 1000, /*required=*/true);
   cli.number("--grid", &grid, 1, 1000);

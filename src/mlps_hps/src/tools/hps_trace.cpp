@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
   bool explore = false;
   mlps_hps::RunOverrides overrides;
   mlps_sim::CommandLine cli("hps_trace",
-                               "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
-                               "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore] "
-                               "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
+                            "usage: hps_trace --config <experiment.yaml> --artifact <dir> "
+                            "--out <trace.csv> [--seed S] [--geometry <layout.csv>] [--explore] "
+                            "[--skill-duration NAME=T ...] [--set KEY=VALUE ...]");
   cli.text("--config", &config, /*required=*/true);
   cli.text("--artifact", &artifact, /*required=*/true);
   cli.text("--out", &out_file, /*required=*/true);

@@ -12,8 +12,8 @@ namespace {
 
 const std::string kFixture = std::string(MLPS_HPS_FIXTURES) + "/point_course_2b_small";
 
-mlps_msgs::SkillInfo info(const std::string& name, std::uint32_t k, const std::string& kind, std::uint32_t dz,
-                          std::uint32_t duration) {
+mlps_msgs::SkillInfo info(const std::string& name, std::uint32_t k, const std::string& kind,
+                          std::uint32_t dz, std::uint32_t duration) {
   mlps_msgs::SkillInfo m;
   m.name = name;
   m.k = k;
@@ -60,14 +60,16 @@ TEST(HpsConversions, SkillListBecomesCoreInfosInKOrder) {
 
 TEST(HpsConversions, ArtifactIsRefusedWhenTheServerListsOtherSkills) {
   torch::set_num_threads(1);
-  EXPECT_NO_THROW({ HighLevelPolicy p(kFixture, {}, ros_conv::skillsFromList(servedList()), courseLayout()); });
+  EXPECT_NO_THROW(
+      { HighLevelPolicy p(kFixture, {}, ros_conv::skillsFromList(servedList()), courseLayout()); });
   auto other = servedList();
   other[1] = info("wind", 1, "parameterized", 1, 150);
   try {
     HighLevelPolicy p(kFixture, {}, ros_conv::skillsFromList(other), courseLayout());
     FAIL() << "a skill list with 'wind' for 'bridge' was accepted";
   } catch (const ArtifactError& e) {
-    EXPECT_NE(std::string(e.what()).find("name 'bridge' in the artifact, 'wind' configured"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("name 'bridge' in the artifact, 'wind' configured"),
+              std::string::npos)
         << e.what();
   }
   auto dims = servedList();
@@ -76,7 +78,8 @@ TEST(HpsConversions, ArtifactIsRefusedWhenTheServerListsOtherSkills) {
     HighLevelPolicy p(kFixture, {}, ros_conv::skillsFromList(dims), courseLayout());
     FAIL() << "a gather skill with z_dim 3 was accepted";
   } catch (const ArtifactError& e) {
-    EXPECT_NE(std::string(e.what()).find("'gather' z_dim 2 in the artifact, 3 configured"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'gather' z_dim 2 in the artifact, 3 configured"),
+              std::string::npos)
         << e.what();
   }
 }

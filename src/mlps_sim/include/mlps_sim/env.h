@@ -18,7 +18,7 @@ struct StepResult {
   bool done = false;
   bool truncated = false;  // done because of the horizon (bootstrap through it in RL)
   bool success = false;
-  std::string reason;      // "" while running; success, timeout, fell, unhealthy, unstable, ...
+  std::string reason;  // "" while running; success, timeout, fell, unhealthy, unstable, ...
   bool subtask_done = false;
   int subtasks_completed = 0;
 };

@@ -32,8 +32,8 @@ class Registry {
   std::unique_ptr<Base> create(const std::string& name, Args... args) const {
     auto it = factories_.find(name);
     if (it == factories_.end()) {
-      throw ConfigError("unknown " + what_ + " '" + name + "'; valid choices: " +
-                        joinStrings(names()));
+      throw ConfigError("unknown " + what_ + " '" + name +
+                        "'; valid choices: " + joinStrings(names()));
     }
     return it->second(std::forward<Args>(args)...);
   }

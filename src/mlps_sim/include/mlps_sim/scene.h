@@ -9,7 +9,20 @@
 
 namespace mlps_sim {
 
-enum class PrimitiveKind { Floor, Wall, Bridge, Door, Coin, Box, Goal, Table, Machine, Button, Mug, Marker };
+enum class PrimitiveKind {
+  Floor,
+  Wall,
+  Bridge,
+  Door,
+  Coin,
+  Box,
+  Goal,
+  Table,
+  Machine,
+  Button,
+  Mug,
+  Marker
+};
 enum class Shape { Box, Sphere, Cylinder, Plane };
 
 const char* toString(PrimitiveKind kind);
@@ -23,9 +36,9 @@ struct Primitive {
   // x, half y, -), its top at pos.z (planes collide far more cheaply than boxes).
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};
-  bool collides = true;   // false: visual only (coins, goals, door markers)
-  bool dynamic = false;   // true: a free body (box, mug) whose pose is read from mjData
-  double mass = 1.0;      // only for dynamic primitives
+  bool collides = true;  // false: visual only (coins, goals, door markers)
+  bool dynamic = false;  // true: a free body (box, mug) whose pose is read from mjData
+  double mass = 1.0;     // only for dynamic primitives
   double friction = 1.0;
 };
 

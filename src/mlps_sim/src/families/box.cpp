@@ -35,7 +35,8 @@ BoxConfig readBoxConfig(const ConfigReader& r, const CorridorConfig& corridor) {
            "the box must start between the barrier start (0) and the gap (midlane - gap_length/2)");
   }
   if (c.chute_start >= gap0) {
-    r.fail("chute_start", std::to_string(c.chute_start), "must be below the gap (midlane - gap_length/2)");
+    r.fail("chute_start", std::to_string(c.chute_start),
+           "must be below the gap (midlane - gap_length/2)");
   }
   if (c.box_y + c.box_length / 2 > c.chute_start &&
       std::abs(c.box_x) + c.box_width / 2 > c.passage_width / 2) {

@@ -31,7 +31,8 @@ void BridgeBarrier::buildScene(double y0, const std::string& prefix, Scene& scen
   const double w = corridor_.half_width;
   const double c0 = y0 + cfg_.midlane - cfg_.chasm_length / 2;
   const double c1 = y0 + cfg_.midlane + cfg_.chasm_length / 2;
-  const double b0 = cfg_.bridge_x - cfg_.bridge_width / 2, b1 = cfg_.bridge_x + cfg_.bridge_width / 2;
+  const double b0 = cfg_.bridge_x - cfg_.bridge_width / 2,
+               b1 = cfg_.bridge_x + cfg_.bridge_width / 2;
   scene.add(corridor::floorBox(prefix + "floor_near", -w, w, y0, c0));
   scene.add(corridor::floorBox(prefix + "floor_far", -w, w, c1, y0 + cfg_.length));
   Primitive deck = corridor::floorBox(prefix + "bridge", b0, b1, c0, c1);

@@ -6,7 +6,8 @@ CoffeeReachConfig readCoffeeReachConfig(const ConfigReader& r) {
   CoffeeReachConfig c;
   c.machine = readVec2(r, "machine", c.machine);
   if (c.machine.x() < -0.3 || c.machine.x() > 0.3 || c.machine.y() < 0.8 || c.machine.y() > 1.05) {
-    r.fail("machine", "[" + std::to_string(c.machine.x()) + ", " + std::to_string(c.machine.y()) + "]",
+    r.fail("machine",
+           "[" + std::to_string(c.machine.x()) + ", " + std::to_string(c.machine.y()) + "]",
            "allowed: x in [-0.3, 0.3], y in [0.8, 1.05]");
   }
   c.mug_x = readRange(r, "mug_x_range", c.mug_x, -0.3, 0.3);

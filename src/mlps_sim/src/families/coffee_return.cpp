@@ -8,9 +8,12 @@ ReturnFamily::ReturnFamily(const ConfigReader& r, CoffeeReturnConfig cfg)
 std::unique_ptr<TaskFamily> ReturnFamily::create(const ConfigReader& r) {
   CoffeeReturnConfig c;
   c.where = readCoffeeReachConfig(r);
-  const Eigen::Vector2d x = readRange(r, "hand_x_range", {c.hand_low.x(), c.hand_high.x()}, -0.5, 0.5);
-  const Eigen::Vector2d y = readRange(r, "hand_y_range", {c.hand_low.y(), c.hand_high.y()}, 0.35, 1.0);
-  const Eigen::Vector2d z = readRange(r, "hand_z_range", {c.hand_low.z(), c.hand_high.z()}, 0.02, 0.5);
+  const Eigen::Vector2d x =
+      readRange(r, "hand_x_range", {c.hand_low.x(), c.hand_high.x()}, -0.5, 0.5);
+  const Eigen::Vector2d y =
+      readRange(r, "hand_y_range", {c.hand_low.y(), c.hand_high.y()}, 0.35, 1.0);
+  const Eigen::Vector2d z =
+      readRange(r, "hand_z_range", {c.hand_low.z(), c.hand_high.z()}, 0.02, 0.5);
   c.hand_low = {x[0], y[0], z[0]};
   c.hand_high = {x[1], y[1], z[1]};
   auto f = std::make_unique<ReturnFamily>(r, c);

@@ -24,7 +24,8 @@ CoffeeSceneConfig readCoffeeSceneConfig(const ConfigReader& r) {
   }
   std::vector<double> home{c.hand_home.x(), c.hand_home.y(), c.hand_home.z()};
   r.get("hand_home", home);
-  if (home.size() != 3) r.fail("hand_home", std::to_string(home.size()) + " numbers", "expected [x, y, z]");
+  if (home.size() != 3)
+    r.fail("hand_home", std::to_string(home.size()) + " numbers", "expected [x, y, z]");
   c.hand_home = {home[0], home[1], home[2]};
   r.get("above_mug", c.above_mug, 0.05, 0.3);
   r.get("mug_success", c.mug_success, 0.01, 0.3);
@@ -106,7 +107,8 @@ void buildCoffeeScene(const CoffeeSceneConfig& cfg, const CoffeeGeometry& g, Sce
   const double face_y = spout_y + 0.04;
   const double col_y0 = m.y() - 0.07;
   const Eigen::Vector4d grey{0.3, 0.3, 0.35, 1.0};
-  scene.add(box("machine_body", PrimitiveKind::Machine, {m.x(), m.y(), 0.2}, {0.09, 0.07, 0.2}, grey));
+  scene.add(
+      box("machine_body", PrimitiveKind::Machine, {m.x(), m.y(), 0.2}, {0.09, 0.07, 0.2}, grey));
   const double head_z0 = cfg.button_height - 0.04, head_z1 = cfg.button_height + 0.08;
   scene.add(box("machine_head", PrimitiveKind::Machine,
                 {m.x(), (face_y + col_y0) / 2, (head_z0 + head_z1) / 2},
@@ -116,9 +118,10 @@ void buildCoffeeScene(const CoffeeSceneConfig& cfg, const CoffeeGeometry& g, Sce
   // is the tip; it never collides with static geometry (it sits inside the head).
   std::ostringstream os;
   os.precision(10);
-  os << "<body name=\"coffee_button\" pos=\"" << m.x() << " " << spout_y << " "
-     << cfg.button_height << "\">"
-     << "<joint name=\"coffee_button_slide\" type=\"slide\" axis=\"0 1 0\" limited=\"true\" range=\"0 "
+  os << "<body name=\"coffee_button\" pos=\"" << m.x() << " " << spout_y << " " << cfg.button_height
+     << "\">"
+     << "<joint name=\"coffee_button_slide\" type=\"slide\" axis=\"0 1 0\" limited=\"true\" "
+        "range=\"0 "
      << cfg.button_travel << "\" stiffness=\"" << cfg.button_stiffness << "\" damping=\""
      << cfg.button_damping << "\" springref=\"0\"/>"
      << "<geom name=\"coffee_button\" type=\"cylinder\" size=\"0.02 0.03\" pos=\"0 0.03 0\" "
@@ -169,7 +172,8 @@ CoffeeState CoffeeBinding::read(const World& w) const {
   return s;
 }
 
-void CoffeeBinding::placeMug(const CoffeeSceneConfig& cfg, mjData* d, const Eigen::Vector2d& xy) const {
+void CoffeeBinding::placeMug(const CoffeeSceneConfig& cfg, mjData* d,
+                             const Eigen::Vector2d& xy) const {
   d->qpos[mug_q_] = xy.x();
   d->qpos[mug_q_ + 1] = xy.y();
   d->qpos[mug_q_ + 2] = cfg.mug_half_height;

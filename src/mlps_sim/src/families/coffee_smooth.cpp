@@ -14,8 +14,9 @@ std::unique_ptr<TaskFamily> CoffeeSmoothFamily::create(const ConfigReader& r) {
   for (const auto* key : {"start", "end"}) {
     const Eigen::Vector2d& p = std::string(key) == "start" ? c.start : c.end;
     if (std::abs(p.x()) > 0.4 || p.y() < 0.45 || p.y() + c.push_offset_y > 0.9) {
-      r.fail(key, "[" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "]",
-             "allowed: |x| <= 0.4, y >= 0.45 and y + push_offset_y <= 0.9 (on the table, in reach)");
+      r.fail(
+          key, "[" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "]",
+          "allowed: |x| <= 0.4, y >= 0.45 and y + push_offset_y <= 0.9 (on the table, in reach)");
     }
   }
   c.reward = readCoffeeReward(r, c.reward);

@@ -75,7 +75,8 @@ double HandToTarget::step(const CoffeeState& s, bool& success) {
   return 10.0 * mw::tolerance(d, 0.0, cfg_.hand_success, init_dist_);
 }
 
-std::unique_ptr<CoffeeSubtask> makeCoffeeSubtask(const std::string& kind, const Eigen::Vector3d& goal,
+std::unique_ptr<CoffeeSubtask> makeCoffeeSubtask(const std::string& kind,
+                                                 const Eigen::Vector3d& goal,
                                                  const CoffeeSceneConfig& cfg) {
   if (kind == "push" || kind == "pull") return std::make_unique<MugToGoal>(kind, goal, cfg);
   if (kind == "button") return std::make_unique<PressButton>(cfg);
@@ -85,11 +86,13 @@ std::unique_ptr<CoffeeSubtask> makeCoffeeSubtask(const std::string& kind, const 
 }
 
 CoffeeReward readCoffeeReward(const ConfigReader& r, CoffeeReward def) {
-  std::string v = def == CoffeeReward::Dense ? "dense" : def == CoffeeReward::Sparse ? "sparse"
-                                                                                   : "dense_and_sparse";
+  std::string v = def == CoffeeReward::Dense    ? "dense"
+                  : def == CoffeeReward::Sparse ? "sparse"
+                                                : "dense_and_sparse";
   r.getChoice("reward", v, {"dense", "sparse", "dense_and_sparse"});
-  return v == "dense" ? CoffeeReward::Dense : v == "sparse" ? CoffeeReward::Sparse
-                                                            : CoffeeReward::DenseAndSparse;
+  return v == "dense"    ? CoffeeReward::Dense
+         : v == "sparse" ? CoffeeReward::Sparse
+                         : CoffeeReward::DenseAndSparse;
 }
 
 CoffeeTask::CoffeeTask(CoffeeTaskSpec spec, std::vector<std::unique_ptr<CoffeeSubtask>> subtasks)
@@ -102,7 +105,9 @@ CoffeeTask::CoffeeTask(CoffeeTaskSpec spec, std::vector<std::unique_ptr<CoffeeSu
   }
 }
 
-void CoffeeTask::buildScene(Scene& scene) const { buildCoffeeScene(spec_.scene, spec_.geometry, scene); }
+void CoffeeTask::buildScene(Scene& scene) const {
+  buildCoffeeScene(spec_.scene, spec_.geometry, scene);
+}
 
 ObsLayout CoffeeTask::observationLayout(const Robot& robot) const {
   (void)robot;
@@ -113,12 +118,15 @@ ObsLayout CoffeeTask::observationLayout(const Robot& robot) const {
   l.add("mug_quat", 4);
   if (spec_.observe_goal) l.add("goal", 3);
   if (spec_.observe_button) l.add("button", 3);
-  if (!spec_.subtask_labels.empty()) l.add("subtask", static_cast<int>(spec_.subtask_labels.size()));
+  if (!spec_.subtask_labels.empty())
+    l.add("subtask", static_cast<int>(spec_.subtask_labels.size()));
   if (spec_.observe_progress) l.add("subtasks_done", 1);
   return l;
 }
 
-void CoffeeTask::bind(const mjModel* model) { binding_.bind(model, spec_.geometry.machine.has_value()); }
+void CoffeeTask::bind(const mjModel* model) {
+  binding_.bind(model, spec_.geometry.machine.has_value());
+}
 
 void CoffeeTask::reset(World& world, Rng& rng) {
   std::uniform_real_distribution<double> ux(spec_.mug_x[0], spec_.mug_x[1]);
@@ -134,8 +142,9 @@ void CoffeeTask::reset(World& world, Rng& rng) {
   }
   if (!far_enough()) {
     const Eigen::Vector2d& k = *spec_.keep_away;
-    mug_start_ = {k.x() - spec_.mug_x[0] > spec_.mug_x[1] - k.x() ? spec_.mug_x[0] : spec_.mug_x[1],
-                  k.y() - spec_.mug_y[0] > spec_.mug_y[1] - k.y() ? spec_.mug_y[0] : spec_.mug_y[1]};
+    mug_start_ = {
+        k.x() - spec_.mug_x[0] > spec_.mug_x[1] - k.x() ? spec_.mug_x[0] : spec_.mug_x[1],
+        k.y() - spec_.mug_y[0] > spec_.mug_y[1] - k.y() ? spec_.mug_y[0] : spec_.mug_y[1]};
   }
   binding_.placeMug(spec_.scene, world.data, mug_start_);
   Eigen::Vector3d hand = spec_.scene.hand_home;
@@ -146,7 +155,8 @@ void CoffeeTask::reset(World& world, Rng& rng) {
       hand[i] = std::uniform_real_distribution<double>(spec_.hand_low[i], spec_.hand_high[i])(rng);
     }
   }
-  if (const GripperRobot* g = CoffeeBinding::gripper(world.robot)) g->place(world.model, world.data, hand);
+  if (const GripperRobot* g = CoffeeBinding::gripper(world.robot))
+    g->place(world.model, world.data, hand);
   mj_kinematics(world.model, world.data);
   current_ = 0;
   completed_ = 0;
@@ -184,9 +194,15 @@ TaskStep CoffeeTask::afterStep(World& world) {
   }
   ts.subtasks_completed = completed_;
   switch (spec_.reward) {
-    case CoffeeReward::Dense: ts.reward = dense; break;
-    case CoffeeReward::Sparse: ts.reward = sparse; break;
-    case CoffeeReward::DenseAndSparse: ts.reward = dense + sparse; break;
+    case CoffeeReward::Dense:
+      ts.reward = dense;
+      break;
+    case CoffeeReward::Sparse:
+      ts.reward = sparse;
+      break;
+    case CoffeeReward::DenseAndSparse:
+      ts.reward = dense + sparse;
+      break;
   }
   return ts;
 }
@@ -206,7 +222,8 @@ void CoffeeTask::observe(const World& world, double* out) const {
   if (spec_.observe_button) {
     for (int i = 0; i < 3; ++i) out[k++] = s.button[i];
   }
-  for (const auto& label : spec_.subtask_labels) out[k++] = label == subtasks_[cur]->kind() ? 1.0 : 0.0;
+  for (const auto& label : spec_.subtask_labels)
+    out[k++] = label == subtasks_[cur]->kind() ? 1.0 : 0.0;
   if (spec_.observe_progress) out[k++] = completed_;
 }
 
@@ -214,8 +231,10 @@ void CoffeeTask::observe(const World& world, double* out) const {
 
 namespace mlps_sim {
 
-CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r, int default_horizon, bool single)
-    : name_(std::move(name)), horizon_(default_horizon),
+CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r, int default_horizon,
+                           bool single)
+    : name_(std::move(name)),
+      horizon_(default_horizon),
       scene_(readCoffeeSceneConfig(r.child("scene"))) {
   r.get("horizon", horizon_, 1, 1000000);
   if (single) r.get("end_on_success", end_on_success_);

@@ -107,8 +107,8 @@ std::vector<std::unique_ptr<Barrier>> CorridorTask::releaseBarriers() {
 std::vector<SubtaskSegment> CorridorTask::subtaskSegments() const {
   std::vector<SubtaskSegment> out;
   for (int i = 0; i < subtaskCount(); ++i) {
-    out.push_back({origins_.at(i), origins_.at(i) + barriers_.at(i)->length(),
-                   barriers_.at(i)->family()});
+    out.push_back(
+        {origins_.at(i), origins_.at(i) + barriers_.at(i)->length(), barriers_.at(i)->family()});
   }
   return out;
 }
@@ -129,8 +129,8 @@ void CorridorTask::buildScene(Scene& scene) const {
   for (size_t i = 0; i < barriers_.size(); ++i) {
     barriers_[i]->buildScene(origins_[i], prefix(static_cast<int>(i)), scene);
   }
-  scene.add(corridor::marker("final_goal", PrimitiveKind::Goal, {0.0, end, 0.05},
-                             cfg_.goal_radius, {0.1, 0.9, 0.2, 0.5}));
+  scene.add(corridor::marker("final_goal", PrimitiveKind::Goal, {0.0, end, 0.05}, cfg_.goal_radius,
+                             {0.1, 0.9, 0.2, 0.5}));
 }
 
 ObsLayout CorridorTask::observationLayout(const Robot& robot) const {
@@ -145,7 +145,8 @@ ObsLayout CorridorTask::observationLayout(const Robot& robot) const {
 }
 
 void CorridorTask::bind(const mjModel* model) {
-  for (size_t i = 0; i < barriers_.size(); ++i) barriers_[i]->bind(model, prefix(static_cast<int>(i)));
+  for (size_t i = 0; i < barriers_.size(); ++i)
+    barriers_[i]->bind(model, prefix(static_cast<int>(i)));
 }
 
 Eigen::Vector2d CorridorTask::local(const World& world) const {
@@ -162,7 +163,8 @@ void CorridorTask::reset(World& world, Rng&) {
 }
 
 void CorridorTask::beforeStep(World& world) {
-  if (current_ < static_cast<int>(barriers_.size())) barriers_[current_]->beforeStep(world, local(world));
+  if (current_ < static_cast<int>(barriers_.size()))
+    barriers_[current_]->beforeStep(world, local(world));
 }
 
 TaskStep CorridorTask::afterStep(World& world) {
@@ -191,9 +193,15 @@ TaskStep CorridorTask::afterStep(World& world) {
   }
   ts.subtasks_completed = completed_;
   switch (mode_) {
-    case CorridorReward::Dense: ts.reward = dense; break;
-    case CorridorReward::Sparse: ts.reward = sparse; break;
-    case CorridorReward::DenseAndSparse: ts.reward = dense + sparse; break;
+    case CorridorReward::Dense:
+      ts.reward = dense;
+      break;
+    case CorridorReward::Sparse:
+      ts.reward = sparse;
+      break;
+    case CorridorReward::DenseAndSparse:
+      ts.reward = dense + sparse;
+      break;
   }
   return ts;
 }

@@ -13,8 +13,13 @@ CourseFamily::CourseFamily(std::string name,
                            std::map<std::string, std::unique_ptr<TaskFamily>> families,
                            std::vector<CourseBarrierSpec> barriers, CorridorConfig corridor,
                            CorridorReward mode, CourseRewards rewards, int horizon)
-    : name_(std::move(name)), families_(std::move(families)), barriers_(std::move(barriers)),
-      corridor_(corridor), mode_(mode), rewards_(rewards), horizon_(horizon) {
+    : name_(std::move(name)),
+      families_(std::move(families)),
+      barriers_(std::move(barriers)),
+      corridor_(corridor),
+      mode_(mode),
+      rewards_(rewards),
+      horizon_(horizon) {
   for (const auto& b : barriers_) {
     if (!families_.count(b.family)) {
       throw std::invalid_argument("course barrier of unconfigured family '" + b.family + "'");
@@ -65,7 +70,8 @@ std::unique_ptr<TaskFamily> CourseFamily::create(const ConfigReader& r) {
   std::vector<std::string> order;
   r.get("order", order);
   for (const auto& o : order) {
-    if (!families.count(o)) r.fail("order", o, "each entry must be one of families: " + joinStrings(names));
+    if (!families.count(o))
+      r.fail("order", o, "each entry must be one of families: " + joinStrings(names));
   }
   if (!order.empty() && r.has("n_barriers") && static_cast<int>(order.size()) != n) {
     r.fail("n_barriers", std::to_string(n),

@@ -17,7 +17,10 @@ GatherConfig readGatherConfig(const ConfigReader& r) {
 
 GatherBarrier::GatherBarrier(std::string family, double x1, double x2, GatherConfig cfg,
                              CorridorConfig corridor)
-    : family_(std::move(family)), coin1_(x1, cfg.coin1_y), coin2_(x2, cfg.coin2_y), cfg_(cfg),
+    : family_(std::move(family)),
+      coin1_(x1, cfg.coin1_y),
+      coin2_(x2, cfg.coin2_y),
+      cfg_(cfg),
       corridor_(corridor) {}
 
 void GatherBarrier::buildScene(double y0, const std::string& prefix, Scene& scene) const {
@@ -62,7 +65,10 @@ double GatherBarrier::step(const World&, const Eigen::Vector2d& local, bool& pas
 
 GatherFamily::GatherFamily(bool one_coin, GatherConfig cfg, CorridorConfig corridor, int horizon,
                            std::vector<double> range, double fixed_coin2_x)
-    : one_coin_(one_coin), cfg_(cfg), corridor_(corridor), horizon_(horizon),
+    : one_coin_(one_coin),
+      cfg_(cfg),
+      corridor_(corridor),
+      horizon_(horizon),
       fixed_coin2_x_(fixed_coin2_x) {
   spec_.names = one_coin ? std::vector<std::string>{"coin1_x"}
                          : std::vector<std::string>{"coin1_x", "coin2_x"};
@@ -94,8 +100,8 @@ std::unique_ptr<TaskFamily> GatherFamily::createOneCoin(const ConfigReader& r) {
 
 std::unique_ptr<Task> GatherFamily::makeTask(const TaskParams& p) const {
   std::vector<std::unique_ptr<Barrier>> b;
-  b.push_back(std::make_unique<GatherBarrier>(name(), p[0], one_coin_ ? fixed_coin2_x_ : p[1],
-                                              cfg_, corridor_));
+  b.push_back(std::make_unique<GatherBarrier>(name(), p[0], one_coin_ ? fixed_coin2_x_ : p[1], cfg_,
+                                              corridor_));
   return std::make_unique<CorridorTask>(std::move(b), corridor_, CorridorReward::Dense);
 }
 

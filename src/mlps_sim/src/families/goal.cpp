@@ -59,7 +59,8 @@ double DoorwayBarrier::step(const World&, const Eigen::Vector2d& local, bool& pa
   return r;
 }
 
-GoalFamily::GoalFamily(DoorwayConfig cfg, CorridorConfig corridor, int horizon, double lo, double hi)
+GoalFamily::GoalFamily(DoorwayConfig cfg, CorridorConfig corridor, int horizon, double lo,
+                       double hi)
     : cfg_(cfg), corridor_(corridor), horizon_(horizon) {
   spec_.names = {"door_x"};
   spec_.lower = {lo};
@@ -75,8 +76,11 @@ std::unique_ptr<TaskFamily> GoalFamily::create(const ConfigReader& r) {
   r.get("door_range", range);
   const double limit = corridor.half_width - cfg.door_width / 2;
   if (range.size() != 2 || range[0] > range[1] || range[0] < -limit || range[1] > limit) {
-    r.fail("door_range", "[" + joinStrings({std::to_string(range.empty() ? 0 : range[0]),
-                                            std::to_string(range.size() > 1 ? range[1] : 0)}) + "]",
+    r.fail("door_range",
+           "[" +
+               joinStrings({std::to_string(range.empty() ? 0 : range[0]),
+                            std::to_string(range.size() > 1 ? range[1] : 0)}) +
+               "]",
            "allowed: [lo, hi] with lo <= hi inside +-(half_width - door_width/2) = +-" +
                std::to_string(limit));
   }

@@ -12,8 +12,11 @@ const std::vector<std::string>& MakeCoffeeFamily::subtaskLabels() {
 
 MakeCoffeeFamily::MakeCoffeeFamily(const ConfigReader& r, MakeCoffeeSetup setup,
                                    CoffeeReward reward, double per_subtask, double final_reward)
-    : CoffeeFamily("make_coffee", r, 2500, false), setup_(std::move(setup)), reward_(reward),
-      per_subtask_(per_subtask), final_(final_reward) {}
+    : CoffeeFamily("make_coffee", r, 2500, false),
+      setup_(std::move(setup)),
+      reward_(reward),
+      per_subtask_(per_subtask),
+      final_(final_reward) {}
 
 namespace {
 // The physical constraints of a shuffled order: the mug is under the machine before the
@@ -78,7 +81,8 @@ std::unique_ptr<TaskFamily> MakeCoffeeFamily::create(const ConfigReader& r) {
     if (v.x() < x[0] || v.x() > x[1] || v.y() < y[0] || v.y() > y[1]) {
       std::ostringstream val, allowed;
       val << "[" << v.x() << ", " << v.y() << "]";
-      allowed << "allowed: x in [" << x[0] << ", " << x[1] << "], y in [" << y[0] << ", " << y[1] << "]";
+      allowed << "allowed: x in [" << x[0] << ", " << x[1] << "], y in [" << y[0] << ", " << y[1]
+              << "]";
       r.fail(key, val.str(), allowed.str());
     }
   };
@@ -117,7 +121,8 @@ std::unique_ptr<Task> MakeCoffeeFamily::makeTask(const TaskParams&) const {
   s.subtask_bonus = per_subtask_;
   s.final_bonus = final_;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;
-  for (const auto& k : setup_.order) sub.push_back(makeCoffeeSubtask(k, k == "pull" ? pull : push, scene_));
+  for (const auto& k : setup_.order)
+    sub.push_back(makeCoffeeSubtask(k, k == "pull" ? pull : push, scene_));
   return std::make_unique<CoffeeTask>(std::move(s), std::move(sub));
 }
 

@@ -42,8 +42,7 @@ double gripperCaging(const CagingInput& in) {
   const double gripping = caging > 0.97 ? closed : 0.0;
   const double caging_and_gripping = hamacher(caging, gripping);
 
-  const double reach_margin =
-      std::abs((in.obj_init - in.tcp_init).norm() - in.object_reach_radius);
+  const double reach_margin = std::abs((in.obj_init - in.tcp_init).norm() - in.object_reach_radius);
   const double reach =
       tolerance((in.obj - in.tcp).norm(), 0.0, in.object_reach_radius, reach_margin);
   return (caging_and_gripping + reach) / 2.0;

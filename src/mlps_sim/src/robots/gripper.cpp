@@ -83,7 +83,8 @@ void GripperRobot::place(const mjModel* m, mjData* d, const Eigen::Vector3d& pos
   mj_kinematics(m, d);
 }
 
-void GripperRobot::reset(const mjModel* m, mjData* d, const Eigen::Vector3d& start, Rng& rng) const {
+void GripperRobot::reset(const mjModel* m, mjData* d, const Eigen::Vector3d& start,
+                         Rng& rng) const {
   std::uniform_real_distribution<double> u(-cfg_.reset_noise, cfg_.reset_noise);
   Eigen::Vector3d p = start;
   if (cfg_.reset_noise > 0) p += Eigen::Vector3d(u(rng), u(rng), u(rng));
@@ -93,7 +94,8 @@ void GripperRobot::reset(const mjModel* m, mjData* d, const Eigen::Vector3d& sta
 void GripperRobot::applyAction(const double* a, const mjModel*, mjData* d) const {
   for (int i = 0; i < 3; ++i) {
     double target = d->mocap_pos[3 * mocap_ + i] + std::clamp(a[i], -1.0, 1.0) * cfg_.action_scale;
-    d->mocap_pos[3 * mocap_ + i] = std::clamp(target, cfg_.workspace_low[i], cfg_.workspace_high[i]);
+    d->mocap_pos[3 * mocap_ + i] =
+        std::clamp(target, cfg_.workspace_low[i], cfg_.workspace_high[i]);
   }
   const double grip = std::clamp(a[3], -1.0, 1.0);
   d->ctrl[uleft_] = d->ctrl[uright_] = grip;

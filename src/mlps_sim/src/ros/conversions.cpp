@@ -28,9 +28,9 @@ ObsLayout layoutFromMsg(const std::vector<mlps_msgs::LayoutEntry>& entries) {
   ObsLayout l;
   for (const auto& e : entries) {
     if (static_cast<int>(e.start) != l.size()) {
-      throw std::invalid_argument("observation layout entry '" + e.name + "' starts at " +
-                                  std::to_string(e.start) + "; expected " + std::to_string(l.size()) +
-                                  " (entries must be contiguous and in order)");
+      throw std::invalid_argument(
+          "observation layout entry '" + e.name + "' starts at " + std::to_string(e.start) +
+          "; expected " + std::to_string(l.size()) + " (entries must be contiguous and in order)");
     }
     l.add(e.name, static_cast<int>(e.size));
   }

@@ -49,8 +49,9 @@ class DoorwayController {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
     while (ros::ok() && (!landmarks_ || cmd_pub_.getNumSubscribers() == 0)) {
       if (ros::WallTime::now() > deadline) {
-        std::printf("doorway_controller: no scene markers / command subscriber from %s within %g s\n",
-                    sim_.c_str(), timeout);
+        std::printf(
+            "doorway_controller: no scene markers / command subscriber from %s within %g s\n",
+            sim_.c_str(), timeout);
         return false;
       }
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
@@ -69,9 +70,10 @@ class DoorwayController {
       return false;
     }
     episode_ = srv.response.observation.episode;
-    std::printf("doorway_controller: episode %lu, door at x %.2f (wall y %.2f), goal at (%.2f, %.2f)\n",
-                static_cast<unsigned long>(episode_), landmarks_->door_x, landmarks_->door_y,
-                landmarks_->goal_x, landmarks_->goal_y);
+    std::printf(
+        "doorway_controller: episode %lu, door at x %.2f (wall y %.2f), goal at (%.2f, %.2f)\n",
+        static_cast<unsigned long>(episode_), landmarks_->door_x, landmarks_->door_y,
+        landmarks_->goal_x, landmarks_->goal_y);
     act(srv.response.observation);
     return true;
   }
@@ -115,8 +117,10 @@ class DoorwayController {
     cmd.header.stamp = obs.header.stamp;
     cmd.data = {std::clamp(gain_ * (tx - x), -1.0, 1.0), std::clamp(gain_ * (ty - y), -1.0, 1.0)};
     if (print_every_ > 0 && obs.step % print_every_ == 0) {
-      std::printf("doorway_controller: step %3u  x %6.2f  y %6.2f  reward %6.2f  return %7.2f  -> (%.2f, %.2f)\n",
-                  obs.step, x, y, obs.reward, ret_, tx, ty);
+      std::printf(
+          "doorway_controller: step %3u  x %6.2f  y %6.2f  reward %6.2f  return %7.2f  -> (%.2f, "
+          "%.2f)\n",
+          obs.step, x, y, obs.reward, ret_, tx, ty);
       std::fflush(stdout);
     }
     cmd_pub_.publish(cmd);
@@ -147,7 +151,8 @@ int main(int argc, char** argv) {
   while (ok && ros::ok() && !c.result() && ros::WallTime::now() < deadline) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
   }
-  if (ok && !c.result()) std::printf("doorway_controller: RESULT FAILURE: no end of episode within %g s\n", timeout);
+  if (ok && !c.result())
+    std::printf("doorway_controller: RESULT FAILURE: no end of episode within %g s\n", timeout);
   std::fflush(stdout);
   return c.result().value_or(false) ? 0 : 1;
 }

@@ -26,7 +26,8 @@ std::shared_ptr<void> InProcessSim::enroll(const std::shared_ptr<InProcessSim>& 
   std::lock_guard<std::mutex> lock(registry_mutex);
   auto& slot = registry()[resolved_command_topic];
   if (slot.lock())
-    throw std::runtime_error("another sim_node in this process already subscribes to " + resolved_command_topic);
+    throw std::runtime_error("another sim_node in this process already subscribes to " +
+                             resolved_command_topic);
   slot = sim;
   const std::string topic = resolved_command_topic;
   return std::shared_ptr<void>(nullptr, [topic](void*) {

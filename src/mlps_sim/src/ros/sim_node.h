@@ -54,7 +54,7 @@ class SimNode {
   ros::NodeHandle nh_, pnh_;
   SimConfig cfg_;
   std::unique_ptr<Env> env_;
-  TaskParams task_;           // the task of this and later resets
+  TaskParams task_;  // the task of this and later resets
   std::uint32_t task_id_ = 0;
   std::uint64_t episodes_ = 0;  // started so far; the current one is episodes_ - 1
   std::uint64_t ticks_ = 0;     // control steps + resets since start: sim time = ticks_ * dt

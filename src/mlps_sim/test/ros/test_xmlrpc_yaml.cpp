@@ -12,7 +12,8 @@ TEST(XmlRpcToYaml, ScalarsKeepTheirValues) {
   EXPECT_TRUE(xmlRpcToYaml(XmlRpc::XmlRpcValue(true)).as<bool>());
   EXPECT_FALSE(xmlRpcToYaml(XmlRpc::XmlRpcValue(false)).as<bool>());
   EXPECT_EQ(xmlRpcToYaml(XmlRpc::XmlRpcValue(-42)).as<int>(), -42);
-  EXPECT_EQ(xmlRpcToYaml(XmlRpc::XmlRpcValue(std::string("lockstep"))).as<std::string>(), "lockstep");
+  EXPECT_EQ(xmlRpcToYaml(XmlRpc::XmlRpcValue(std::string("lockstep"))).as<std::string>(),
+            "lockstep");
   EXPECT_TRUE(xmlRpcToYaml(XmlRpc::XmlRpcValue()).IsNull());
 }
 

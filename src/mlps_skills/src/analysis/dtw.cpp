@@ -66,10 +66,14 @@ double dtwImpl(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, std::vector<d
 double dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, std::vector<double>& scratch) {
   checkPair(a, b, "dtw");
   switch (a.cols()) {
-    case 1: return dtwImpl<1>(a, b, scratch);
-    case 2: return dtwImpl<2>(a, b, scratch);
-    case 3: return dtwImpl<3>(a, b, scratch);
-    default: return dtwImpl<0>(a, b, scratch);
+    case 1:
+      return dtwImpl<1>(a, b, scratch);
+    case 2:
+      return dtwImpl<2>(a, b, scratch);
+    case 3:
+      return dtwImpl<3>(a, b, scratch);
+    default:
+      return dtwImpl<0>(a, b, scratch);
   }
 }
 
@@ -79,8 +83,7 @@ double dtw(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 Eigen::MatrixXd resampleTrajectory(const Eigen::MatrixXd& traj, int length) {
-  if (traj.rows() < 1)
-    throw std::invalid_argument("resampleTrajectory: trajectory has no steps");
+  if (traj.rows() < 1) throw std::invalid_argument("resampleTrajectory: trajectory has no steps");
   if (length < 1)
     throw std::invalid_argument("resampleTrajectory: length " + std::to_string(length) +
                                 " must be >= 1");

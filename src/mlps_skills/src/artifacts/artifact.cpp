@@ -38,8 +38,10 @@ void saveArtifact(const std::string& dir_in, const SkillMeta& meta, const Weight
   const fs::path parent = final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path();
   std::string tmpl = (parent / (final_dir.filename().string() + ".tmp-XXXXXX")).string();
   if (!::mkdtemp(&tmpl[0]))
-    throw ArtifactError("saving skill artifact '" + dir_in + "': cannot create a temporary "
-                        "directory in '" + parent.string() + "': " + std::strerror(errno));
+    throw ArtifactError("saving skill artifact '" + dir_in +
+                        "': cannot create a temporary "
+                        "directory in '" +
+                        parent.string() + "': " + std::strerror(errno));
   const fs::path tmp(tmpl);
   fs::path old;
   try {

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "mlps_skills/artifacts/artifact.h"
-#include "mlps_skills/runtime/policy_eigen.h"
 #include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace mlps_skills {
 namespace {

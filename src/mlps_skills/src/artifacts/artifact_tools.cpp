@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "mlps_skills/runtime/policy_eigen.h"
 #include "mlps_skills/artifacts/torch_weights.h"
+#include "mlps_skills/runtime/policy_eigen.h"
 
 namespace mlps_skills {
 

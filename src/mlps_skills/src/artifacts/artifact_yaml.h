@@ -12,8 +12,8 @@ namespace mlps_skills {
 
 struct ParsedArtifactYaml {
   SkillMeta meta;
-  std::string weights_file;                              // weights.file
-  std::map<std::string, std::vector<int64_t>> shapes;   // weights.tensors
+  std::string weights_file;                            // weights.file
+  std::map<std::string, std::vector<int64_t>> shapes;  // weights.tensors
 };
 
 // Every field checked (validateMeta included); throws ArtifactError prefixed with `where`.

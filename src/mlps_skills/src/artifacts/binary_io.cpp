@@ -35,8 +35,7 @@ void atomicWriteFile(const std::string& path, const std::string& bytes) {
   tmp_name << path << ".tmp-" << ::getpid() << "-" << std::hex << rd();
   const std::string tmp = tmp_name.str();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
+  if (fd < 0) throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
   size_t off = 0;
   while (off < bytes.size()) {
     const ssize_t w = ::write(fd, bytes.data() + off, bytes.size() - off);
@@ -57,7 +56,8 @@ void atomicWriteFile(const std::string& path, const std::string& bytes) {
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(err));
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path +
+                             "': " + std::strerror(err));
   }
 }
 

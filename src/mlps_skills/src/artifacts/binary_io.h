@@ -1,6 +1,7 @@
 // Private helpers for the project's binary files (weights, replay, checkpoints): little-endian
 // POD writing/reading with bounds checks, a 64-bit FNV-1a checksum and atomic file replacement.
-// Not installed: include/mlps_skills/ exposes only the formats' owners (WeightFile, MultiTaskReplay).
+// Not installed: include/mlps_skills/ exposes only the formats' owners (WeightFile,
+// MultiTaskReplay).
 #pragma once
 
 #include <cstdint>
@@ -56,7 +57,8 @@ class Writer {
 // std::runtime_error("<what>: truncated while reading <field>") otherwise.
 class Reader {
  public:
-  Reader(const char* data, size_t size, std::string what) : p_(data), n_(size), what_(std::move(what)) {}
+  Reader(const char* data, size_t size, std::string what)
+      : p_(data), n_(size), what_(std::move(what)) {}
   template <class T>
   T get(const char* field) {
     static_assert(std::is_trivially_copyable<T>::value, "POD only");

@@ -6,7 +6,8 @@ namespace mlps_skills {
 
 Artifact makeSyntheticArtifact(const SyntheticArtifactSpec& s) {
   if (s.action_dim < 1 || s.z_dim < 0 || s.hidden_layers < 1 || s.padding_hidden < 0)
-    throw std::invalid_argument("synthetic artifact: action_dim >= 1, z_dim >= 0, hidden_layers >= 1");
+    throw std::invalid_argument(
+        "synthetic artifact: action_dim >= 1, z_dim >= 0, hidden_layers >= 1");
   Artifact a;
   SkillMeta& m = a.meta;
   m.name = s.name;
@@ -45,7 +46,8 @@ Artifact makeSyntheticArtifact(const SyntheticArtifactSpec& s) {
   }
   std::vector<float> mw(static_cast<size_t>(s.action_dim) * h, 0.0f), mb(s.action_dim, 0.0f);
   for (int i = 0; i < s.action_dim; ++i) {
-    mw[static_cast<size_t>(i) * h] = i < static_cast<int>(s.action_bias.size()) ? static_cast<float>(s.action_bias[i]) : 0.0f;
+    mw[static_cast<size_t>(i) * h] =
+        i < static_cast<int>(s.action_bias.size()) ? static_cast<float>(s.action_bias[i]) : 0.0f;
     if (s.z_dim > 0) {
       const int j = i % s.z_dim;
       mw[static_cast<size_t>(i) * h + 1 + 2 * j] = static_cast<float>(s.z_gain);
@@ -54,7 +56,8 @@ Artifact makeSyntheticArtifact(const SyntheticArtifactSpec& s) {
   }
   w.set("actor.mean.weight", {s.action_dim, h}, mw);
   w.set("actor.mean.bias", {s.action_dim}, mb);
-  w.set("actor.log_std.weight", {s.action_dim, h}, std::vector<float>(static_cast<size_t>(s.action_dim) * h, 0.0f));
+  w.set("actor.log_std.weight", {s.action_dim, h},
+        std::vector<float>(static_cast<size_t>(s.action_dim) * h, 0.0f));
   w.set("actor.log_std.bias", {s.action_dim}, std::vector<float>(s.action_dim, -1.0f));
   w.set("actor.obs_mean", {obs}, std::vector<float>(obs, 0.0f));
   w.set("actor.obs_std", {obs}, std::vector<float>(obs, 1.0f));

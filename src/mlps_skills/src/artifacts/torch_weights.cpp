@@ -9,7 +9,8 @@ void exportTensor(const torch::Tensor& t, const std::string& name, WeightFile& o
 }
 
 void exportModule(const torch::nn::Module& module, const std::string& prefix, WeightFile& out) {
-  for (const auto& p : module.named_parameters(true)) exportTensor(p.value(), prefix + p.key(), out);
+  for (const auto& p : module.named_parameters(true))
+    exportTensor(p.value(), prefix + p.key(), out);
   for (const auto& b : module.named_buffers(true)) exportTensor(b.value(), prefix + b.key(), out);
 }
 

@@ -33,8 +33,9 @@ void WeightFile::set(const std::string& name, std::vector<int64_t> shape, std::v
                           " dims, at most " + std::to_string(kMaxDims) + " allowed");
   WeightTensor t{std::move(shape), std::move(data)};
   for (auto d : t.shape)
-    if (d < 0) throw WeightFileError("weight tensor '" + name + "': negative dim in shape " +
-                                     shapeString(t.shape));
+    if (d < 0)
+      throw WeightFileError("weight tensor '" + name + "': negative dim in shape " +
+                            shapeString(t.shape));
   if (t.numel() != static_cast<int64_t>(t.data.size()))
     throw WeightFileError("weight tensor '" + name + "': shape " + shapeString(t.shape) +
                           " needs " + std::to_string(t.numel()) + " values, got " +

@@ -52,7 +52,8 @@ Eigen::MatrixXd dtwMatrix(const std::vector<Eigen::MatrixXd>& trajs, DtwNormaliz
   for (size_t j = 0; j < n; ++j)
     for (size_t k = j + 1; k < n; ++k) {
       double v = dtw(trajs[j], trajs[k], scratch);
-      if (norm == DtwNormalization::Mean) v /= static_cast<double>(trajs[j].rows() + trajs[k].rows());
+      if (norm == DtwNormalization::Mean)
+        v /= static_cast<double>(trajs[j].rows() + trajs[k].rows());
       d(j, k) = d(k, j) = v;
     }
   return d;

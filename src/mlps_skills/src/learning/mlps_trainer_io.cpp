@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "mlps_sim/settings_diff.h"
-#include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_skills/artifacts/torch_weights.h"
+#include "mlps_skills/learning/mlps_trainer.h"
 
 namespace mlps_skills {
 

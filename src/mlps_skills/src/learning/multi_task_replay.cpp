@@ -27,10 +27,22 @@ void MultiTaskReplay::checkTask(int task) const {
                             std::to_string(numTasks()) + ")");
 }
 
-TaskReplay& MultiTaskReplay::rl(int task) { checkTask(task); return rl_[task]; }
-const TaskReplay& MultiTaskReplay::rl(int task) const { checkTask(task); return rl_[task]; }
-TaskReplay& MultiTaskReplay::encoder(int task) { checkTask(task); return enc_[task]; }
-const TaskReplay& MultiTaskReplay::encoder(int task) const { checkTask(task); return enc_[task]; }
+TaskReplay& MultiTaskReplay::rl(int task) {
+  checkTask(task);
+  return rl_[task];
+}
+const TaskReplay& MultiTaskReplay::rl(int task) const {
+  checkTask(task);
+  return rl_[task];
+}
+TaskReplay& MultiTaskReplay::encoder(int task) {
+  checkTask(task);
+  return enc_[task];
+}
+const TaskReplay& MultiTaskReplay::encoder(int task) const {
+  checkTask(task);
+  return enc_[task];
+}
 const TaskReplay& MultiTaskReplay::buffer(Buffer which, int task) const {
   return which == Buffer::kRl ? rl(task) : encoder(task);
 }

@@ -12,7 +12,8 @@ namespace {
 // Lemire's multiply-shift: unbiased enough for n << 2^64 and, unlike
 // std::uniform_int_distribution, the same on every standard library.
 inline int64_t uniformIndex(std::mt19937_64& rng, int64_t n) {
-  return static_cast<int64_t>((static_cast<unsigned __int128>(rng()) * static_cast<uint64_t>(n)) >> 64);
+  return static_cast<int64_t>((static_cast<unsigned __int128>(rng()) * static_cast<uint64_t>(n)) >>
+                              64);
 }
 
 void putRecord(binio::Writer& w, const TrajectoryRecord& r) {
@@ -64,11 +65,14 @@ Eigen::MatrixXd TrajectoryRecord::stateMatrix() const {
 
 TaskReplay::TaskReplay(int obs_dim, int action_dim, int64_t capacity, std::vector<int> traj_dims,
                        int max_successes)
-    : obs_dim_(obs_dim), action_dim_(action_dim), capacity_(capacity),
-      traj_dims_(std::move(traj_dims)), max_successes_(max_successes) {
+    : obs_dim_(obs_dim),
+      action_dim_(action_dim),
+      capacity_(capacity),
+      traj_dims_(std::move(traj_dims)),
+      max_successes_(max_successes) {
   if (obs_dim < 1 || action_dim < 1 || capacity < 1 || max_successes < 1)
-    throw std::invalid_argument("TaskReplay: obs_dim " + std::to_string(obs_dim) +
-                                ", action_dim " + std::to_string(action_dim) + ", capacity " +
+    throw std::invalid_argument("TaskReplay: obs_dim " + std::to_string(obs_dim) + ", action_dim " +
+                                std::to_string(action_dim) + ", capacity " +
                                 std::to_string(capacity) + ", max_successes " +
                                 std::to_string(max_successes) + ": all must be >= 1");
   for (int d : traj_dims_)
@@ -104,13 +108,13 @@ void TaskReplay::add(const float* obs, const float* action, float reward, const 
 }
 
 void TaskReplay::add(const Transition& t) {
-  if (static_cast<int>(t.obs.size()) != obs_dim_ || static_cast<int>(t.next_obs.size()) != obs_dim_ ||
+  if (static_cast<int>(t.obs.size()) != obs_dim_ ||
+      static_cast<int>(t.next_obs.size()) != obs_dim_ ||
       static_cast<int>(t.action.size()) != action_dim_)
-    throw std::invalid_argument("TaskReplay::add: transition sizes obs " +
-                                std::to_string(t.obs.size()) + ", action " +
-                                std::to_string(t.action.size()) + ", next_obs " +
-                                std::to_string(t.next_obs.size()) + " do not match " +
-                                std::to_string(obs_dim_) + "/" + std::to_string(action_dim_));
+    throw std::invalid_argument(
+        "TaskReplay::add: transition sizes obs " + std::to_string(t.obs.size()) + ", action " +
+        std::to_string(t.action.size()) + ", next_obs " + std::to_string(t.next_obs.size()) +
+        " do not match " + std::to_string(obs_dim_) + "/" + std::to_string(action_dim_));
   add(t.obs.data(), t.action.data(), t.reward, t.next_obs.data(), t.done);
 }
 
@@ -150,7 +154,8 @@ void TaskReplay::copyRow(int64_t global, TransitionBatch& out, int row) const {
   const size_t r = static_cast<size_t>(row);
   std::memcpy(&out.obs[r * obs_dim_], &obs_[slot * obs_dim_], sizeof(float) * obs_dim_);
   std::memcpy(&out.next_obs[r * obs_dim_], &next_obs_[slot * obs_dim_], sizeof(float) * obs_dim_);
-  std::memcpy(&out.action[r * action_dim_], &action_[slot * action_dim_], sizeof(float) * action_dim_);
+  std::memcpy(&out.action[r * action_dim_], &action_[slot * action_dim_],
+              sizeof(float) * action_dim_);
   out.reward[r] = reward_[slot];
   out.done[r] = done_[slot] ? 1.0f : 0.0f;
 }
@@ -178,7 +183,8 @@ void TaskReplay::sample(int n, std::mt19937_64& rng, TransitionBatch& out, int r
 
 const TrajectoryRecord& TaskReplay::sampleSuccess(std::mt19937_64& rng) const {
   if (successes_.empty()) throw std::logic_error("TaskReplay::sampleSuccess: no success yet");
-  return successes_[static_cast<size_t>(uniformIndex(rng, static_cast<int64_t>(successes_.size())))];
+  return successes_[static_cast<size_t>(
+      uniformIndex(rng, static_cast<int64_t>(successes_.size())))];
 }
 
 const TrajectoryRecord& TaskReplay::sampleTrajectory(std::mt19937_64& rng) const {
@@ -246,16 +252,19 @@ TaskReplay TaskReplay::deserialize(const std::string& bytes, const std::string& 
   const auto total = r.get<int64_t>("total");
   const auto max_succ = r.get<int32_t>("max_successes");
   const auto nd = r.get<uint32_t>("trajectory dim count");
-  if (nd > 1u << 16) throw std::runtime_error(what + ": " + std::to_string(nd) + " trajectory dims");
+  if (nd > 1u << 16)
+    throw std::runtime_error(what + ": " + std::to_string(nd) + " trajectory dims");
   std::vector<int> dims(nd);
   r.getArray(dims.data(), nd, "trajectory dims");
   if (size < 0 || size > cap || size > total)
-    throw std::runtime_error(what + ": size " + std::to_string(size) + " inconsistent with capacity " +
-                             std::to_string(cap) + " and total " + std::to_string(total));
+    throw std::runtime_error(what + ": size " + std::to_string(size) +
+                             " inconsistent with capacity " + std::to_string(cap) + " and total " +
+                             std::to_string(total));
   const size_t per = sizeof(float) * (2 * static_cast<size_t>(od) + ad + 1) + 1;
   if (od < 1 || ad < 1 || cap < 1 || static_cast<uint64_t>(size) > r.remaining() / per)
-    throw std::runtime_error(what + ": truncated or invalid replay header (obs " + std::to_string(od) +
-                             ", action " + std::to_string(ad) + ", size " + std::to_string(size) + ")");
+    throw std::runtime_error(what + ": truncated or invalid replay header (obs " +
+                             std::to_string(od) + ", action " + std::to_string(ad) + ", size " +
+                             std::to_string(size) + ")");
   TaskReplay t;
   try {
     t = TaskReplay(od, ad, cap, dims, max_succ);

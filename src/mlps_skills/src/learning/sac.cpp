@@ -5,7 +5,8 @@
 namespace mlps_skills {
 
 namespace {
-std::vector<torch::Tensor> concat(std::vector<torch::Tensor> a, const std::vector<torch::Tensor>& b) {
+std::vector<torch::Tensor> concat(std::vector<torch::Tensor> a,
+                                  const std::vector<torch::Tensor>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
@@ -34,8 +35,11 @@ void Sac::setNormalizer(const torch::Tensor& mean, const torch::Tensor& std) {
 }
 
 std::vector<std::pair<std::string, torch::nn::Module*>> Sac::modules() {
-  return {{"actor", actor.get()}, {"q1", q1.get()}, {"q2", q2.get()},
-          {"v", v.get()}, {"v_target", v_target.get()}};
+  return {{"actor", actor.get()},
+          {"q1", q1.get()},
+          {"q2", q2.get()},
+          {"v", v.get()},
+          {"v_target", v_target.get()}};
 }
 
 std::vector<std::pair<std::string, torch::optim::Optimizer*>> Sac::optimizers() {
@@ -72,7 +76,8 @@ SacStats Sac::update(const SacBatch& b, const torch::Tensor& z, const torch::Ten
   // The actor's gradient needs dQ/da only: freezing Q's weights skips their weight gradients.
   setRequiresGrad(*q1, false);
   setRequiresGrad(*q2, false);
-  torch::Tensor q_new = torch::min(q1->forward(b.obs, pi.action, zd), q2->forward(b.obs, pi.action, zd));
+  torch::Tensor q_new =
+      torch::min(q1->forward(b.obs, pi.action, zd), q2->forward(b.obs, pi.action, zd));
   torch::Tensor v_loss = (v_pred - (q_new - pi.log_prob).detach()).pow(2).mean();
   v_opt_->zero_grad();
   v_loss.backward();

@@ -10,11 +10,11 @@
 #include <map>
 #include <sstream>
 
+#include "mlps_sim/common/threads.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/learning/bounds.h"
 #include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/learning/mlps_trainer.h"
-#include "mlps_sim/common/threads.h"
 
 namespace mlps_skills {
 

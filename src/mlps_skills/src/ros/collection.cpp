@@ -6,18 +6,23 @@ namespace mlps_skills {
 
 const char* toString(CollectionPhase p) {
   switch (p) {
-    case CollectionPhase::Prior: return "prior";
-    case CollectionPhase::Posterior: return "posterior";
-    case CollectionPhase::ExtraPosterior: return "extra posterior";
-    case CollectionPhase::Done: return "done";
+    case CollectionPhase::Prior:
+      return "prior";
+    case CollectionPhase::Posterior:
+      return "posterior";
+    case CollectionPhase::ExtraPosterior:
+      return "extra posterior";
+    case CollectionPhase::Done:
+      return "done";
   }
   return "?";
 }
 
 TaskVisit::TaskVisit(const CollectionSchedule& s) : s_(s) {
   if (s.steps_prior < 0 || s.steps_posterior < 0 || s.steps_extra_posterior < 0 || s.total() <= 0)
-    throw std::invalid_argument("collection schedule: steps_prior, steps_posterior, steps_extra_posterior "
-                                "must be >= 0 with a positive sum");
+    throw std::invalid_argument(
+        "collection schedule: steps_prior, steps_posterior, steps_extra_posterior "
+        "must be >= 0 with a positive sum");
 }
 
 int TaskVisit::target(int phase) const {
@@ -31,16 +36,20 @@ CollectionPhase TaskVisit::phase() const {
 }
 
 Posterior TaskVisit::posterior(const ArtifactEncoder& encoder) const {
-  if (!encoder.net || context_.empty()) throw std::logic_error("TaskVisit::posterior without encoder or context");
+  if (!encoder.net || context_.empty())
+    throw std::logic_error("TaskVisit::posterior without encoder or context");
   return inferPosterior(*encoder.net, encoder.spec, context_);
 }
 
-std::vector<double> TaskVisit::nextZ(const ArtifactEncoder* encoder, int z_dim, at::Generator& gen) const {
+std::vector<double> TaskVisit::nextZ(const ArtifactEncoder* encoder, int z_dim,
+                                     at::Generator& gen) const {
   torch::NoGradGuard ng;
   torch::Tensor z;
   const CollectionPhase p = phase();
-  const bool posterior_phase = p == CollectionPhase::Posterior || p == CollectionPhase::ExtraPosterior;
-  if (posterior_phase && encoder && encoder->net && !context_.empty() && encoder->net->zDim() == z_dim)
+  const bool posterior_phase =
+      p == CollectionPhase::Posterior || p == CollectionPhase::ExtraPosterior;
+  if (posterior_phase && encoder && encoder->net && !context_.empty() &&
+      encoder->net->zDim() == z_dim)
     z = samplePosterior(posterior(*encoder), gen).reshape({-1}).contiguous();
   else
     z = torch::randn({z_dim}, gen, torch::kFloat);  // MlpsTrainer::priorSample

@@ -1,6 +1,6 @@
 #include "collector.h"
-#include "mlps_skills/learning/rollout.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_skills/learning/rollout.h"
 
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>

@@ -22,13 +22,13 @@
 namespace mlps_skills {
 
 struct CollectorConfig {
-  std::string sim = "sim";       // sim_node namespace (relative: inside the collector's ns)
-  int tasks = 4;                 // task ids 0 .. tasks - 1
-  int first_task = 0;            // this collector's first id (two collectors split the tasks)
+  std::string sim = "sim";         // sim_node namespace (relative: inside the collector's ns)
+  int tasks = 4;                   // task ids 0 .. tasks - 1
+  int first_task = 0;              // this collector's first id (two collectors split the tasks)
   unsigned long task_seed = 1000;  // task i is sampled by sim_node from seed task_seed + i
-  CollectionSchedule schedule;   // steps_prior, steps_posterior, steps_extra_posterior per visit
-  int rounds = 1;                // passes over the tasks (0: until shutdown)
-  std::string artifact;          // "" or not yet written: uniform random actions
+  CollectionSchedule schedule;     // steps_prior, steps_posterior, steps_extra_posterior per visit
+  int rounds = 1;                  // passes over the tasks (0: until shutdown)
+  std::string artifact;            // "" or not yet written: uniform random actions
   unsigned long seed = 0;
   double step_timeout = 5.0;
 };
@@ -43,7 +43,8 @@ class Collector {
  private:
   void onObservation(const mlps_msgs::Observation::ConstPtr& m);
   // One episode with z (empty: none) to its end; recorded into `e`.
-  bool episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z, Episode& e);
+  bool episode(int task, const mlps_msgs::Observation& first, const std::vector<double>& z,
+               Episode& e);
   bool visit(int task);
   void action(const mlps_msgs::Observation& o, std::vector<double>& a);
   void refreshPolicy();
@@ -57,10 +58,10 @@ class Collector {
   std::condition_variable cv_;
   mlps_msgs::Observation::ConstPtr latest_;
   std::unique_ptr<LearnedSkill> policy_;
-  ArtifactEncoder encoder_;      // of the same artifact generation as policy_
+  ArtifactEncoder encoder_;  // of the same artifact generation as policy_
   ArtifactStamp loaded_;
   bool bound_ = false;
-  at::Generator gen_;            // z draws
+  at::Generator gen_;  // z draws
   std::mt19937_64 rng_;
   long steps_ = 0, episodes_ = 0, posterior_episodes_ = 0;
 };

@@ -9,7 +9,8 @@ SkillServerConfig readSkillServerConfig(const mlps_sim::ConfigReader& in) {
   SkillServerConfig c;
   c.skills = YAML::Node(YAML::NodeType::Undefined);  // a default Node is a defined null: true
   // `skills` is a list handed to SkillLibrary as is; the rest is read (and checked) here.
-  YAML::Node rest = in.node() && in.node().IsMap() ? YAML::Clone(in.node()) : YAML::Node(YAML::NodeType::Map);
+  YAML::Node rest =
+      in.node() && in.node().IsMap() ? YAML::Clone(in.node()) : YAML::Node(YAML::NodeType::Map);
   if (rest["skills"] && !rest["skills"].IsNull()) c.skills = YAML::Clone(rest["skills"]);
   rest.remove("skills");
   const mlps_sim::ConfigReader r(rest, in.path());
@@ -20,10 +21,13 @@ SkillServerConfig readSkillServerConfig(const mlps_sim::ConfigReader& in) {
   r.get("config_dir", c.config_dir);
   r.get("reload_period", c.reload_period, 0.0, 3600.0);
   c.runner = readSkillRunnerConfig(r);
-  if (!c.skill_dir.empty()) c.skills = YAML::Node(YAML::NodeType::Undefined);  // a directory replaces the file's list
+  if (!c.skill_dir.empty())
+    c.skills = YAML::Node(YAML::NodeType::Undefined);  // a directory replaces the file's list
   if (!c.skills && c.skill_dir.empty())
-    r.fail("skills", "(none)", "a list of {name, kind, ...}, or 'skill_dir' (a directory of artifacts)");
-  if (c.sim.empty() || c.action_ns.empty()) r.fail("sim", c.sim, "non-empty namespaces for sim and action_ns");
+    r.fail("skills", "(none)",
+           "a list of {name, kind, ...}, or 'skill_dir' (a directory of artifacts)");
+  if (c.sim.empty() || c.action_ns.empty())
+    r.fail("sim", c.sim, "non-empty namespaces for sim and action_ns");
   r.rejectUnknownKeys();
   return c;
 }

@@ -16,13 +16,13 @@ namespace mlps_skills {
 namespace ros_conv {
 
 struct SkillServerConfig {
-  std::string sim = "/sim";         // namespace of sim_node (observation, command, reset)
-  std::string action_ns = "/skills";  // one action server per skill: <action_ns>/<name>
-  YAML::Node skills;                // the library list (SkillLibrary::fromYaml), or:
-  std::string skill_dir;            // a directory of artifacts ...
+  std::string sim = "/sim";              // namespace of sim_node (observation, command, reset)
+  std::string action_ns = "/skills";     // one action server per skill: <action_ns>/<name>
+  YAML::Node skills;                     // the library list (SkillLibrary::fromYaml), or:
+  std::string skill_dir;                 // a directory of artifacts ...
   std::vector<std::string> skill_order;  // ... in this order (default: sorted by name)
-  std::string config_dir;           // base of relative artifact paths
-  double reload_period = 1.0;       // s between artifact checks (0: only on ~reload)
+  std::string config_dir;                // base of relative artifact paths
+  double reload_period = 1.0;            // s between artifact checks (0: only on ~reload)
   SkillRunnerConfig runner;
 };
 // Keys: the above plus the SkillRunnerConfig keys at top level. skill_dir, when set, replaces

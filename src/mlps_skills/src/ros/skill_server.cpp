@@ -27,13 +27,15 @@ ros_conv::SkillServerConfig SkillServer::loadConfig(const ros::NodeHandle& pnh) 
 SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::SkillServerConfig cfg)
     : nh_(nh), pnh_(pnh), cfg_(std::move(cfg)), lib_(ros_conv::makeLibrary(cfg_)) {
   ros::AdvertiseOptions ao = ros::AdvertiseOptions::create<mlps_msgs::Command>(
-      cfg_.sim + "/command", 10, [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, true); },
-      [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, false); }, ros::VoidConstPtr(),
-      &obs_queue_);
+      cfg_.sim + "/command", 10,
+      [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, true); },
+      [this](const ros::SingleSubscriberPublisher& p) { onCommandPeer(p, false); },
+      ros::VoidConstPtr(), &obs_queue_);
   cmd_pub_ = nh_.advertise(ao);
   ros::SubscribeOptions so = ros::SubscribeOptions::create<Obs>(
-      cfg_.sim + "/observation", 10, [this](const ros::MessageEvent<Obs const>& ev) { onObservation(ev); },
-      ros::VoidConstPtr(), &obs_queue_);
+      cfg_.sim + "/observation", 10,
+      [this](const ros::MessageEvent<Obs const>& ev) { onObservation(ev); }, ros::VoidConstPtr(),
+      &obs_queue_);
   so.transport_hints = ros::TransportHints().tcpNoDelay();
   obs_sub_ = nh_.subscribe(so);
   reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");
@@ -44,19 +46,24 @@ SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::Skil
   // callers that pick k, like the HPS agent).
   std::vector<std::string> servers = lib_.names();
   for (const auto& n : servers)
-    if (n == "execute") throw mlps_sim::ConfigError("skill name 'execute' is reserved (" + cfg_.action_ns + "/execute)");
+    if (n == "execute")
+      throw mlps_sim::ConfigError("skill name 'execute' is reserved (" + cfg_.action_ns +
+                                  "/execute)");
   servers.push_back("");
   for (const std::string& name : servers) {
     auto s = std::make_unique<ActionServer>(
         nh_, cfg_.action_ns + "/" + (name.empty() ? "execute" : name),
-        [this, name](GoalHandle gh) { onGoal(name, gh); }, [this](GoalHandle gh) { onCancel(gh); }, false);
+        [this, name](GoalHandle gh) { onGoal(name, gh); }, [this](GoalHandle gh) { onCancel(gh); },
+        false);
     s->start();
     servers_.push_back(std::move(s));
   }
   if (cfg_.reload_period > 0)
-    reload_timer_ = nh_.createWallTimer(ros::WallDuration(cfg_.reload_period), &SkillServer::onReloadTimer, this);
-  ROS_INFO("skill_server: %d skills under %s (%s), sim %s, mode %s", lib_.size(), cfg_.action_ns.c_str(),
-           mlps_sim::joinStrings(lib_.names()).c_str(), cfg_.sim.c_str(), cfg_.runner.mode.c_str());
+    reload_timer_ = nh_.createWallTimer(ros::WallDuration(cfg_.reload_period),
+                                        &SkillServer::onReloadTimer, this);
+  ROS_INFO("skill_server: %d skills under %s (%s), sim %s, mode %s", lib_.size(),
+           cfg_.action_ns.c_str(), mlps_sim::joinStrings(lib_.names()).c_str(), cfg_.sim.c_str(),
+           cfg_.runner.mode.c_str());
 }
 
 SkillServer::~SkillServer() {
@@ -124,8 +131,7 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
   }
   if (!checked.ok) {
     ROS_WARN("skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
-             server.empty() ? "execute" : server.c_str(),
-             checked.message.c_str());
+             server.empty() ? "execute" : server.c_str(), checked.message.c_str());
     gh.setRejected(ros_conv::rejectedResult(checked.message), checked.message);
     return;
   }
@@ -137,7 +143,8 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
     pending_ = Pending{gh, checked};
     if (active_) {  // one robot: the newest goal wins (see README, "Preemption")
       preempt_ = true;
-      preempt_why_ = "preempted by a new goal on " + cfg_.action_ns + "/" + (server.empty() ? "execute" : server);
+      preempt_why_ = "preempted by a new goal on " + cfg_.action_ns + "/" +
+                     (server.empty() ? "execute" : server);
     }
   }
   if (superseded) {
@@ -234,8 +241,10 @@ void SkillServer::sendCommand(const std::vector<double>& action) {
   auto c = boost::make_shared<mlps_msgs::Command>();
   c->header.stamp = ros::Time::now();
   c->data = action;
-  if (inprocess_sim_) inprocess_sim_->publishAndRun([&] { cmd_pub_.publish(c); });
-  else cmd_pub_.publish(c);
+  if (inprocess_sim_)
+    inprocess_sim_->publishAndRun([&] { cmd_pub_.publish(c); });
+  else
+    cmd_pub_.publish(c);
 }
 
 void SkillServer::execute(Pending p) {
@@ -245,42 +254,52 @@ void SkillServer::execute(Pending p) {
   const bool lockstep = cfg_.runner.mode == "lockstep";
   SkillRun run(skill, p.goal, cfg_.runner.feedback_every);
   auto finish = [&](const RunStatus& st, const Obs* last) {
-    if (!lockstep && last) sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
+    if (!lockstep && last)
+      sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
     const auto result = ros_conv::toResultMsg(st, run.steps(), run.totalReturn(), last);
     ROS_INFO("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
              st.message.c_str(), run.totalReturn());
-    if (st.outcome == SkillOutcome::Succeeded) gh.setSucceeded(result, st.message);
-    else if (st.outcome == SkillOutcome::Preempted) gh.setCanceled(result, st.message);
-    else gh.setAborted(result, st.message);
+    if (st.outcome == SkillOutcome::Succeeded)
+      gh.setSucceeded(result, st.message);
+    else if (st.outcome == SkillOutcome::Preempted)
+      gh.setCanceled(result, st.message);
+    else
+      gh.setAborted(result, st.message);
   };
 
   Obs::ConstPtr obs = waitForSim(cfg_.runner.sim_wait);
   if (!obs) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (preempt_) return finish(run.preempt(preempt_why_), nullptr);
-    return finish(run.abort("no sim_node at " + cfg_.sim + " (waited " + std::to_string(cfg_.runner.sim_wait) +
-                            " s for " + cfg_.sim + "/observation and a subscriber of " + cfg_.sim +
-                            "/command)"), nullptr);
+    return finish(run.abort("no sim_node at " + cfg_.sim + " (waited " +
+                            std::to_string(cfg_.runner.sim_wait) + " s for " + cfg_.sim +
+                            "/observation and a subscriber of " + cfg_.sim + "/command)"),
+                  nullptr);
   }
   inbox_.clear();  // obs is the newest; the loop below looks only at later ones
   if (obs->done && cfg_.runner.done_grace > 0) {
     // The client may have called <sim>/reset just before sending the goal: the new episode's
     // observation comes over another connection than the goal and can still be on its way.
-    if (auto newer = waitForObservation(cfg_.runner.done_grace, [](const Obs& o) { return !o.done; }))
+    if (auto newer =
+            waitForObservation(cfg_.runner.done_grace, [](const Obs& o) { return !o.done; }))
       obs = newer;
   }
   if (obs->done && cfg_.runner.reset_if_done) {
     mlps_msgs::ResetEnv srv;
     if (!reset_client_.call(srv) || !srv.response.success)
-      return finish(run.abort("the episode had ended and " + cfg_.sim + "/reset failed: " + srv.response.message), obs.get());
+      return finish(run.abort("the episode had ended and " + cfg_.sim +
+                              "/reset failed: " + srv.response.message),
+                    obs.get());
     obs = boost::make_shared<Obs>(srv.response.observation);
-    inbox_.clear();  // older than the reset's observation (its own copy may still come: skipped below)
+    inbox_.clear();  // older than the reset's observation (its own copy may still come: skipped
+                     // below)
   }
   try {
     binding_.ensure(lib_, mlps_sim::ros_conv::layoutFromMsg(obs->layout));
   } catch (const std::exception& e) {
     binding_.invalidate();
-    return finish(run.abort(std::string("the skills cannot read this observation: ") + e.what()), obs.get());
+    return finish(run.abort(std::string("the skills cannot read this observation: ") + e.what()),
+                  obs.get());
   }
   RunStatus st = run.start(obs->data, obs->done, obs->reason);
   mlps_msgs::ExecuteSkillFeedback fb;
@@ -302,7 +321,8 @@ void SkillServer::execute(Pending p) {
       return o.episode != episode || o.step != step;
     });
     if (!next) {
-      st = run.abort("no observation from " + cfg_.sim + " within " + std::to_string(cfg_.runner.step_timeout) +
+      st = run.abort("no observation from " + cfg_.sim + " within " +
+                     std::to_string(cfg_.runner.step_timeout) +
                      " s of a command (sim_node gone or paused?)");
       break;
     }
@@ -325,9 +345,10 @@ void SkillServer::execute(Pending p) {
     }
     if (next->episode != episode || (lockstep && next->step != step + 1) || next->step < step) {
       obs = next;
-      st = run.abort("sim_node started a new episode (or restarted) during the goal: expected episode " +
-                     std::to_string(episode) + " step " + std::to_string(step + 1) + ", got episode " +
-                     std::to_string(next->episode) + " step " + std::to_string(next->step));
+      st = run.abort(
+          "sim_node started a new episode (or restarted) during the goal: expected episode " +
+          std::to_string(episode) + " step " + std::to_string(step + 1) + ", got episode " +
+          std::to_string(next->episode) + " step " + std::to_string(next->step));
       break;
     }
     obs = next;
@@ -372,7 +393,8 @@ std::string SkillServer::checkArtifacts(bool force, bool* ok) {
       }
     } catch (const std::exception& e) {
       if (ok) *ok = false;
-      msg += "skill '" + l->info().name + "': reload refused, keeps the running weights: " + e.what() + "; ";
+      msg += "skill '" + l->info().name +
+             "': reload refused, keeps the running weights: " + e.what() + "; ";
     }
   }
   return msg;
@@ -406,7 +428,8 @@ void SkillServer::onReloadTimer(const ros::WallTimerEvent&) {
 
 bool SkillServer::onList(mlps_msgs::ListSkills::Request&, mlps_msgs::ListSkills::Response& res) {
   std::lock_guard<std::mutex> lock(lib_mutex_);
-  for (int k = 0; k < lib_.size(); ++k) res.skills.push_back(ros_conv::toSkillInfoMsg(lib_.info(k), k));
+  for (int k = 0; k < lib_.size(); ++k)
+    res.skills.push_back(ros_conv::toSkillInfoMsg(lib_.info(k), k));
   return true;
 }
 

@@ -93,7 +93,7 @@ class SkillServer {
   ros::CallbackQueue obs_queue_;
   // Observation state (worker thread only).
   mlps_msgs::Observation::ConstPtr latest_;
-  std::string latest_publisher_;        // caller id of sim_node
+  std::string latest_publisher_;                        // caller id of sim_node
   std::deque<mlps_msgs::Observation::ConstPtr> inbox_;  // not looked at yet, oldest first
   // Goal state (guarded by mutex_).
   std::mutex mutex_;

@@ -22,16 +22,18 @@
 namespace mlps_skills {
 
 struct TrainerNodeConfig {
-  std::string skill_config;           // config/skills/<name>.yaml (mlps_train's format)
-  std::string profile;                // a profile of that file ("" = the file's)
+  std::string skill_config;  // config/skills/<name>.yaml (mlps_train's format)
+  std::string profile;       // a profile of that file ("" = the file's)
   std::vector<std::string> topics{"/sim/transition"};  // [] = bags only
-  std::vector<std::string> bags;      // read first, in order
-  std::string bag_topic = "";         // only this topic of the bags ("" = every Transition topic)
+  std::vector<std::string> bags;                       // read first, in order
+  std::string bag_topic = "";  // only this topic of the bags ("" = every Transition topic)
   std::string out_dir = "/tmp/mlps_trainer";  // <out_dir>/<name> (artifact), checkpoint/
-  int artifact_every = 1;             // rounds between artifact + checkpoint writes
-  int max_rounds = 0;                 // stop after this many rounds (0: run until shutdown)
-  std::string bounds = "meta_test";   // meta_test (Sec. 3.2, in-process rollouts) | prior (+-bounds_sigma)
-  unsigned long task_seed = 1000;     // the collectors' task_seed: task id i = sample(Rng(task_seed + i))
+  int artifact_every = 1;                     // rounds between artifact + checkpoint writes
+  int max_rounds = 0;                         // stop after this many rounds (0: run until shutdown)
+  std::string bounds =
+      "meta_test";  // meta_test (Sec. 3.2, in-process rollouts) | prior (+-bounds_sigma)
+  unsigned long task_seed =
+      1000;  // the collectors' task_seed: task id i = sample(Rng(task_seed + i))
   StreamTrainerConfig stream;
 };
 // Keys: the above and StreamTrainerConfig's. Throws ConfigError.

@@ -26,7 +26,8 @@ const std::string& skillBaseDir() { return baseDir(); }
 
 ArtifactStamp artifactStamp(const std::string& dir) {
   ArtifactStamp s;
-  struct stat d {}, w {};
+  struct stat d {
+  }, w{};
   // The directory inode changes at every saveArtifact (rename of a fresh directory); the
   // weights' size and mtime catch an artifact edited in place.
   if (::stat(dir.c_str(), &d) != 0) return s;
@@ -39,7 +40,8 @@ ArtifactStamp artifactStamp(const std::string& dir) {
 }
 
 LearnedSkill::LearnedSkill(const LearnedSkillConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
-  if (cfg_.artifact.empty()) throw std::invalid_argument("learned skill: no artifact directory given");
+  if (cfg_.artifact.empty())
+    throw std::invalid_argument("learned skill: no artifact directory given");
   if (cfg_.duration < 0)
     throw std::invalid_argument("learned skill: duration " + std::to_string(cfg_.duration) +
                                 " must be >= 0 (0: the artifact's)");
@@ -56,10 +58,13 @@ LearnedSkill::Loaded LearnedSkill::load() const {
     const std::string who = "reloading skill '" + info_.name + "' from '" + cfg_.artifact + "': ";
     if (l.meta.z_dim != meta_.z_dim || l.meta.action_dim != meta_.action_dim)
       throw ArtifactError(who + "the new artifact has z_dim " + std::to_string(l.meta.z_dim) +
-                          " and action_dim " + std::to_string(l.meta.action_dim) + "; the loaded one " +
-                          std::to_string(meta_.z_dim) + " and " + std::to_string(meta_.action_dim));
-    if (l.meta.policy_inputs != meta_.policy_inputs || l.meta.observation.size() != meta_.observation.size())
-      throw ArtifactError(who + "the new artifact reads other observation entries (policy_inputs "
+                          " and action_dim " + std::to_string(l.meta.action_dim) +
+                          "; the loaded one " + std::to_string(meta_.z_dim) + " and " +
+                          std::to_string(meta_.action_dim));
+    if (l.meta.policy_inputs != meta_.policy_inputs ||
+        l.meta.observation.size() != meta_.observation.size())
+      throw ArtifactError(who +
+                          "the new artifact reads other observation entries (policy_inputs "
                           "or layout changed)");
   }
   return l;
@@ -91,8 +96,8 @@ void LearnedSkill::bind(const mlps_sim::ObsLayout& layout) {
       throw std::invalid_argument("skill '" + info_.name + "': observation entry '" + name +
                                   "' has size " + std::to_string(e.size) + " in the env but " +
                                   std::to_string(it == meta_.observation.end() ? 0 : it->size) +
-                                  " in the artifact (trained on robot " + meta_.robot + ", family " +
-                                  meta_.family + ")");
+                                  " in the artifact (trained on robot " + meta_.robot +
+                                  ", family " + meta_.family + ")");
     for (int i = 0; i < e.size; ++i) idx.push_back(e.start + i);
   }
   obs_idx_ = std::move(idx);
@@ -178,7 +183,8 @@ std::unique_ptr<Skill> makeLearnedSkill(const mlps_sim::ConfigReader& r) {
   }
 }
 
-std::vector<std::string> artifactDirs(const std::string& dir, const std::vector<std::string>& order) {
+std::vector<std::string> artifactDirs(const std::string& dir,
+                                      const std::vector<std::string>& order) {
   if (!fs::is_directory(dir))
     throw std::invalid_argument("skill directory '" + dir + "' does not exist");
   std::vector<std::string> out;
@@ -200,7 +206,8 @@ std::vector<std::string> artifactDirs(const std::string& dir, const std::vector<
   }
   std::sort(out.begin(), out.end());
   if (out.empty())
-    throw std::invalid_argument("skill directory '" + dir + "' holds no artifact (no */skill.yaml)");
+    throw std::invalid_argument("skill directory '" + dir +
+                                "' holds no artifact (no */skill.yaml)");
   return out;
 }
 

@@ -21,7 +21,7 @@ __attribute__((target("avx2,fma"))) inline float hsum(__m256 v) {
 // y = W x + b for W [out, in_pad] row-major, four rows at a time with 8-wide FMA accumulators.
 // Compiled for AVX2+FMA regardless of the build's -march and only called when the CPU has them.
 __attribute__((target("avx2,fma"))) void linearAvx2(const float* w, const float* b, int out,
-                                                   int in_pad, const float* x, float* y) {
+                                                    int in_pad, const float* x, float* y) {
   int r = 0;
   for (; r + 4 <= out; r += 4) {
     const float* w0 = w + static_cast<size_t>(r) * in_pad;
@@ -41,7 +41,8 @@ __attribute__((target("avx2,fma"))) void linearAvx2(const float* w, const float*
   for (; r < out; ++r) {
     const float* wr = w + static_cast<size_t>(r) * in_pad;
     __m256 a = _mm256_setzero_ps();
-    for (int c = 0; c < in_pad; c += 8) a = _mm256_fmadd_ps(_mm256_loadu_ps(wr + c), _mm256_loadu_ps(x + c), a);
+    for (int c = 0; c < in_pad; c += 8)
+      a = _mm256_fmadd_ps(_mm256_loadu_ps(wr + c), _mm256_loadu_ps(x + c), a);
     y[r] = b[r] + hsum(a);
   }
 }
@@ -51,9 +52,9 @@ using LinearParams = std::pair<EigenTanhGaussianPolicy::RowMatrix, Eigen::Vector
 LinearParams readLinear(const WeightFile& w, const std::string& name, int64_t in) {
   const auto& wt = w.get(name + ".weight");
   if (wt.shape.size() != 2 || (in >= 0 && wt.shape[1] != in))
-    throw WeightFileError("weight tensor '" + name + ".weight' has shape " +
-                          shapeString(wt.shape) + ", expected [out, " +
-                          (in >= 0 ? std::to_string(in) : std::string("in")) + "]");
+    throw WeightFileError("weight tensor '" + name + ".weight' has shape " + shapeString(wt.shape) +
+                          ", expected [out, " + (in >= 0 ? std::to_string(in) : std::string("in")) +
+                          "]");
   const int64_t out = wt.shape[0];
   const auto& bt = w.get(name + ".bias", {out});
   LinearParams l;
@@ -81,8 +82,10 @@ EigenTanhGaussianPolicy::EigenTanhGaussianPolicy(const WeightFile& weights,
     indices[std::stol(idx)] = trunk + idx;
   }
   if (indices.empty())
-    throw WeightFileError("weight tensor '" + trunk + "0.weight' is missing (no hidden layers "
-                          "under '" + trunk + "')");
+    throw WeightFileError("weight tensor '" + trunk +
+                          "0.weight' is missing (no hidden layers "
+                          "under '" +
+                          trunk + "')");
   const auto& om = weights.get(prefix + "obs_mean");
   if (om.shape.size() != 1)
     throw WeightFileError("weight tensor '" + prefix + "obs_mean' has shape " +

@@ -32,10 +32,9 @@ void validateInfo(const SkillInfo& info) {
   for (int i = 0; i < info.z_dim; ++i) {
     if (!(info.z_lower[i] <= info.z_upper[i]) || !std::isfinite(info.z_lower[i]) ||
         !std::isfinite(info.z_upper[i])) {
-      throw std::invalid_argument(who + "bounds of z[" + std::to_string(i) + "] are [" +
-                                  std::to_string(info.z_lower[i]) + ", " +
-                                  std::to_string(info.z_upper[i]) +
-                                  "]; need finite lower <= upper");
+      throw std::invalid_argument(
+          who + "bounds of z[" + std::to_string(i) + "] are [" + std::to_string(info.z_lower[i]) +
+          ", " + std::to_string(info.z_upper[i]) + "]; need finite lower <= upper");
     }
   }
   if (info.duration < 1) {

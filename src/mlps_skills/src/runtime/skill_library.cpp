@@ -65,8 +65,8 @@ const Skill& SkillLibrary::at(int k) const {
 int SkillLibrary::index(const std::string& name) const {
   for (int k = 0; k < size(); ++k)
     if (skills_[k]->info().name == name) return k;
-  throw std::invalid_argument("no skill named '" + name + "'; skills: " +
-                              mlps_sim::joinStrings(names()));
+  throw std::invalid_argument("no skill named '" + name +
+                              "'; skills: " + mlps_sim::joinStrings(names()));
 }
 
 std::vector<std::string> SkillLibrary::names() const {

@@ -9,12 +9,18 @@ namespace mlps_skills {
 
 const char* toString(SkillOutcome o) {
   switch (o) {
-    case SkillOutcome::Succeeded: return "SUCCEEDED";
-    case SkillOutcome::TimedOut: return "TIMED_OUT";
-    case SkillOutcome::Failed: return "FAILED";
-    case SkillOutcome::Preempted: return "PREEMPTED";
-    case SkillOutcome::Rejected: return "REJECTED";
-    case SkillOutcome::Aborted: return "ABORTED";
+    case SkillOutcome::Succeeded:
+      return "SUCCEEDED";
+    case SkillOutcome::TimedOut:
+      return "TIMED_OUT";
+    case SkillOutcome::Failed:
+      return "FAILED";
+    case SkillOutcome::Preempted:
+      return "PREEMPTED";
+    case SkillOutcome::Rejected:
+      return "REJECTED";
+    case SkillOutcome::Aborted:
+      return "ABORTED";
   }
   return "?";
 }
@@ -48,13 +54,14 @@ CheckedGoal reject(std::string msg) {
 
 }  // namespace
 
-CheckedGoal checkGoal(const SkillLibrary& lib, const GoalRequest& goal, const SkillRunnerConfig& cfg,
-                      const std::string& expected_name) {
+CheckedGoal checkGoal(const SkillLibrary& lib, const GoalRequest& goal,
+                      const SkillRunnerConfig& cfg, const std::string& expected_name) {
   int k = -1;
   if (!expected_name.empty()) {
     if (!goal.skill.empty() && goal.skill != expected_name)
       return reject("goal names skill '" + goal.skill + "' but this action server runs '" +
-                    expected_name + "' (leave skill empty or send it to /skills/" + goal.skill + ")");
+                    expected_name + "' (leave skill empty or send it to /skills/" + goal.skill +
+                    ")");
     try {
       k = lib.index(expected_name);
     } catch (const std::exception& e) {
@@ -69,7 +76,8 @@ CheckedGoal checkGoal(const SkillLibrary& lib, const GoalRequest& goal, const Sk
   } else {
     if (goal.k < 0 || goal.k >= lib.size())
       return reject("unknown skill k = " + std::to_string(goal.k) + "; expected 0.." +
-                    std::to_string(lib.size() - 1) + " (" + mlps_sim::joinStrings(lib.names()) + ")");
+                    std::to_string(lib.size() - 1) + " (" + mlps_sim::joinStrings(lib.names()) +
+                    ")");
     k = goal.k;
   }
   const SkillInfo& info = lib.info(k);
@@ -118,7 +126,8 @@ RunStatus SkillRun::finish(SkillOutcome o, const std::string& msg) {
   return status_;
 }
 
-RunStatus SkillRun::start(const std::vector<double>& obs, bool episode_done, const std::string& reason) {
+RunStatus SkillRun::start(const std::vector<double>& obs, bool episode_done,
+                          const std::string& reason) {
   if (episode_done)
     return finish(SkillOutcome::Failed, "the episode had already ended (" +
                                             (reason.empty() ? std::string("done") : reason) +
@@ -146,10 +155,11 @@ RunStatus SkillRun::observe(const ObservedStep& s) {
   const std::string after = " after " + std::to_string(steps_) + " steps";
   if (skill_.finished(s.obs, r)) return finish(SkillOutcome::Succeeded, "subtask done" + after);
   if (s.done)
-    return finish(SkillOutcome::Failed, "episode ended (" + (s.reason.empty() ? "done" : s.reason) +
-                                            ")" + after);
+    return finish(SkillOutcome::Failed,
+                  "episode ended (" + (s.reason.empty() ? "done" : s.reason) + ")" + after);
   if (steps_ >= goal_.max_steps)
-    return finish(SkillOutcome::TimedOut, "step limit " + std::to_string(goal_.max_steps) + " reached");
+    return finish(SkillOutcome::TimedOut,
+                  "step limit " + std::to_string(goal_.max_steps) + " reached");
   try {
     skill_.act(s.obs, action_);
   } catch (const std::exception& e) {

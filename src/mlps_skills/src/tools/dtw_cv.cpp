@@ -20,13 +20,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "mlps_sim/common/command_line.h"
+#include "mlps_sim/common/threads.h"
+#include "mlps_skills/analysis/distance_cv.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
-#include "mlps_sim/common/command_line.h"
-#include "mlps_skills/analysis/distance_cv.h"
 #include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/mlps_config.h"
-#include "mlps_sim/common/threads.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
@@ -51,9 +51,10 @@ int main(int argc, char** argv) {
   int n_tasks = 5, episodes = 5;
   bool all_episodes = false;
   long seed = 12345;
-  mlps_sim::CommandLine cli("dtw_cv",
-                  "usage: dtw_cv --artifact DIR [--config skill.yaml] [--tasks N >= 2] "
-                  "[--episodes M >= 2] [--seed S >= 0] [--out pairs.csv] [--all-episodes]");
+  mlps_sim::CommandLine cli(
+      "dtw_cv",
+      "usage: dtw_cv --artifact DIR [--config skill.yaml] [--tasks N >= 2] "
+      "[--episodes M >= 2] [--seed S >= 0] [--out pairs.csv] [--all-episodes]");
   cli.text("--artifact", &dir, /*required=*/true);
   cli.text("--config", &config);
   cli.number("--tasks", &n_tasks, 2);

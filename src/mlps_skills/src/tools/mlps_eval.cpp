@@ -15,12 +15,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "mlps_skills/artifacts/artifact.h"
-#include "mlps_skills/artifacts/artifact_tools.h"
 #include "mlps_sim/common/command_line.h"
-#include "mlps_skills/learning/meta_test.h"
 #include "mlps_sim/common/threads.h"
 #include "mlps_skills/analysis/z_sweep.h"
+#include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_skills/learning/meta_test.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
 
@@ -31,11 +31,12 @@ int main(int argc, char** argv) {
   double percent = -1;
   long seed = 12345;
   bool bounds = false, write_bounds = false;
-  mlps_sim::CommandLine cli("mlps_eval",
-                  "usage: mlps_eval --artifact DIR [--tasks N >= 0] [--seed S >= 0] "
-                  "[--episodes K >= 1] [--bounds] [--repeats R >= 1] [--percent T in [1, 100]] "
-                  "[--z-csv FILE] [--write-bounds] [--sweep G >= 0]\n"
-                  "  --tasks 0: as many as the run's training tasks");
+  mlps_sim::CommandLine cli(
+      "mlps_eval",
+      "usage: mlps_eval --artifact DIR [--tasks N >= 0] [--seed S >= 0] "
+      "[--episodes K >= 1] [--bounds] [--repeats R >= 1] [--percent T in [1, 100]] "
+      "[--z-csv FILE] [--write-bounds] [--sweep G >= 0]\n"
+      "  --tasks 0: as many as the run's training tasks");
   cli.text("--artifact", &dir, /*required=*/true);
   cli.number("--tasks", &tasks, 0);
   cli.number("--seed", &seed, 0L);

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "../rank_correlation.h"
-#include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_skills/learning/mlps_trainer.h"
 
 namespace mlps_skills {
 namespace {

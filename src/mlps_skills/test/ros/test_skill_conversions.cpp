@@ -9,12 +9,14 @@ namespace {
 using mlps_sim::ConfigReader;
 
 TEST(SkillServerConfig, ReadsSkillsOrADirectoryAndRejectsUnknownKeys) {
-  auto c = ros_conv::readSkillServerConfig(ConfigReader::fromString(
-      "{sim: /robot1/sim, skills: [{name: go, kind: scripted, controller: waypoint}], feedback_every: 3}"));
+  auto c = ros_conv::readSkillServerConfig(
+      ConfigReader::fromString("{sim: /robot1/sim, skills: [{name: go, kind: scripted, controller: "
+                               "waypoint}], feedback_every: 3}"));
   EXPECT_EQ(c.sim, "/robot1/sim");
   EXPECT_EQ(c.runner.feedback_every, 3);
   EXPECT_EQ(ros_conv::makeLibrary(c).names(), std::vector<std::string>{"go"});
-  c = ros_conv::readSkillServerConfig(ConfigReader::fromString("{skills: [{name: a}], skill_dir: /x}"));
+  c = ros_conv::readSkillServerConfig(
+      ConfigReader::fromString("{skills: [{name: a}], skill_dir: /x}"));
   EXPECT_FALSE(c.skills);  // the directory replaces the list
   EXPECT_EQ(c.skill_dir, "/x");
   try {

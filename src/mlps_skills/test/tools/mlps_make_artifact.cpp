@@ -32,18 +32,29 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "--sim-config") sim_config = value();
-      else if (a == "--out") out = value();
-      else if (a == "--name") spec.name = value();
-      else if (a == "--z-dim") spec.z_dim = std::stoi(value());
-      else if (a == "--bias") spec.action_bias = numbers(value());
-      else if (a == "--gain") spec.z_gain = std::stod(value());
-      else if (a == "--duration") spec.duration = std::stoi(value());
-      else if (a == "--hidden") spec.padding_hidden = std::stoi(value());
-      else if (a == "--layers") spec.hidden_layers = std::stoi(value());
-      else throw std::invalid_argument("unknown option '" + a + "'");
+      if (a == "--sim-config")
+        sim_config = value();
+      else if (a == "--out")
+        out = value();
+      else if (a == "--name")
+        spec.name = value();
+      else if (a == "--z-dim")
+        spec.z_dim = std::stoi(value());
+      else if (a == "--bias")
+        spec.action_bias = numbers(value());
+      else if (a == "--gain")
+        spec.z_gain = std::stod(value());
+      else if (a == "--duration")
+        spec.duration = std::stoi(value());
+      else if (a == "--hidden")
+        spec.padding_hidden = std::stoi(value());
+      else if (a == "--layers")
+        spec.hidden_layers = std::stoi(value());
+      else
+        throw std::invalid_argument("unknown option '" + a + "'");
     }
-    if (sim_config.empty() || out.empty()) throw std::invalid_argument("--sim-config and --out are required");
+    if (sim_config.empty() || out.empty())
+      throw std::invalid_argument("--sim-config and --out are required");
     const auto cfg = mlps_sim::loadSimConfigFile(sim_config);
     auto env = mlps_sim::makeSimEnv(cfg);
     env->reset(mlps_sim::initialTaskParams(cfg, env->family()), 0);

@@ -8,8 +8,8 @@
 namespace mlps_sim {
 
 struct BoxConfig {
-  double midlane = 10.0;       // centre of the gap
-  double length = 18.0;        // goal at (0, length)
+  double midlane = 10.0;  // centre of the gap
+  double length = 18.0;   // goal at (0, length)
   // The box is square in y-z, so it fills the gap flush whether it slides in or tips in on its
   // face; the gap is longer than that square's diagonal (so it cannot wedge) and too long for a
   // point robot at full speed to jump.
@@ -20,14 +20,14 @@ struct BoxConfig {
   // contact, a free box yaws away and jams; in the chute it cannot turn (its x-y diagonal is
   // wider than the passage).
   double chute_start = 4.0;
-  double box_width = 2.2;      // x extent
-  double box_length = 1.3;     // y extent
+  double box_width = 2.2;   // x extent
+  double box_length = 1.3;  // y extent
   double box_height = 1.3;
-  double box_x = 0.0;          // barrier-local start of the box centre
+  double box_x = 0.0;  // barrier-local start of the box centre
   double box_y = 6.0;
   double box_mass = 0.5;
-  double box_friction = 1.0;   // MuJoCo takes the larger of box and floor (1.0) friction
-  double box_bonus = 10.0;     // dense reward when the box drops into the gap
+  double box_friction = 1.0;  // MuJoCo takes the larger of box and floor (1.0) friction
+  double box_bonus = 10.0;    // dense reward when the box drops into the gap
   double goal_bonus = 20.0;
 };
 BoxConfig readBoxConfig(const ConfigReader& r, const CorridorConfig& corridor);

@@ -10,11 +10,11 @@ namespace mlps_sim {
 
 struct BridgeConfig {
   double midlane = 10.0;
-  double length = 26.0;        // goal at (0, length)
-  double chasm_length = 8.0;   // the chasm spans midlane +- chasm_length / 2 along y
+  double length = 26.0;       // goal at (0, length)
+  double chasm_length = 8.0;  // the chasm spans midlane +- chasm_length / 2 along y
   double bridge_width = 3.0;
-  double bridge_x = 0.0;       // bridge centre line
-  double drift_scale = 0.5;    // drift speed (m/s) per unit of the hidden wind parameter
+  double bridge_x = 0.0;     // bridge centre line
+  double drift_scale = 0.5;  // drift speed (m/s) per unit of the hidden wind parameter
   double goal_bonus = 20.0;
 };
 BridgeConfig readBridgeConfig(const ConfigReader& r, const CorridorConfig& corridor);

@@ -14,8 +14,8 @@ struct CoffeePullConfig {
   // Where the mug starts: under the machine's spout, wherever a push left it (push's goal range;
   // the machine stands at spout - spout_offset_y). Part of the task, like the goal.
   Eigen::Vector2d spout_x{-0.1, 0.1}, spout_y{0.70, 0.79};
-  double mug_noise = 0.05;  // uniform +- on the mug start around the spout (a push succeeds
-                            // within mug_success 0.07 of its goal)
+  double mug_noise = 0.05;      // uniform +- on the mug start around the spout (a push succeeds
+                                // within mug_success 0.07 of its goal)
   double min_separation = 0.1;  // mug start at least this far from the goal (x, y)
   bool observe_goal = false;
 };

@@ -7,7 +7,8 @@
 namespace mlps_sim {
 
 struct CoffeePushConfig {
-  // Cover make_coffee's and coffee_smooth's push goals and mug starts (config/families/coffee_push.yaml).
+  // Cover make_coffee's and coffee_smooth's push goals and mug starts
+  // (config/families/coffee_push.yaml).
   Eigen::Vector2d goal_x{-0.1, 0.1}, goal_y{0.70, 0.79};
   Eigen::Vector2d mug_x{-0.17, 0.17}, mug_y{0.50, 0.71};
   double min_separation = 0.15;  // mug start at least this far from the goal (x, y)

@@ -17,18 +17,18 @@ struct CoffeeSceneConfig {
   double mug_radius = 0.03;
   double mug_half_height = 0.035;  // the mug's centre rests at this height
   double mug_mass = 0.25;
-  double friction = 0.5;           // mug and table
-  double spout_offset_y = -0.22;   // mug place (and button) relative to the machine
+  double friction = 0.5;          // mug and table
+  double spout_offset_y = -0.22;  // mug place (and button) relative to the machine
   double button_height = 0.3;
   double button_travel = 0.03;     // slide range (MetaWorld's max_dist)
   double button_stiffness = 50.0;  // N/m, returns the button when released
   double button_damping = 2.0;
-  double press_threshold = 0.02;   // the button counts as pressed past this travel
+  double press_threshold = 0.02;             // the button counts as pressed past this travel
   Eigen::Vector3d hand_home{0.0, 0.4, 0.2};  // MetaWorld's hand_init_pos; `return` goes here
-  double above_mug = 0.12;         // push / pull start the hand this high above the mug centre
-                                   // (low enough that the palm clears the machine head)
-  double mug_success = 0.07;       // push / pull: mug within this of the goal (MetaWorld)
-  double hand_success = 0.05;      // reach / return: hand within this of the target
+  double above_mug = 0.12;     // push / pull start the hand this high above the mug centre
+                               // (low enough that the palm clears the machine head)
+  double mug_success = 0.07;   // push / pull: mug within this of the goal (MetaWorld)
+  double hand_success = 0.05;  // reach / return: hand within this of the target
 };
 CoffeeSceneConfig readCoffeeSceneConfig(const ConfigReader& r);
 
@@ -51,7 +51,7 @@ struct CoffeeState {
   Eigen::Vector4d mug_quat;
   double opening = 1.0, grip_effort = 0.0;
   Eigen::Vector3d button = Eigen::Vector3d::Zero();  // current button tip position
-  double button_depth = 0.0;                          // travel along +y from rest
+  double button_depth = 0.0;                         // travel along +y from rest
 };
 
 // Ids of the coffee bodies in a compiled scene, and access to their state.

@@ -75,7 +75,8 @@ class HandToTarget : public CoffeeSubtask {
 };
 
 // Builds a subtask by kind; `goal` is used by push and pull only.
-std::unique_ptr<CoffeeSubtask> makeCoffeeSubtask(const std::string& kind, const Eigen::Vector3d& goal,
+std::unique_ptr<CoffeeSubtask> makeCoffeeSubtask(const std::string& kind,
+                                                 const Eigen::Vector3d& goal,
                                                  const CoffeeSceneConfig& cfg);
 
 enum class CoffeeReward { Dense, Sparse, DenseAndSparse };

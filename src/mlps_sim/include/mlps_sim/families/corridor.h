@@ -12,7 +12,7 @@
 namespace mlps_sim {
 
 struct CorridorConfig {
-  double half_width = 12.0;      // corridor spans x in [-half_width, half_width]
+  double half_width = 12.0;  // corridor spans x in [-half_width, half_width]
   double wall_height = 1.0;
   double wall_thickness = 0.25;  // half thickness
   double goal_radius = 1.0;      // reaching a goal = planar distance <= this

@@ -9,8 +9,8 @@ namespace mlps_sim {
 
 struct GatherConfig {
   double midlane = 8.0;
-  double length = 16.0;      // goal at (0, length)
-  double coin1_y = 5.0;      // barrier-local y of the coins
+  double length = 16.0;  // goal at (0, length)
+  double coin1_y = 5.0;  // barrier-local y of the coins
   double coin2_y = 11.0;
   double coin_radius = 1.0;  // gathered when the base is this close (planar)
   double coin_bonus = 10.0;

@@ -35,7 +35,8 @@ class DoorwayBarrier : public Barrier {
 
 class GoalFamily : public TaskFamily {
  public:
-  GoalFamily(DoorwayConfig cfg, CorridorConfig corridor, int horizon, double door_lo, double door_hi);
+  GoalFamily(DoorwayConfig cfg, CorridorConfig corridor, int horizon, double door_lo,
+             double door_hi);
   static std::unique_ptr<TaskFamily> create(const ConfigReader& cfg);
   std::string name() const override { return "goal"; }
   const ParamSpec& paramSpec() const override { return spec_; }

@@ -11,7 +11,7 @@ struct GripperConfig {
   double action_scale = 0.01;  // m of mocap motion per unit action per control step
   Eigen::Vector3d workspace_low{-0.5, 0.35, 0.02};
   Eigen::Vector3d workspace_high{0.5, 1.0, 0.5};
-  double reset_noise = 0.0;    // uniform +- noise on the start xyz (MetaWorld: none)
+  double reset_noise = 0.0;  // uniform +- noise on the start xyz (MetaWorld: none)
 };
 GripperConfig readGripperConfig(const ConfigReader& r);
 

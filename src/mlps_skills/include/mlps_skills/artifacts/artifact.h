@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "mlps_sim/observation.h"
-#include "mlps_skills/learning/bounds.h"
 #include "mlps_skills/artifacts/weights.h"
+#include "mlps_skills/learning/bounds.h"
 
 namespace mlps_skills {
 

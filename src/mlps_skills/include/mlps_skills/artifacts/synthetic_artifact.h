@@ -15,7 +15,7 @@ namespace mlps_skills {
 
 struct SyntheticArtifactSpec {
   std::string name = "synthetic", robot = "point", family = "goal";
-  mlps_sim::ObsLayout layout;          // the env's observation layout
+  mlps_sim::ObsLayout layout;              // the env's observation layout
   std::vector<std::string> policy_inputs;  // default: every layout entry
   int action_dim = 2;
   int z_dim = 2;

@@ -10,9 +10,9 @@
 #include "mlps_sim/env.h"
 #include "mlps_skills/learning/bounds.h"
 #include "mlps_skills/learning/encoder.h"
-#include "mlps_skills/mlps_config.h"
 #include "mlps_skills/learning/replay_buffer.h"
 #include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {
 

@@ -17,14 +17,14 @@
 
 #include "mlps_sim/env.h"
 #include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/weights.h"
 #include "mlps_skills/learning/encoder.h"
 #include "mlps_skills/learning/losses.h"
 #include "mlps_skills/learning/meta_test.h"
-#include "mlps_skills/mlps_config.h"
 #include "mlps_skills/learning/replay_buffer.h"
 #include "mlps_skills/learning/rollout.h"
 #include "mlps_skills/learning/sac.h"
-#include "mlps_skills/artifacts/weights.h"
+#include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {
 

@@ -79,7 +79,7 @@ class TaskReplay {
   // The newest successful trajectories (up to max_successes), kept even after overwrite.
   const std::deque<TrajectoryRecord>& successes() const { return successes_; }
   bool hasSuccess() const { return !successes_.empty(); }
-  int64_t numSuccesses() const { return num_successes_; }  // ever closed with success
+  int64_t numSuccesses() const { return num_successes_; }        // ever closed with success
   int64_t numTrajectories() const { return num_trajectories_; }  // ever closed
   const TrajectoryRecord& sampleSuccess(std::mt19937_64& rng) const;
   const TrajectoryRecord& sampleTrajectory(std::mt19937_64& rng) const;
@@ -116,7 +116,8 @@ class MultiTaskReplay {
 
   MultiTaskReplay() = default;
   MultiTaskReplay(int num_tasks, int obs_dim, int action_dim, int64_t rl_capacity,
-                  int64_t encoder_capacity, std::vector<int> traj_dims = {}, int max_successes = 16);
+                  int64_t encoder_capacity, std::vector<int> traj_dims = {},
+                  int max_successes = 16);
 
   int numTasks() const { return static_cast<int>(rl_.size()); }
   TaskReplay& rl(int task);

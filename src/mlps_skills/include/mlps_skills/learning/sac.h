@@ -17,8 +17,8 @@ struct SacConfig {
   std::vector<int> hidden{300, 300};
   double lr = 3e-4;
   double discount = 0.99;
-  double tau = 0.005;          // target V EMA rate
-  double reward_scale = 5.0;   // PEARL's fixed scale (entropy weight = 1 / reward_scale)
+  double tau = 0.005;         // target V EMA rate
+  double reward_scale = 5.0;  // PEARL's fixed scale (entropy weight = 1 / reward_scale)
   double policy_mean_reg = 1e-3;
   double policy_std_reg = 1e-3;
 };

@@ -14,16 +14,16 @@
 #include <string>
 #include <vector>
 
-#include "mlps_skills/mlps_config.h"
 #include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_skills/learning/replay_buffer.h"
+#include "mlps_skills/mlps_config.h"
 
 namespace mlps_skills {
 
 struct StreamTrainerConfig {
-  int updates_per_round = 100;       // gradient steps per round
+  int updates_per_round = 100;         // gradient steps per round
   int min_transitions_per_task = 200;  // every task needs this many before training starts
-  double bounds_sigma = 2.0;         // artifact bounds: [-s, s] per dim of the N(0, I) prior
+  double bounds_sigma = 2.0;           // artifact bounds: [-s, s] per dim of the N(0, I) prior
 };
 // Keys: updates_per_round, min_transitions_per_task, bounds_sigma.
 StreamTrainerConfig readStreamTrainerConfig(const mlps_sim::ConfigReader& r);
@@ -32,9 +32,9 @@ struct StreamTransition {
   int task = 0;
   std::vector<double> obs, action, next_obs;
   double reward = 0.0;
-  bool done = false;     // the episode ended here
+  bool done = false;  // the episode ended here
   bool success = false;
-  std::string reason;    // "timeout" = truncated at the horizon (bootstrapped through)
+  std::string reason;  // "timeout" = truncated at the horizon (bootstrapped through)
 };
 
 class StreamTrainer {

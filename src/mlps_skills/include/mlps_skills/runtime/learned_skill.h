@@ -20,11 +20,11 @@
 namespace mlps_skills {
 
 struct LearnedSkillConfig {
-  std::string name;         // default: the artifact's name
-  std::string artifact;     // artifact directory
-  int duration = 0;         // 0: the artifact's duration
+  std::string name;           // default: the artifact's name
+  std::string artifact;       // artifact directory
+  int duration = 0;           // 0: the artifact's duration
   bool deterministic = true;  // tanh(mean) (deployment); false samples (exploration)
-  std::uint64_t seed = 0;   // for stochastic actions
+  std::uint64_t seed = 0;     // for stochastic actions
 };
 
 // Identity of the files of an artifact on disk (saveArtifact replaces the directory, so a new
@@ -98,7 +98,8 @@ const std::string& skillBaseDir();
 // Every artifact directory (one holding skill.yaml) directly under `dir`, in `order` when given
 // (names of sub-directories; all must exist), else sorted by name. That order defines k.
 // Throws std::invalid_argument naming a missing entry or an empty directory.
-std::vector<std::string> artifactDirs(const std::string& dir, const std::vector<std::string>& order = {});
+std::vector<std::string> artifactDirs(const std::string& dir,
+                                      const std::vector<std::string>& order = {});
 
 class SkillLibrary;
 // A library of LearnedSkills, one per artifactDirs(dir, order) entry, k in that order.

@@ -26,7 +26,7 @@ struct SkillInfo {
   int z_dim = 0;                // 0 for a discrete skill
   std::vector<double> z_lower;  // per-dimension bounds of z (the t% central range for MLPS skills)
   std::vector<double> z_upper;
-  int duration = 100;           // T: low-level steps per call at most
+  int duration = 100;  // T: low-level steps per call at most
 };
 
 class Skill {

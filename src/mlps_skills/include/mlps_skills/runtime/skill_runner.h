@@ -15,18 +15,25 @@
 namespace mlps_skills {
 
 // The values of mlps_msgs/ExecuteSkillResult's outcome constants.
-enum class SkillOutcome { Succeeded = 0, TimedOut = 1, Failed = 2, Preempted = 3, Rejected = 4, Aborted = 5 };
+enum class SkillOutcome {
+  Succeeded = 0,
+  TimedOut = 1,
+  Failed = 2,
+  Preempted = 3,
+  Rejected = 4,
+  Aborted = 5
+};
 const char* toString(SkillOutcome o);
 
 struct SkillRunnerConfig {
-  int feedback_every = 10;      // steps between feedback messages (>= 1)
-  bool clip_z = true;           // z outside the bounds: clipped (true) or rejected (false)
-  int max_steps_limit = 100000; // a goal's max_steps above this is rejected
-  double sim_wait = 5.0;        // s to wait for sim_node before a goal ends ABORTED
-  double step_timeout = 2.0;    // s to wait for the observation of a command (lockstep)
-  bool reset_if_done = false;   // goal on an ended episode: call ~reset first (else FAILED)
-  double done_grace = 0.2;      // s to wait for a newer observation (a ~reset just before the
-                                // goal, still in flight) before a goal on an ended episode FAILS
+  int feedback_every = 10;        // steps between feedback messages (>= 1)
+  bool clip_z = true;             // z outside the bounds: clipped (true) or rejected (false)
+  int max_steps_limit = 100000;   // a goal's max_steps above this is rejected
+  double sim_wait = 5.0;          // s to wait for sim_node before a goal ends ABORTED
+  double step_timeout = 2.0;      // s to wait for the observation of a command (lockstep)
+  bool reset_if_done = false;     // goal on an ended episode: call ~reset first (else FAILED)
+  double done_grace = 0.2;        // s to wait for a newer observation (a ~reset just before the
+                                  // goal, still in flight) before a goal on an ended episode FAILS
   std::string mode = "lockstep";  // lockstep | realtime (how sim_node steps)
 };
 // Keys: feedback_every, clip_z, max_steps_limit, sim_wait, step_timeout, reset_if_done,
@@ -51,8 +58,8 @@ struct CheckedGoal {
 
 // `expected_name`: the skill an action server is for ("" accepts any: name or k). A goal sent
 // to /skills/<name> may leave skill empty and k anything; if it names a skill, it must match.
-CheckedGoal checkGoal(const SkillLibrary& lib, const GoalRequest& goal, const SkillRunnerConfig& cfg,
-                      const std::string& expected_name = "");
+CheckedGoal checkGoal(const SkillLibrary& lib, const GoalRequest& goal,
+                      const SkillRunnerConfig& cfg, const std::string& expected_name = "");
 
 // One observation as the server sees it (what mlps_msgs/Observation carries).
 struct ObservedStep {
@@ -78,7 +85,8 @@ class SkillRun {
 
   // Begins the call on the first observation (the skill must be bound to its layout: see
   // LayoutBinding). An observation of an ended episode finishes the run as FAILED.
-  RunStatus start(const std::vector<double>& obs, bool episode_done, const std::string& reason = "");
+  RunStatus start(const std::vector<double>& obs, bool episode_done,
+                  const std::string& reason = "");
   // The action for the last observation (valid after start / observe returned not finished).
   const std::vector<double>& action() const { return action_; }
   // The observation that resulted from the last action. Outcome precedence: the skill's own end
