@@ -483,7 +483,7 @@ def pdqn_vs_hps(results, figures):
 
 def dtw_cv(results):
     """DTW vs pointwise Euclidean distance (docs/experiments/dtw_vs_euclidean.md): from the pairs of
-    scripts/dtw_cv.sh (<skill>_s<seed>.csv), per skill, pair kind (same task, neighbour tasks) and
+    docs/experiments/dtw_vs_euclidean.sh (<skill>_s<seed>.csv), per skill, pair kind (same task, neighbour tasks) and
     distance the coefficient of variation std / mean over the pairs of each seed, reported as the
     mean (min-max) over the seeds (dtw_cv's own CV lines, as summary.txt averages them)."""
     for name in ("dtw_cv", "dtw_cv_stepscale"):
@@ -508,7 +508,7 @@ def dtw_cv(results):
 
 def smoothness_10k(results):
     """The smoothness experiment's earlier runs of the paper's HPS on our two-coin 10b-3c at 10k calls
-    (scripts/run_smoothness.sh; docs/experiments/smoothness.md): barriers of each seed's final
+    (docs/experiments/smoothness.sh two_coin; docs/experiments/smoothness.md): barriers of each seed's final
     policy per beta, and each goal skill's mlps_eval (meta-test success, z-sweep coverage)."""
     for name in ("smoothness", "smoothness_stepscale", "smoothness_goal600"):
         d = os.path.join(results, name)

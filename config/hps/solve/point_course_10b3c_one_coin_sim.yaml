@@ -1,6 +1,6 @@
 # sim_node for make demo (launch/solve.launch): the point robot on the paper's Ant-mix course
 # 10b-3c, whose coin barriers are gather-one-coin (config/families/course_10b3c_one_coin.yaml):
-# the task of config/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90.yaml and of the
+# the task of config/hps/point_10b3c_one_coin/base.yaml and of the
 # shipped artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90.
 # Keys: mlps_sim::readSimConfig (as config/sim/*.yaml).
 # Relative config_file paths resolve against config/sim (solve.launch's sim_config_dir).

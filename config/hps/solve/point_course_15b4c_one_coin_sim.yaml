@@ -1,6 +1,6 @@
 # sim_node for DEMO=15b4c scripts/demo.sh (launch/solve.launch): the point robot on the paper's Ant-mix course
 # 15b-4c, whose coin barriers are gather-one-coin (config/families/course_15b4c_one_coin.yaml):
-# the task of config/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle.yaml and of the
+# the task of config/hps/point_15b4c_one_coin_gentle/base.yaml and of the
 # shipped artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle.
 # Keys: mlps_sim::readSimConfig (as config/sim/*.yaml).
 # Relative config_file paths resolve against config/sim (solve.launch's sim_config_dir).

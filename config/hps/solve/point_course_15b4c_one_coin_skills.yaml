@@ -1,5 +1,5 @@
 # skill_server for DEMO=15b4c scripts/demo.sh (launch/solve.launch): the skill list of
-# config/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle.yaml
+# config/hps/point_15b4c_one_coin_gentle/base.yaml
 # (order = k, same durations: box calls of up to 500 steps), which the shipped
 # artifacts/hps/point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle
 # was trained over. Artifact paths are relative to skill_server's config_dir

@@ -1,5 +1,5 @@
 # skill_server for launch/solve.launch: the four scripted point skills of the obstacle course,
-# in the order (= k), with the durations and bounds, of config/hps/point_course_2b_scripted.yaml.
+# in the order (= k), with the durations and bounds, of config/hps/point_2b/base.yaml.
 # hps_node refuses an artifact whose skill list differs from what this server lists.
 # Keys: src/mlps_skills/README.md (skill_server).
 sim: /sim
