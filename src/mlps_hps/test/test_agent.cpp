@@ -6,6 +6,7 @@
 #include "mlps_hps/hps_agent.h"
 #include "mlps_hps/hyar_agent.h"
 #include "mlps_hps/pdqn_agent.h"
+#include "test_helpers.h"
 
 namespace mlps_hps {
 namespace {
@@ -14,17 +15,7 @@ AgentContext context() {
   torch::set_num_threads(1);
   AgentContext c;
   c.state_dim = 2;
-  mlps_skills::SkillInfo a;
-  a.name = "a";
-  a.z_dim = 1;
-  a.z_lower = {-1};
-  a.z_upper = {1};
-  mlps_skills::SkillInfo b = a;
-  b.name = "b";
-  b.z_dim = 2;
-  b.z_lower = {-1, -1};
-  b.z_upper = {1, 1};
-  c.skills = {a, b};
+  c.skills = {test::continuousSkill("a", 1), test::continuousSkill("b", 2)};
   c.seed = 3;
   return c;
 }

@@ -1,4 +1,5 @@
-// Shared by the mlps_hps tests: the 2-door point course with scripted skills.
+// Shared by the mlps_hps tests: the 2-door point course with scripted skills, and skill
+// descriptions for agent tests.
 #pragma once
 
 #include <torch/torch.h>
@@ -9,6 +10,7 @@
 #include "mlps_hps/doors_course.h"
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/tpamdp.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_hps {
 namespace test {
@@ -40,6 +42,16 @@ train: {steps: 1500, start_steps: 128, eval_every: 250, eval_episodes: 2, checkp
 inline Experiment experiment(const std::string& yaml = kTwoDoors) {
   torch::set_num_threads(1);
   return parseExperiment(YAML::Load(yaml), "test");
+}
+
+// A continuous skill with z in [-1, 1]^z_dim, for agents built without skill artifacts.
+inline mlps_skills::SkillInfo continuousSkill(const std::string& name, int z_dim) {
+  mlps_skills::SkillInfo s;
+  s.name = name;
+  s.z_dim = z_dim;
+  s.z_lower.assign(z_dim, -1.0);
+  s.z_upper.assign(z_dim, 1.0);
+  return s;
 }
 
 }  // namespace test

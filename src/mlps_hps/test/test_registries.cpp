@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mlps_hps/agent.h"
+#include "test_helpers.h"
 
 namespace mlps_hps {
 namespace {
@@ -16,21 +17,11 @@ AgentContext context() {
   torch::set_num_threads(1);
   AgentContext c;
   c.state_dim = 3;
-  mlps_skills::SkillInfo a;
-  a.name = "a";
-  a.z_dim = 1;
-  a.z_lower = {-1};
-  a.z_upper = {1};
-  mlps_skills::SkillInfo b = a;
-  b.name = "b";
-  b.z_dim = 2;
-  b.z_lower = {-1, -1};
-  b.z_upper = {1, 1};
   mlps_skills::SkillInfo d;
   d.name = "d";
   d.kind = mlps_skills::SkillKind::Discrete;
   d.z_dim = 0;
-  c.skills = {a, b, d};
+  c.skills = {test::continuousSkill("a", 1), test::continuousSkill("b", 2), d};
   c.seed = 7;
   return c;
 }
