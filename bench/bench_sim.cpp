@@ -6,8 +6,10 @@
 //   BENCH sim.<robot>.env_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
-// and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family):
+// and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family),
+// with the collision culling and without it:
 //   BENCH sim.ant.course_step_time_over_plane <v> ratio   (target <= 1.3)
+//   BENCH sim.ant.course_unculled_step_time_over_plane <v> ratio
 // Not a test: it never fails on a slow figure.
 #include <algorithm>
 #include <chrono>
@@ -31,6 +33,7 @@ struct BenchCase {
   const char* robot;
   const char* family;
   const char* family_yaml;
+  double culling_margin = mlps_sim::CollisionCulling::kDefaultMargin;  // <= 0: off
 };
 
 // The paper's 10b-3c (config/families/course_10b3c_one_coin.yaml) for the Ant's course cost.
@@ -44,6 +47,7 @@ const BenchCase kCases[] = {
     {"gripper", "gripper", "coffee_push", "{}"},
     {"ant_plane", "ant", "forward", "{}"},
     {"ant_course", "ant", "course", kCourse10b3c},
+    {"ant_course_unculled", "ant", "course", kCourse10b3c, 0.0},
 };
 
 constexpr double kSecondsPerCase = 2.0;
@@ -66,6 +70,7 @@ double median(std::vector<double> v) {
 double run(const BenchCase& c) {
   auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"), c.family,
                                mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
+  env->setCollisionCullingMargin(c.culling_margin);
   std::uint64_t seed = 1;
   env->resetSampled(seed);
   // Resets keep the task, so that the compiled model (and the raw mjData for it) stays the same.
@@ -121,5 +126,8 @@ int main() {
   // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
   std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
               step_time["ant_course"] / step_time["ant_plane"]);
+  // The same without the collision culling (collision_culling.h): what the culling saves.
+  std::printf("BENCH sim.ant.course_unculled_step_time_over_plane %.3f ratio\n",
+              step_time["ant_course_unculled"] / step_time["ant_plane"]);
   return 0;
 }

@@ -41,6 +41,11 @@ target_link_libraries(mlps_sim_core PUBLIC mujoco::mujoco yaml-cpp ${CMAKE_DL_LI
 target_compile_options(mlps_sim_core PRIVATE ${MLPS_WARNINGS})
 mlps_check_ros_free(mlps_sim_core)
 
+# episode_digest: one digest of seeded episodes per robot x family, to compare two builds.
+add_executable(episode_digest tools/episode_digest.cpp)
+target_link_libraries(episode_digest mlps_sim_core)
+target_compile_options(episode_digest PRIVATE ${MLPS_WARNINGS})
+
 if(CATKIN_ENABLE_TESTING)
   file(GLOB CORE_TESTS test/test_*.cpp)
   catkin_add_gtest(mlps_sim_core_test ${CORE_TESTS})

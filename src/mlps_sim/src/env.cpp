@@ -31,6 +31,11 @@ double Env::controlDt() const {
   return model_->opt.timestep * robot_->frameSkip();
 }
 
+const CollisionCulling& Env::collisionCulling() const {
+  if (!culling_) throw std::logic_error("Env::collisionCulling before the first reset");
+  return *culling_;
+}
+
 const std::vector<double>& Env::resetSampled(std::uint64_t seed) {
   Rng rng(seed);
   return reset(family_->sample(rng), seed);
@@ -50,10 +55,13 @@ const std::vector<double>& Env::reset(const TaskParams& params, std::uint64_t se
     CachedModel cm;
     cm.model = loadModelFromString(xml_);
     cm.data = makeData(cm.model.get());
+    mj_kinematics(cm.model.get(), cm.data.get());  // places the static geoms (a fresh mjData)
+    cm.culling.bind(cm.model.get(), cm.data.get());
     it = cache_.emplace(xml_, std::move(cm)).first;
   }
   model_ = it->second.model.get();
   data_ = it->second.data.get();
+  culling_ = &it->second.culling;
   robot_->bind(model_);
   task_->bind(model_);
   rng_.seed(seed);
@@ -61,7 +69,12 @@ const std::vector<double>& Env::reset(const TaskParams& params, std::uint64_t se
   robot_->reset(model_, data_, task_->robotStart(), rng_);
   World world{model_, data_, *robot_};
   task_->reset(world, rng_);
+  // Every static geom collides in the reset's own forward pass; the culling then starts from
+  // where the reset put the moving geoms. (An extra mj_kinematics would not do: it renormalises
+  // the free joints' quaternions in qpos, which changes the physics that follows.)
+  culling_->restoreAll(model_);
   mj_forward(model_, data_);
+  culling_->restart(model_, data_, culling_margin_);
   layout_ = task_->observationLayout(*robot_);
   obs_.assign(layout_.size(), 0.0);
   step_ = 0;
@@ -103,6 +116,7 @@ StepResult Env::step(const double* action, std::size_t n) {
   task_->beforeStep(world);
   robot_->applyAction(action, model_, data_);
   for (int w = 0; w < mjNWARNING; ++w) data_->warning[w].number = 0;
+  culling_->update(model_, data_);
   for (int i = 0; i < robot_->frameSkip(); ++i) mj_step(model_, data_);
   ++step_;
 

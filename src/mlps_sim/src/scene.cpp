@@ -60,7 +60,29 @@ const char* shapeName(Shape s) {
 }
 }  // namespace
 
+namespace {
+// A visual-only static primitive as a site: MuJoCo 2.2 pairs every static geom with every moving
+// geom in each collision pass, even a geom that cannot collide, and sites are never paired.
+std::string markerSite(const Primitive& p) {
+  if (p.shape == Shape::Plane)
+    throw std::invalid_argument("primitive '" + p.name + "': a visual-only plane is not supported");
+  std::ostringstream os;
+  os.precision(10);
+  os << "<site name=\"" << p.name << "\" type=\"" << shapeName(p.shape) << "\" size=\"";
+  if (p.shape == Shape::Box)
+    os << p.size.x() << " " << p.size.y() << " " << p.size.z();
+  else if (p.shape == Shape::Sphere)
+    os << p.size.x();
+  else
+    os << p.size.x() << " " << p.size.y();
+  os << "\" rgba=\"" << p.rgba[0] << " " << p.rgba[1] << " " << p.rgba[2] << " " << p.rgba[3]
+     << "\" pos=\"" << p.pos.x() << " " << p.pos.y() << " " << p.pos.z() << "\"/>";
+  return os.str();
+}
+}  // namespace
+
 std::string primitiveToMjcf(const Primitive& p) {
+  if (!p.collides && !p.dynamic) return markerSite(p);
   std::ostringstream os;
   os.precision(10);
   auto geom = [&](bool at_origin) {

@@ -69,6 +69,27 @@ TEST(Registries, EveryRobotUnderEveryFamilyResetsAndSteps) {
   }
 }
 
+// The collision culling (collision_culling.h) is an optimisation only: with it and without it,
+// every robot under every family produces the same episode to the last bit.
+TEST(Registries, CollisionCullingLeavesEveryEpisodeBitIdentical) {
+  for (const auto& robot : robotRegistry().names()) {
+    for (const auto& family : taskFamilyRegistry().names()) {
+      SCOPED_TRACE(robot + " x " + family);
+      auto culled = test::makeEnv(robot, family);
+      auto full = test::makeEnv(robot, family);
+      full->setCollisionCullingMargin(0.0);
+      Trace a = runSeeded(*culled, 11, 60);
+      Trace b = runSeeded(*full, 11, 60);
+      EXPECT_EQ(a.obs, b.obs);
+      EXPECT_EQ(a.rewards, b.rewards);
+      EXPECT_EQ(a.reasons, b.reasons);
+      EXPECT_EQ(culled->collisionCulling().overruns(), 0);
+      EXPECT_EQ(full->collisionCulling().activeStaticGeoms(),
+                full->collisionCulling().staticGeoms());
+    }
+  }
+}
+
 TEST(Registries, TheSameSeedReproducesTheSameEpisode) {
   for (const auto& robot : robotRegistry().names()) {
     for (const auto& family : taskFamilyRegistry().names()) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mlps_sim/collision_culling.h"
 #include "mlps_sim/mujoco_handles.h"
 #include "mlps_sim/robot.h"
 #include "mlps_sim/task.h"
@@ -59,10 +60,17 @@ class Env {
   // The MJCF text of the current scene (for debugging and viewers).
   const std::string& mjcf() const { return xml_; }
 
+  // Static geoms out of every moving geom's reach skip collision tests (collision_culling.h);
+  // physics is unchanged. A margin <= 0 turns it off (for comparisons); applies from the next
+  // reset. The current model's culling, for its counters.
+  void setCollisionCullingMargin(double margin_m) { culling_margin_ = margin_m; }
+  const CollisionCulling& collisionCulling() const;
+
  private:
   struct CachedModel {
     ModelPtr model;
     DataPtr data;
+    CollisionCulling culling;
   };
   void observe();
   bool unstable() const;
@@ -75,6 +83,8 @@ class Env {
   std::string xml_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  CollisionCulling* culling_ = nullptr;
+  double culling_margin_ = CollisionCulling::kDefaultMargin;
   ObsLayout layout_;
   std::vector<double> obs_;
   TaskParams params_;

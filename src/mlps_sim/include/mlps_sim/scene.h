@@ -36,7 +36,7 @@ struct Primitive {
   // x, half y, -), its top at pos.z (planes collide far more cheaply than boxes).
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};
-  bool collides = true;  // false: visual only (coins, goals, door markers)
+  bool collides = true;  // false: visual only (coins, goals, door markers): an MJCF site
   bool dynamic = false;  // true: a free body (box, mug) whose pose is read from mjData
   double mass = 1.0;     // only for dynamic primitives
   double friction = 1.0;
