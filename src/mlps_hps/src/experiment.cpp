@@ -67,7 +67,15 @@ Experiment parseExperiment(const YAML::Node& root_in, const std::string& where) 
     tr.rejectUnknownKeys();
   }
   r.rejectUnknownKeys();
-  if (e.agent["algorithm"]) e.algorithm = e.agent["algorithm"].as<std::string>();
+  if (e.agent["algorithm"]) {
+    if (!e.agent["algorithm"].IsScalar()) {
+      throw mlps_sim::ConfigError("config key 'agent.algorithm': a " +
+                                  std::string(e.agent["algorithm"].IsMap() ? "map" : "list") +
+                                  " is invalid; allowed: one of " +
+                                  mlps_sim::joinStrings(agentRegistry().names()));
+    }
+    e.algorithm = e.agent["algorithm"].Scalar();
+  }
   if (!agentRegistry().contains(e.algorithm)) {
     throw mlps_sim::ConfigError(
         "config key 'agent.algorithm': value '" + e.algorithm +

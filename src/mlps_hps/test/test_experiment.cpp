@@ -33,6 +33,20 @@ TEST(ExperimentFile, RelativeArtifactPathsResolveAgainstTheFile) {
   fs::remove_all(dir.parent_path());
 }
 
+// A wrong type for agent.algorithm names the key and the choices, not yaml-cpp's conversion.
+TEST(ExperimentFile, AnAlgorithmThatIsNotANameIsRefusedNamingTheKey) {
+  const YAML::Node root = YAML::Load(
+      "skills:\n  - {name: c, kind: scripted, controller: box}\nagent: {algorithm: {name: hps}}\n");
+  try {
+    parseExperiment(root, "test");
+    ADD_FAILURE() << "no error";
+  } catch (const mlps_sim::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'agent.algorithm'"), std::string::npos) << what;
+    EXPECT_NE(what.find("hps"), std::string::npos) << what;
+  }
+}
+
 TEST(ExperimentFile, TheLearnedCourseExperimentsLoadTheShippedSkillsFromAnyDirectory) {
   const fs::path cwd = fs::current_path();
   fs::current_path(fs::temp_directory_path());

@@ -45,11 +45,14 @@ void makePathsAbsolute(YAML::Node node, const fs::path& dir, bool skip_config_fi
 YAML::Node readYaml(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw ConfigError("cannot open config file '" + file.string() + "'");
+  YAML::Node node;
   try {
-    return YAML::LoadFile(file.string());
+    node = YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + file.string() + "': " + e.what());
   }
+  rejectDuplicateKeys(node, "config file '" + file.string() + "'");
+  return node;
 }
 
 fs::path identity(const fs::path& file) { return fs::weakly_canonical(fs::absolute(file)); }

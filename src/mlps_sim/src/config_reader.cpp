@@ -30,11 +30,42 @@ ConfigReader ConfigReader::fromFile(const std::string& file) {
 }
 
 ConfigReader ConfigReader::fromString(const std::string& yaml, const std::string& path) {
+  YAML::Node node;
   try {
-    return ConfigReader(YAML::Load(yaml), path);
+    node = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw ConfigError("config '" + path + "': " + e.what());
   }
+  rejectDuplicateKeys(node, "config '" + path + "'");
+  return ConfigReader(node, path);
+}
+
+namespace {
+void rejectDuplicateKeysAt(const YAML::Node& node, const std::string& prefix,
+                           const std::string& where) {
+  if (node.IsMap()) {
+    std::map<std::string, int> line_of;  // key -> 1-based line of its first occurrence
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      auto [it, fresh] = line_of.emplace(key, line);
+      if (!fresh) {
+        throw ConfigError(where + ": key '" + path + "' appears twice (lines " +
+                          std::to_string(it->second) + " and " + std::to_string(line) +
+                          "); give each key once");
+      }
+      rejectDuplicateKeysAt(kv.second, path, where);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      rejectDuplicateKeysAt(node[i], prefix + "[" + std::to_string(i) + "]", where);
+  }
+}
+}  // namespace
+
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& where) {
+  rejectDuplicateKeysAt(node, "", where);
 }
 
 std::string ConfigReader::keyPath(const std::string& key) const {

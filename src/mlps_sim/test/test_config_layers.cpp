@@ -152,3 +152,36 @@ TEST(ConfigOverrides, DottedKeysListEntriesByNameAndRemoval) {
 
 }  // namespace
 }  // namespace mlps_sim
+
+namespace mlps_sim {
+namespace {
+
+// yaml-cpp keeps the first of two equal keys and rosparam the last: a duplicate is refused on
+// every path into a ConfigReader, naming the key and both lines.
+TEST_F(ConfigLayers, ADuplicateKeyIsRefusedNamingItAndBothLines) {
+  const std::string file =
+      write("dup.yaml", "mlps:\n  lr: 1.0e-3\n  batch_size: 64\n  lr: 3.0e-4\n");
+  const std::string what = expectError(file, "key 'mlps.lr' appears twice (lines 2 and 4)");
+  EXPECT_NE(what.find("dup.yaml"), std::string::npos) << what;
+  EXPECT_THROW(ConfigReader::fromFile(file), ConfigError);
+}
+
+TEST_F(ConfigLayers, ADuplicateKeyInsideAListEntryOrABaseIsRefused) {
+  const std::string base = write("base.yaml", "skills:\n  - {name: goal, name: bridge}\n");
+  expectError(base, "key 'skills[0].name' appears twice");
+  const std::string top = write("top.yaml", "base: base.yaml\nseed: 1\n");
+  expectError(top, "appears twice");  // the base's duplicate surfaces through the overlay
+}
+
+TEST(ConfigReaderDuplicates, FromStringRefusesADuplicateKey) {
+  try {
+    ConfigReader::fromString("a: 1\nb: {c: 2, c: 3}\n", "family");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'b.c' appears twice"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(ConfigReader::fromString("a: 1\nb: {c: 2, d: 3}\n", "family"));
+}
+
+}  // namespace
+}  // namespace mlps_sim

@@ -75,6 +75,11 @@ class ConfigReader {
   std::string read_prefix_;  // this reader's path inside the log's root reader
 };
 
+// Throws ConfigError naming the key path and both lines when a map anywhere in `node` has a key
+// twice. YAML forbids it, yet yaml-cpp keeps the first value and rosparam the last, so a config
+// would mean different things to a CLI and to a node. `where` names the file or parameter.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& where);
+
 std::string joinStrings(const std::vector<std::string>& items, const std::string& sep = ", ");
 
 }  // namespace mlps_sim
