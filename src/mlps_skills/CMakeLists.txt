@@ -17,6 +17,9 @@ foreach(dir ${TORCH_INCLUDE_DIRS})
     list(APPEND MLPS_EXPORT_INCLUDES ${dir})
   endif()
 endforeach()
+# The Python client (src/mlps_skills/client.py, setup.py): import mlps_skills.client.
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS ${MLPS_EXPORT_INCLUDES}
   LIBRARIES mlps_skills_core
