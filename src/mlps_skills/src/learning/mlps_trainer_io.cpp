@@ -1,6 +1,5 @@
 // MlpsTrainer: meta-test, weight export, checkpoint and resume.
 #include <ATen/CPUGeneratorImpl.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -8,6 +7,7 @@
 
 #include "mlps_sim/settings_diff.h"
 #include "mlps_skills/artifacts/torch_weights.h"
+#include "mlps_skills/learning/checkpoint_swap.h"
 #include "mlps_skills/learning/mlps_trainer.h"
 
 namespace mlps_skills {
@@ -83,10 +83,7 @@ std::string mlpsSettingsDifference(const YAML::Node& checkpoint, const YAML::Nod
 }  // namespace
 
 void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
-  const fs::path final_dir(dir);
-  const fs::path tmp = final_dir.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  const fs::path tmp = stageCheckpoint(dir);
 
   torch::serialize::OutputArchive ar;
   auto put = [&](const std::string& name, const torch::nn::Module& mod) {
@@ -131,20 +128,20 @@ void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
     f << y.c_str() << "\n";
     if (!f) throw std::runtime_error("cannot write checkpoint state in " + tmp.string());
   }
-  // Swap in: the previous checkpoint stays readable as <dir>.old until the new one is in place.
-  const fs::path old = final_dir.string() + ".old";
-  fs::remove_all(old);
-  if (fs::exists(final_dir)) fs::rename(final_dir, old);
-  fs::rename(tmp, final_dir);
-  fs::remove_all(old);
+  commitCheckpoint(tmp.string(), dir, checkpointFiles());
+}
+
+const std::vector<std::string>& MlpsTrainer::checkpointFiles() {
+  static const std::vector<std::string> files = {"nets.pt", "replay.bin", "state.yaml"};
+  return files;
 }
 
 long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
-  fs::path dir(dir_in);
-  if (!fs::exists(dir / "state.yaml") && fs::exists(dir_in + ".old/state.yaml"))
-    dir = dir_in + ".old";
-  if (!fs::exists(dir / "state.yaml"))
-    throw std::runtime_error("no checkpoint in '" + dir_in + "' (missing state.yaml)");
+  const FoundCheckpoint found = findCheckpoint(dir_in, checkpointFiles());
+  if (found.dir.empty())
+    throw std::runtime_error("no complete checkpoint in '" + dir_in + "' (nor '" + dir_in +
+                             ".prev'): needs nets.pt, replay.bin and state.yaml");
+  const fs::path dir(found.dir);
   YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
   const std::string difference = mlpsSettingsDifference(st["mlps"], cfg_.mlps_node);
   if (!difference.empty())

@@ -62,10 +62,13 @@ class MlpsTrainer {
   // Actor (actor.*), encoder (encoder.*), and the context/observation metadata tensors.
   WeightFile exportWeights() const;
 
-  // Checkpoint directory (written atomically: <dir>.tmp-<pid> then renamed). csv_rows is the
-  // caller's metrics row count at this point, returned by loadCheckpoint.
+  // Checkpoint directory, replaced crash-safely (learning/checkpoint_swap.h). csv_rows is the
+  // caller's metrics row count at this point, returned by loadCheckpoint, which reads <dir> or,
+  // when a killed save left it missing or incomplete, <dir>.prev (findCheckpoint).
   void saveCheckpoint(const std::string& dir, long csv_rows = 0) const;
   long loadCheckpoint(const std::string& dir);
+  // The files of a complete checkpoint.
+  static const std::vector<std::string>& checkpointFiles();
 
   const SkillTrainConfig& config() const { return cfg_; }
   // What the actor, critics and replay see: the env's observation restricted to policy_dims.
