@@ -26,8 +26,9 @@ for s in "${SKILLS[@]}"; do
   if [ "$s" = box_gentle ]; then base=box; extra=(--set action_scale=0.75 --seed 2); fi
   [ -n "${ITERATIONS:-}" ] && extra+=(--iterations "$ITERATIONS")
   out="$RUNS/$s"
-  resume=()
-  [ -d "$out/checkpoint" ] && resume=(--resume)
+  # No checkpoint yet (killed before the first one): start over, deleting the partial run.
+  resume=(--overwrite)
+  { [ -d "$out/checkpoint" ] || [ -d "$out/checkpoint.prev" ]; } && resume=(--resume)
   echo "== $s: $TRAIN --config config/skills/point_$base.yaml --profile fast ${extra[*]} --out $out"
   "$TRAIN" --config "config/skills/point_$base.yaml" --profile fast "${extra[@]}" --out "$out" \
     --quiet "${resume[@]}"

@@ -1,5 +1,6 @@
 // mlps_train's run loop (runTraining): the best periodic meta-test is kept as the artifact
-// skill_best beside the final skill, and a killed and resumed run keeps the same one.
+// skill_best beside the final skill, and a killed and resumed run keeps the same one; --resume
+// and --out refuse what would lose or clobber work; kills during checkpoint saves never restart.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -9,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "mlps_sim/common/threads.h"
 #include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/checkpoint_swap.h"
 #include "mlps_skills/learning/train_run.h"
 #include "mlps_skills/mlps_config.h"
 
@@ -100,13 +103,109 @@ TEST(TrainRun, KeepsTheBestPeriodicMetaTestAsSkillBestAndAResumeKeepsTheSameOne)
   for (const auto& name : best.weights.names())
     EXPECT_EQ(again.weights.get(name).data, best.weights.get(name).data) << "tensor " << name;
 
-  // A fresh (not resumed) run into the same directory drops the earlier run's best.
+  // A fresh (not resumed) run into the same directory is refused; with overwrite it drops the
+  // earlier run's best.
   TrainRunOptions fresh = straight;
   fresh.out_dir = killed.out_dir;
   fresh.stop_after = 0;
+  EXPECT_THROW(runTraining(cfg, fresh), std::runtime_error);
+  EXPECT_TRUE(fs::exists(root / "resumed" / "skill_best"));
+  fresh.overwrite = true;
   runTraining(cfg, fresh);
   EXPECT_FALSE(fs::exists(root / "resumed" / "skill_best"));
   fs::remove_all(root);
+}
+
+// The message of what `run` throws ("" if it does not throw).
+template <class F>
+std::string thrown(F run) {
+  try {
+    run();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainRun, ResumeRefusesAnOutWithoutACheckpointNamingIt) {
+  const fs::path out = fs::temp_directory_path() / ("mlps_no_ckpt_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  TrainRunOptions opt;
+  opt.out_dir = out.string();
+  opt.progress = false;
+  opt.resume = true;
+  const std::string what = thrown([&] { runTraining(tinyRun(), opt); });
+  EXPECT_NE(what.find("no checkpoint to resume in '" + out.string() + "'"), std::string::npos)
+      << what;
+  EXPECT_FALSE(fs::exists(out / "metrics.csv")) << "it trained from scratch";
+  opt.overwrite = true;
+  EXPECT_NE(thrown([&] { runTraining(tinyRun(), opt); }).find("exclude each other"),
+            std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(TrainRun, RerunIntoAFinishedRunIsRefusedUnlessOverwrite) {
+  const fs::path out = fs::temp_directory_path() / ("mlps_rerun_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  SkillTrainConfig cfg = tinyRun();
+  cfg.mlps.iterations = 1;
+  TrainRunOptions opt;
+  opt.out_dir = out.string();
+  opt.progress = false;
+  ASSERT_TRUE(runTraining(cfg, opt).completed);
+  const auto stamp = fs::last_write_time(out / "skill" / "weights.bin");
+  const std::string what = thrown([&] { runTraining(cfg, opt); });
+  EXPECT_NE(what.find("'" + out.string() + "' holds a run"), std::string::npos) << what;
+  EXPECT_NE(what.find("--overwrite"), std::string::npos) << what;
+  EXPECT_EQ(fs::last_write_time(out / "skill" / "weights.bin"), stamp) << "the artifact changed";
+  opt.overwrite = true;
+  EXPECT_TRUE(runTraining(cfg, opt).completed);
+  fs::remove_all(out);
+}
+
+// A run killed during a checkpoint save, resumed, and killed during the next save at the same
+// step (every step of the swap): a later resume continues from a complete checkpoint at the
+// iteration of the last one in place, never from iteration 1, and the killed saves' staged
+// checkpoints are removed at the next start.
+TEST(TrainRun, TwoKillsDuringCheckpointSavesNeverRestartTheRun) {
+  torch::set_num_threads(1);
+  SkillTrainConfig cfg = tinyRun();
+  cfg.mlps.meta_test.every = 0;  // checkpoints only: faster
+  for (int step = 1; step <= 4; ++step) {
+    const fs::path out =
+        fs::temp_directory_path() /
+        ("mlps_two_kills_" + std::to_string(::getpid()) + "_" + std::to_string(step));
+    fs::remove_all(out);
+    TrainRunOptions opt;
+    opt.out_dir = out.string();
+    opt.progress = false;
+    opt.write_artifact = false;
+    opt.stop_after = 2;  // checkpoints at iterations 1 and 2
+    ASSERT_FALSE(runTraining(cfg, opt).completed);
+    opt.resume = true;
+    int in_place = 2;
+    for (int kill = 0; kill < 2; ++kill) {
+      detail::checkpointFaultHook() = [step](int s) {
+        if (s == step) throw std::runtime_error("killed at step " + std::to_string(s));
+      };
+      EXPECT_NE(thrown([&] { runTraining(cfg, opt); }).find("killed"), std::string::npos);
+      detail::checkpointFaultHook() = nullptr;
+      // From step 3 on the new checkpoint is in place: the run is one iteration further.
+      if (step >= 3) ++in_place;
+    }
+    opt.stop_after = 0;
+    const TrainRunResult r = runTraining(cfg, opt);
+    EXPECT_EQ(r.iterations, in_place) << "kills after step " << step;
+    for (const auto& e : fs::directory_iterator(out))
+      EXPECT_EQ(e.path().filename().string().find("checkpoint.tmp-"), std::string::npos)
+          << e.path();
+    opt.stop_after = -1;
+    EXPECT_TRUE(runTraining(cfg, opt).completed);
+    const auto rows = metaTestRows(out / "metrics.csv");
+    ASSERT_EQ(rows.size(), 6u) << "kills after step " << step;
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(rows[i].iteration, i + 1);
+    fs::remove_all(out);
+  }
 }
 
 }  // namespace

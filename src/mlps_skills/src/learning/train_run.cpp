@@ -9,12 +9,16 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "mlps_sim/common/threads.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/learning/bounds.h"
+#include "mlps_skills/learning/checkpoint_swap.h"
 #include "mlps_skills/learning/meta_test.h"
 #include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_skills/learning/run_dir.h"
 
 namespace mlps_skills {
 
@@ -99,6 +103,34 @@ struct BestMetaTest {
   }
 };
 
+// What a run writes into --out: a fresh start refuses a directory holding any of them.
+const std::vector<std::string> kRunOutputs = {
+    "metrics.csv",     "config_effective.yaml", "z_collected.csv", "checkpoint",
+    "checkpoint.prev", "checkpoint.old",        "skill",           "skill_best"};
+
+// Cleans what killed saves left, then checks the start the options ask for: a resume needs a
+// complete checkpoint (returned), a fresh start an --out without a run unless overwrite.
+FoundCheckpoint prepareRunDir(const TrainRunOptions& opt, const std::string& ckpt) {
+  if (opt.resume && opt.overwrite)
+    throw std::invalid_argument("--resume and --overwrite exclude each other");
+  fs::create_directories(opt.out_dir);
+  std::vector<std::string> log = cleanStaleTemporaries(opt.out_dir, {"skill", "skill_best"});
+  FoundCheckpoint found;
+  if (opt.resume) {
+    found = findCheckpoint(ckpt, MlpsTrainer::checkpointFiles());
+    if (found.dir.empty())
+      throw std::runtime_error("--resume: no checkpoint to resume in '" + opt.out_dir +
+                               "' (no complete checkpoint/ or checkpoint.prev/); check --out, or "
+                               "start a new run without --resume");
+    if (!found.note.empty()) log.push_back(found.note);
+  } else {
+    for (auto& l : claimRunDir(opt.out_dir, kRunOutputs, opt.overwrite, "mlps_train"))
+      log.push_back(std::move(l));
+  }
+  for (const auto& l : log) std::fprintf(stderr, "mlps_train: %s\n", l.c_str());
+  return found;
+}
+
 }  // namespace
 
 std::string gitCommit() {
@@ -136,16 +168,17 @@ SkillMeta trainerArtifactMeta(const MlpsTrainer& trainer) {
 
 TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& opt) {
   mlps_sim::configureComputeProcess();
-  fs::create_directories(opt.out_dir);
   const std::string csv = opt.out_dir + "/metrics.csv";
   const std::string ckpt = opt.out_dir + "/checkpoint";
+  const FoundCheckpoint found = prepareRunDir(opt, ckpt);
   const MlpsConfig& m = cfg.mlps;
   MlpsTrainer trainer(cfg);
   long rows = 0;
-  if (opt.resume && (fs::exists(ckpt + "/state.yaml") || fs::exists(ckpt + ".old/state.yaml"))) {
-    rows = trainer.loadCheckpoint(ckpt);
+  if (opt.resume) {
+    rows = trainer.loadCheckpoint(found.dir);
     truncateCsv(csv, rows);
-    if (opt.progress) std::fprintf(stderr, "resumed at iteration %d\n", trainer.iteration());
+    std::fprintf(stderr, "mlps_train: resumed at iteration %d from '%s'\n", trainer.iteration(),
+                 found.dir.c_str());
   } else {
     trainer.initialize();
     std::ofstream(csv, std::ios::trunc) << kCsvHeader << "\n";

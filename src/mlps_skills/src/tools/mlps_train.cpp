@@ -1,11 +1,14 @@
-// mlps_train --config config/skills/<name>.yaml --out <dir> [--profile fast] [--resume]
-//            [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...] [--quiet]
+// mlps_train --config config/skills/<name>.yaml --out <dir> [--profile fast]
+//            [--resume | --overwrite] [--iterations N] [--seed S] [--beta B]
+//            [--set KEY=VALUE ...] [--quiet]
 // --beta 0 trains the paper's OPML baseline (no smoothness loss) from the same file; --set
 // overrides any key of the effective mlps section (after the profile), e.g.
 // --set train_tasks=100 --set meta_test.tasks=20. All of them are recorded in the artifact.
 // Trains an MLPS (or plain SAC, for z dim 0) skill; writes <dir>/metrics.csv,
 // <dir>/checkpoint, <dir>/z_collected.csv, the artifact <dir>/skill (the final policy) and
 // <dir>/skill_best (the policy of the best periodic meta-test; docs/mlps_training.md).
+// --resume continues the run in <dir> (refused if <dir> has no checkpoint); without it a <dir>
+// that holds a run is refused unless --overwrite (which deletes that run first).
 #include <torch/torch.h>
 
 #include <cstdio>
@@ -26,9 +29,11 @@ int main(int argc, char** argv) {
   std::string iterations, seed, beta;
   mlps_sim::CommandLine cli(
       "mlps_train",
-      "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume]\n"
+      "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume | --overwrite]\n"
       "                  [--iterations N] [--seed S] [--beta B] [--set KEY=VALUE ...]\n"
       "                  [--quiet]\n"
+      "  --resume: continue the run in DIR from its checkpoint (refused if it has none)\n"
+      "  --overwrite: DIR holds a run: delete it and start over (without it: refused)\n"
       "  --beta 0: the OPML baseline (same config without the smoothness loss)\n"
       "  --set KEY=VALUE: override a key of the mlps section after the profile\n"
       "                   (nested: meta_test.tasks=20); repeatable");
@@ -36,6 +41,7 @@ int main(int argc, char** argv) {
   cli.text("--out", &opt.out_dir, /*required=*/true);
   cli.text("--profile", &profile);
   cli.flag("--resume", &opt.resume);
+  cli.flag("--overwrite", &opt.overwrite);
   // Shortcuts for --set: they go through the same validated override of the mlps section.
   cli.text("--iterations", &iterations);
   cli.text("--seed", &seed);

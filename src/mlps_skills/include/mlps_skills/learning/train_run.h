@@ -13,7 +13,11 @@ namespace mlps_skills {
 
 struct TrainRunOptions {
   std::string out_dir;
+  // resume: continue from out_dir's checkpoint (refused if there is none). Otherwise a fresh
+  // run, refused if out_dir holds one (metrics, checkpoint, skill, ...) unless overwrite, which
+  // deletes it first. Either way temporaries of killed saves are removed first (logged).
   bool resume = false;
+  bool overwrite = false;
   bool progress = true;        // progress bar on stderr
   int stop_after = -1;         // stop (as if killed) after this many iterations of this process
   bool write_artifact = true;  // skill and skill_best
