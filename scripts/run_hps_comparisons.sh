@@ -45,8 +45,9 @@ for s in $SEEDS; do
     [ -f "$cfg" ] || { echo "unknown method '$entry': no $cfg" >&2; exit 2; }
     out="$RUNS/${m}_s$s"
     if [ ! -f "$out/done" ]; then
-      resume=()
-      [ -d "$out/checkpoint" ] && resume=(--resume)
+      # No checkpoint yet (killed before the first one): start over, deleting the partial run.
+      resume=(--overwrite)
+      { [ -d "$out/checkpoint" ] || [ -d "$out/checkpoint.prev" ]; } && resume=(--resume)
       rm -f "$out"/*eval20*.txt "$out"/*eval100*.txt  # evaluations of an earlier policy of this run
       echo "== $m seed $s: $TRAIN --config $cfg --seed $s --out $out ${SET_ARGS[*]} ${resume[*]}"
       start=$(date +%s)

@@ -1,5 +1,7 @@
 #include "mlps_hps/artifact.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,7 +16,8 @@ namespace fs = std::filesystem;
 void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& agent) {
   // Written beside and renamed into place, so that a reader never sees half an artifact.
   const fs::path final_dir(dir);
-  const fs::path tmp = final_dir.string() + ".tmp";
+  const std::string pid = std::to_string(::getpid());
+  const fs::path tmp = final_dir.string() + ".tmp-" + pid;
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   YAML::Emitter out;
@@ -41,8 +44,14 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   torch::serialize::OutputArchive a;
   agent.saveWeights(a);
   a.save_to((tmp / "weights.pt").string());
-  fs::remove_all(final_dir);
+  // rename(2) cannot replace a non-empty directory: the previous artifact is moved aside and
+  // removed only once the new one is in place, so a kill in between leaves it as <dir>.old-<pid>
+  // (the trainer's next start renames it back: mlps_skills::cleanStaleTemporaries).
+  const fs::path old = final_dir.string() + ".old-" + pid;
+  fs::remove_all(old);
+  if (fs::exists(final_dir)) fs::rename(final_dir, old);
   fs::rename(tmp, final_dir);
+  fs::remove_all(old);
 }
 
 ArtifactMeta readArtifactMeta(const std::string& dir) {

@@ -8,10 +8,14 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "mlps_hps/artifact.h"
 #include "mlps_hps/stream_trainer.h"
 #include "mlps_sim/settings_diff.h"
+#include "mlps_skills/learning/checkpoint_swap.h"
+#include "mlps_skills/learning/run_dir.h"
 
 namespace mlps_hps {
 
@@ -61,6 +65,14 @@ std::string fmt(double v) {
   return buf;
 }
 
+// The files of a complete checkpoint (settings.yaml is absent in those of older trees).
+const std::vector<std::string> kCheckpointFiles = {"state.pt"};
+
+// What a run writes into --out: a fresh start refuses a directory holding any of them.
+const std::vector<std::string> kRunOutputs = {
+    "progress.csv", "eval.csv",        "config.yaml", "resume_changes.txt",
+    "checkpoint",   "checkpoint.prev", "artifact",    "artifact_best"};
+
 }  // namespace
 
 void writeEvalResult(std::ostream& out, const EvalResult& r) {
@@ -94,8 +106,11 @@ EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& t
   return r;
 }
 
-Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings)
+Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings,
+                 bool overwrite)
     : e_(std::move(e)), out_(std::move(out_dir)) {
+  if (resume && overwrite)
+    throw std::invalid_argument("--resume and --overwrite exclude each other");
   tp_ = makeTpamdp(e_);
   if (e_.train.max_decisions > 0 && e_.train.max_decisions != e_.tpamdp.max_decisions) {
     Experiment training = e_;
@@ -106,16 +121,16 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_chan
   AgentContext ctx = agentContext(e_, *tp_);
   agent_ = makeAgent(e_, ctx);
   replay_ = std::make_unique<Replay>(e_.train.replay_size, tp_->stateDim(), agent_->storedZDim());
-  fs::create_directories(out_);
   next_eval_ = e_.train.eval_every;
   next_checkpoint_ = e_.train.checkpoint_every;
-  const bool resumed = resume && fs::exists(fs::path(out_) / "checkpoint" / "state.pt");
+  prepareRunDir(resume, overwrite);
+  const bool resumed = resume;
   if (resumed) {
     changed_settings_ = settingsChangedSinceCheckpoint();
     if (!changed_settings_.empty() && !allow_changed_settings) {
       std::string free;
       for (const char* k : kFreeOnResume) free += std::string(free.empty() ? "" : ", ") + k;
-      throw std::runtime_error("checkpoint '" + (fs::path(out_) / "checkpoint").string() +
+      throw std::runtime_error("checkpoint '" + resume_dir_ +
                                "' was written with other settings (" + changed_settings_ +
                                "); resume needs the same experiment and seed (only " + free +
                                " may change), or allow the changes explicitly (hps_train "
@@ -131,6 +146,26 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_chan
   }
   if (!resumed || !changed_settings_.empty())
     std::ofstream(fs::path(out_) / "config.yaml") << YAML::Dump(e_.raw) << "\n";
+}
+
+void Trainer::prepareRunDir(bool resume, bool overwrite) {
+  fs::create_directories(out_);
+  std::vector<std::string> log =
+      mlps_skills::cleanStaleTemporaries(out_, {"artifact", "artifact_best"});
+  if (resume) {
+    const mlps_skills::FoundCheckpoint found =
+        mlps_skills::findCheckpoint((fs::path(out_) / "checkpoint").string(), kCheckpointFiles);
+    if (found.dir.empty())
+      throw std::runtime_error("--resume: no checkpoint to resume in '" + out_ +
+                               "' (no complete checkpoint/ or checkpoint.prev/); check --out, "
+                               "or start a new run without --resume");
+    if (!found.note.empty()) log.push_back(found.note);
+    resume_dir_ = found.dir;
+  } else {
+    for (auto& l : mlps_skills::claimRunDir(out_, kRunOutputs, overwrite, "hps_train"))
+      log.push_back(std::move(l));
+  }
+  for (const auto& l : log) std::cerr << "hps_train: " << l << "\n";
 }
 
 void Trainer::progress(double ret, double succ) {
@@ -173,6 +208,7 @@ EvalResult Trainer::run(int stop_after) {
       ret += h.reward;
       s = h.state;
       ++steps_;
+      final_evaluated_ = false;  // more steps (a resume with a larger train.steps): evaluate again
       const int n = updatesAfterTransition(*agent_, *replay_, t, pretrained_, &sum);
       n_updates += n;
       updates_ += n;
@@ -199,8 +235,13 @@ EvalResult Trainer::run(int stop_after) {
   }
   if (e_.train.progress) std::fprintf(stderr, "\n");
   if (steps_ >= t.steps) {
-    recordEvaluation(evaluate(*tp_, *agent_, task_, std::max(t.eval_episodes, 1), eval_seed));
-    saveCheckpoint();
+    // A resumed finished run has its final evaluation in eval.csv and its checkpoint already;
+    // only the artifact may be missing (a kill right after the final checkpoint).
+    if (!final_evaluated_) {
+      recordEvaluation(evaluate(*tp_, *agent_, task_, std::max(t.eval_episodes, 1), eval_seed));
+      final_evaluated_ = true;
+      saveCheckpoint();
+    }
     writeArtifact();
   }
   return last_eval_;
@@ -231,8 +272,8 @@ void Trainer::writeArtifact(const std::string& name) {
 }
 
 void Trainer::saveCheckpoint() {
-  const fs::path dir = fs::path(out_) / "checkpoint";
-  fs::create_directories(dir);
+  const std::string final_dir = (fs::path(out_) / "checkpoint").string();
+  const fs::path dir = mlps_skills::stageCheckpoint(final_dir);
   torch::serialize::OutputArchive a;
   agent_->saveState(a);
   replay_->save(a);
@@ -250,17 +291,15 @@ void Trainer::saveCheckpoint() {
           torch::tensor({has_best_ ? 1.0 : 0.0, best_eval_.success_rate, best_eval_.mean_return,
                          best_eval_.mean_barriers, best_eval_.mean_decisions},
                         torch::kDouble));
-  {  // before the state, so a state.pt is never newer than the settings it was trained with
-    std::ofstream(dir / "settings.yaml.tmp") << YAML::Dump(trajectorySettings(e_)) << "\n";
-    fs::rename(dir / "settings.yaml.tmp", dir / "settings.yaml");
-  }
-  const fs::path tmp = dir / "state.pt.tmp";
-  a.save_to(tmp.string());
-  fs::rename(tmp, dir / "state.pt");
+  a.write("trainer.final_evaluated", torch::tensor({final_evaluated_ ? 1 : 0}));
+  std::ofstream(dir / "settings.yaml") << YAML::Dump(trajectorySettings(e_)) << "\n";
+  a.save_to((dir / "state.pt").string());
+  mlps_skills::commitCheckpoint(dir.string(), final_dir, kCheckpointFiles);
+  resume_dir_ = final_dir;
 }
 
 std::string Trainer::settingsChangedSinceCheckpoint() const {
-  const fs::path dir = fs::path(out_) / "checkpoint";
+  const fs::path dir(resume_dir_);
   if (fs::exists(dir / "settings.yaml"))
     return mlps_sim::settingsDifference(
         comparable(YAML::LoadFile((dir / "settings.yaml").string())),
@@ -274,7 +313,7 @@ std::string Trainer::settingsChangedSinceCheckpoint() const {
 }
 
 void Trainer::loadCheckpoint() {
-  const fs::path dir = fs::path(out_) / "checkpoint";
+  const fs::path dir(resume_dir_);
   torch::serialize::InputArchive a;
   a.load_from((dir / "state.pt").string());
   agent_->loadState(a);
@@ -296,6 +335,9 @@ void Trainer::loadCheckpoint() {
     best_eval_ = {best[1].item<double>(), best[2].item<double>(), best[3].item<double>(),
                   best[4].item<double>()};
   }
+  torch::Tensor final_evaluated;  // absent in checkpoints of older trees: evaluate again
+  if (a.try_read("trainer.final_evaluated", final_evaluated))
+    final_evaluated_ = final_evaluated.item<int64_t>() != 0;
   // Rows logged after the checkpoint are dropped: they are re-generated identically.
   const int64_t sizes[2] = {c[6].item<int64_t>(), c[7].item<int64_t>()};
   const char* files[2] = {"progress.csv", "eval.csv"};

@@ -21,6 +21,7 @@ TEST(HpsLearning, SolvesTheTwoDoorCourseWithinBudget) {
   e.train.steps = kBudget;
   const std::string out =
       (fs::temp_directory_path() / ("hps_learn_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);  // a fresh run refuses a directory that holds one
   Trainer trainer(e, out, false);
   EvalResult r = trainer.run();
   EXPECT_DOUBLE_EQ(r.success_rate, 1.0);
@@ -52,6 +53,7 @@ TEST(HpsLearning, ResumeFromACheckpointIsExact) {
   const Experiment e = smallRun(32, 240, 100, 100);
   const fs::path base = fs::temp_directory_path() / ("hps_resume_" + std::to_string(::getpid()));
   const std::string a = (base / "a").string(), b = (base / "b").string();
+  fs::remove_all(base);
   Trainer(e, a, false).run();
   {
     Trainer first(e, b, false);
@@ -75,6 +77,7 @@ TEST(HpsLearning, ResumeFromACheckpointIsExact) {
 TEST(HpsLearning, ResumeRefusesAChangedExperimentNamingTheKeyUnlessAllowed) {
   const Experiment e = smallRun(16, 60, 50, 0);
   const fs::path out = fs::temp_directory_path() / ("hps_resume_cfg_" + std::to_string(::getpid()));
+  fs::remove_all(out);
   Trainer(e, out.string(), false).run();
   // More steps, and their setting as written: a resume (hps_train --steps, or the file edited).
   // A copied Experiment shares its YAML nodes, so the copies edited here are bound to clones.
@@ -118,6 +121,7 @@ TEST(HpsLearning, TrainingEpisodesUseTheTrainingHorizonAndEvaluationsTheTaskOne)
   e.train.eval_every = 100;
   e.train.eval_episodes = 3;
   const fs::path out = fs::temp_directory_path() / ("hps_horizon_" + std::to_string(::getpid()));
+  fs::remove_all(out);
   Trainer trainer(e, out.string(), false);
   EXPECT_EQ(trainer.trainingTpamdp().config().max_decisions, 9);
   EXPECT_EQ(trainer.tpamdp().config().max_decisions, 4);

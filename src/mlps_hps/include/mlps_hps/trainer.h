@@ -34,13 +34,18 @@ EvalResult evaluate(Tpamdp& tp, PamdpAgent& agent, const mlps_sim::TaskParams& t
 
 class Trainer {
  public:
-  // resume: continue from out_dir/checkpoint if it exists. The checkpoint's settings (the
+  // resume: continue from out_dir/checkpoint (or checkpoint.prev, when a killed save left the
+  // former incomplete); refused with a runtime_error naming out_dir if there is none. Without
+  // resume, an out_dir that holds a run (progress.csv, checkpoint, artifact, ...) is refused
+  // unless overwrite, which deletes that run first. Either way, temporaries of killed saves are
+  // removed first (logged on stderr). The checkpoint's settings (the
   // experiment as written, the agent as parsed, each learned skill's resolved artifact path, the
   // seed) must equal e's but for train.steps, train.checkpoint_every and train.progress (they do
   // not alter the trajectory); otherwise this throws a runtime_error
   // naming each difference, unless allow_changed_settings: then training continues with e's
   // settings, and changedSettings() and out_dir/resume_changes.txt say what changed.
-  Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings = false);
+  Trainer(Experiment e, std::string out_dir, bool resume, bool allow_changed_settings = false,
+          bool overwrite = false);
   // "key: before -> after; ..." of the resumed checkpoint; "" when nothing changed.
   const std::string& changedSettings() const { return changed_settings_; }
   // Trains until train.steps (or stop_after more steps, for tests of resume); returns the last
@@ -54,7 +59,9 @@ class Trainer {
   const mlps_sim::TaskParams& task() const { return task_; }
 
  private:
-  void saveCheckpoint();
+  // Cleans temporaries, then checks and records the start the constructor's flags ask for.
+  void prepareRunDir(bool resume, bool overwrite);
+  void saveCheckpoint();  // crash-safe: mlps_skills/learning/checkpoint_swap.h
   void loadCheckpoint();
   std::string settingsChangedSinceCheckpoint() const;
   void writeArtifact(const std::string& name = "artifact");
@@ -75,6 +82,8 @@ class Trainer {
   bool pretrained_ = false;
   EvalResult last_eval_, best_eval_;
   bool has_best_ = false;
+  bool final_evaluated_ = false;  // the final evaluation of steps_ is in eval.csv
+  std::string resume_dir_;        // the checkpoint resumed from, then the last one written
   double start_time_ = 0;
   int64_t start_steps_done_ = 0;
   std::string changed_settings_;
