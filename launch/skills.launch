@@ -1,10 +1,13 @@
 <!-- skill_server (one ExecuteSkill action server per skill under /skills/<name>) and, unless
      with_sim:=false, the sim_node it drives. Scripted skills from a YAML list by default;
-     skill_dir:=DIR serves every artifact in DIR instead (k = sorted names, or skill_order). -->
+     skill_dir:=DIR serves every artifact in DIR instead (k = sorted folders, or skill_order), each
+     under its skill.yaml name; a DIR with two folders of one name (artifacts/point) needs
+     skill_order to pick one per name, e.g.
+     skill_dir:=$PWD/artifacts/point skill_order:="[goal, bridge, gather, box]" -->
 <launch>
   <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
   <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
-  <arg name="skill_order" default=""/>    <!-- e.g. "[door, bridge]"; default: sorted names -->
+  <arg name="skill_order" default=""/>    <!-- folder names, e.g. "[goal, bridge]"; default: all, sorted -->
   <arg name="robot" default=""/>          <!-- passed to sim.launch -->
   <arg name="family" default=""/>
   <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>

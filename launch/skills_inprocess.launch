@@ -14,7 +14,7 @@
 <launch>
   <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
   <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
-  <arg name="skill_order" default=""/>    <!-- e.g. "[door, bridge]"; default: sorted names -->
+  <arg name="skill_order" default=""/>    <!-- folder names, e.g. "[goal, bridge]"; default: all, sorted -->
   <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
   <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>
   <arg name="robot" default=""/>          <!-- override the sim config's robot/name -->

@@ -146,6 +146,74 @@ TEST(LearnedSkill, ArtifactDirectoriesDefineKInTheConfiguredOrder) {
   EXPECT_THROW(artifactDirs((tmp.path / "not_an_artifact").string()), std::invalid_argument);
 }
 
+// skill_server serves one skill per name (skill.yaml's): two folders holding the same name are
+// refused with every clash and both folders named, not served first-come (today: "already has
+// a skill named"); skill_order picks one folder per name.
+TEST(LearnedSkill, ArtifactDirectoryWithTwoFoldersOfOneNameIsRefusedNamingBoth) {
+  auto env = pointGoal();
+  env->resetSampled(0);
+  TmpDir tmp;
+  for (const auto& [folder, name] :
+       std::vector<std::pair<std::string, std::string>>{{"box", "box"},
+                                                        {"box_gentle", "box"},
+                                                        {"goal", "goal"},
+                                                        {"goal_600", "goal"},
+                                                        {"bridge", "bridge"}}) {
+    auto s = spec(*env, 0.0);
+    s.name = name;
+    writeSyntheticArtifact((tmp.path / folder).string(), s);
+  }
+  try {
+    loadArtifactLibrary(tmp.path.string());
+    FAIL() << "a directory with two artifacts of one name loaded";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'box' in folders box, box_gentle"), std::string::npos) << what;
+    EXPECT_NE(what.find("'goal' in folders goal, goal_600"), std::string::npos) << what;
+    EXPECT_NE(what.find("skill_order"), std::string::npos) << what;
+    EXPECT_NE(what.find(tmp.path.string()), std::string::npos) << what;
+  }
+  SkillLibrary chosen = loadArtifactLibrary(tmp.path.string(), {"goal_600", "bridge", "box"});
+  EXPECT_EQ(chosen.names(), (std::vector<std::string>{"goal", "bridge", "box"}));
+  EXPECT_THROW(loadArtifactLibrary(tmp.path.string(), {"box", "box_gentle"}),
+               std::invalid_argument);
+}
+
+// A broken artifact in a skill directory stops the load naming its folder and what is wrong,
+// rather than the rest being served without a word about it.
+TEST(LearnedSkill, ArtifactDirectoryWithABrokenArtifactFailsNamingTheFolder) {
+  auto env = pointGoal();
+  env->resetSampled(0);
+  auto expectNamed = [](const std::string& dir, const std::string& folder, const std::string& why) {
+    try {
+      loadArtifactLibrary(dir);
+      ADD_FAILURE() << "a directory with a broken '" << folder << "' loaded";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("folder '" + folder + "' is a broken artifact"), std::string::npos)
+          << what;
+      EXPECT_NE(what.find(why), std::string::npos) << what;
+    }
+  };
+  {  // skill.yaml lost: only weights.bin left
+    TmpDir tmp;
+    writeSyntheticArtifact((tmp.path / "good").string(), spec(*env, 0.0));
+    writeSyntheticArtifact((tmp.path / "lost").string(), spec(*env, 0.0));
+    fs::remove(tmp.path / "lost" / "skill.yaml");
+    fs::create_directory(tmp.path / "checkpoint");  // not an artifact: skipped
+    expectNamed(tmp.path.string(), "lost", "no skill.yaml");
+  }
+  {  // weights.bin cut short
+    TmpDir tmp;
+    auto good = spec(*env, 0.0);
+    good.name = "good";
+    writeSyntheticArtifact((tmp.path / "good").string(), good);
+    writeSyntheticArtifact((tmp.path / "cut").string(), spec(*env, 0.0));
+    fs::resize_file(tmp.path / "cut" / "weights.bin", 10);
+    expectNamed(tmp.path.string(), "cut", "weights.bin");
+  }
+}
+
 TEST(LearnedSkill, HotReloadAppliesOnlyWhenTheServerSaysSo) {
   auto env = pointGoal();
   env->resetSampled(0);

@@ -14,6 +14,7 @@
 #include "mlps_skills/artifacts/artifact_tools.h"
 #include "mlps_skills/mlps_config.h"
 #include "mlps_skills/runtime/learned_skill.h"
+#include "mlps_skills/runtime/skill_library.h"
 #include "rank_correlation.h"
 #include "repo_root.h"
 
@@ -37,6 +38,21 @@ TEST(ShippedArtifacts, EveryPointSkillOfThePaperIsShipped) {
   for (const auto& d : shippedArtifacts()) names.push_back(d.filename().string());
   for (const char* want : {"goal", "goal_opml", "bridge", "gather", "box"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want << " missing";
+}
+
+// `skill_dir:=artifacts/point` alone holds several artifacts per skill name (goal, goal_600, ...):
+// refused naming the folders; the README's skill_order (the skills make demo serves) loads.
+TEST(ShippedArtifacts, TheWholeDirectoryIsRefusedNamingFoldersAndTheReadmeOrderServes) {
+  const std::string dir = (test::kRepoRoot / "artifacts" / "point").string();
+  try {
+    loadArtifactLibrary(dir);
+    FAIL() << "artifacts/point served several skills of one name";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'box' in folders box, box_gentle"), std::string::npos)
+        << e.what();
+  }
+  const SkillLibrary lib = loadArtifactLibrary(dir, {"goal", "bridge", "gather", "box"});
+  EXPECT_EQ(lib.names(), (std::vector<std::string>{"goal", "bridge", "gather", "box"}));
 }
 
 TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {

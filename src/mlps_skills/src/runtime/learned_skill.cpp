@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include "mlps_skills/runtime/skill_library.h"
@@ -202,7 +203,14 @@ std::vector<std::string> artifactDirs(const std::string& dir,
     const std::string n = e.path().filename().string();
     // saveArtifact's temporary and old directories are not artifacts.
     if (n.find(".tmp-") != std::string::npos || n.find(".old-") != std::string::npos) continue;
-    if (e.is_directory() && fs::exists(e.path() / "skill.yaml")) out.push_back(e.path().string());
+    if (!e.is_directory()) continue;
+    const bool meta = fs::exists(e.path() / "skill.yaml");
+    // A folder with the weights but no skill.yaml is a broken artifact, not some other folder
+    // (checkpoint/, figures/): skipping it would serve the rest without a word about it.
+    if (!meta && fs::exists(e.path() / "weights.bin"))
+      throw std::invalid_argument("skill directory '" + dir + "': folder '" + n +
+                                  "' is a broken artifact: it has weights.bin but no skill.yaml");
+    if (meta) out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end());
   if (out.empty())
@@ -213,13 +221,36 @@ std::vector<std::string> artifactDirs(const std::string& dir,
 
 SkillLibrary loadArtifactLibrary(const std::string& dir, const std::vector<std::string>& order,
                                  bool deterministic) {
-  SkillLibrary lib;
+  std::vector<std::unique_ptr<LearnedSkill>> skills;
+  std::map<std::string, std::vector<std::string>> folders;  // skill name -> folders holding it
   for (const auto& d : artifactDirs(dir, order)) {
     LearnedSkillConfig c;
     c.artifact = d;
     c.deterministic = deterministic;
-    lib.add(std::make_unique<LearnedSkill>(c));
+    const std::string folder = fs::path(d).filename().string();
+    try {
+      skills.push_back(std::make_unique<LearnedSkill>(c));
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("skill directory '" + dir + "': folder '" + folder +
+                                  "' is a broken artifact: " + e.what());
+    }
+    folders[skills.back()->info().name].push_back(folder);
   }
+  // A server serves one skill per name (the skill's, from skill.yaml), so two folders of one
+  // name are refused, every such name at once, rather than serving whichever came first.
+  std::string clashes;
+  for (const auto& [name, fs_of_name] : folders) {
+    if (fs_of_name.size() < 2) continue;
+    clashes += std::string(clashes.empty() ? "" : "; ") + "'" + name + "' in folders " +
+               mlps_sim::joinStrings(fs_of_name);
+  }
+  if (!clashes.empty())
+    throw std::invalid_argument(
+        "skill directory '" + dir + "' has more than one artifact of a skill name (" + clashes +
+        "); a server serves one skill per name: list one folder per name in skill_order (folder "
+        "names, in k order), or point skill_dir at a directory of one artifact per skill");
+  SkillLibrary lib;
+  for (auto& s : skills) lib.add(std::move(s));
   return lib;
 }
 

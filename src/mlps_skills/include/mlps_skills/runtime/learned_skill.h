@@ -97,12 +97,17 @@ const std::string& skillBaseDir();
 
 // Every artifact directory (one holding skill.yaml) directly under `dir`, in `order` when given
 // (names of sub-directories; all must exist), else sorted by name. That order defines k.
-// Throws std::invalid_argument naming a missing entry or an empty directory.
+// Folders with neither skill.yaml nor weights.bin (checkpoint/, ...) and saveArtifact's
+// temporaries are not artifacts. Throws std::invalid_argument naming a missing entry, an empty
+// directory, or a folder with weights.bin but no skill.yaml.
 std::vector<std::string> artifactDirs(const std::string& dir,
                                       const std::vector<std::string>& order = {});
 
 class SkillLibrary;
-// A library of LearnedSkills, one per artifactDirs(dir, order) entry, k in that order.
+// A library of LearnedSkills, one per artifactDirs(dir, order) entry, k in that order; each is
+// served under the name in its skill.yaml. Throws std::invalid_argument naming the folder of an
+// artifact that does not load (and why), or every skill name that two or more folders hold
+// (naming the folders): choose one per name with `order`.
 SkillLibrary loadArtifactLibrary(const std::string& dir, const std::vector<std::string>& order = {},
                                  bool deterministic = true);
 
