@@ -149,7 +149,6 @@ Trainer::Trainer(Experiment e, std::string out_dir, bool resume, bool allow_chan
 }
 
 void Trainer::prepareRunDir(bool resume, bool overwrite) {
-  fs::create_directories(out_);
   std::vector<std::string> log =
       mlps_skills::cleanStaleTemporaries(out_, {"artifact", "artifact_best"});
   if (resume) {
@@ -165,6 +164,7 @@ void Trainer::prepareRunDir(bool resume, bool overwrite) {
     for (auto& l : mlps_skills::claimRunDir(out_, kRunOutputs, overwrite, "hps_train"))
       log.push_back(std::move(l));
   }
+  fs::create_directories(out_);  // only now: a refused --out is left as it was
   for (const auto& l : log) std::cerr << "hps_train: " << l << "\n";
 }
 

@@ -57,7 +57,7 @@ TEST(HpsRunDir, ResumeRefusesAnOutWithoutACheckpointNamingIt) {
   const std::string what = thrown([&] { Trainer(tinyRun(), out.string(), true); });
   EXPECT_NE(what.find("no checkpoint to resume in '" + out.string() + "'"), std::string::npos)
       << what;
-  EXPECT_FALSE(fs::exists(out / "progress.csv"));
+  EXPECT_FALSE(fs::exists(out)) << "it trained from scratch, or made the mistyped folder";
   fs::remove_all(out);
 }
 

@@ -137,7 +137,7 @@ TEST(TrainRun, ResumeRefusesAnOutWithoutACheckpointNamingIt) {
   const std::string what = thrown([&] { runTraining(tinyRun(), opt); });
   EXPECT_NE(what.find("no checkpoint to resume in '" + out.string() + "'"), std::string::npos)
       << what;
-  EXPECT_FALSE(fs::exists(out / "metrics.csv")) << "it trained from scratch";
+  EXPECT_FALSE(fs::exists(out)) << "it trained from scratch, or made the mistyped folder";
   opt.overwrite = true;
   EXPECT_NE(thrown([&] { runTraining(tinyRun(), opt); }).find("exclude each other"),
             std::string::npos);

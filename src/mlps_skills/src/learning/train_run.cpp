@@ -113,7 +113,6 @@ const std::vector<std::string> kRunOutputs = {
 FoundCheckpoint prepareRunDir(const TrainRunOptions& opt, const std::string& ckpt) {
   if (opt.resume && opt.overwrite)
     throw std::invalid_argument("--resume and --overwrite exclude each other");
-  fs::create_directories(opt.out_dir);
   std::vector<std::string> log = cleanStaleTemporaries(opt.out_dir, {"skill", "skill_best"});
   FoundCheckpoint found;
   if (opt.resume) {
@@ -127,6 +126,7 @@ FoundCheckpoint prepareRunDir(const TrainRunOptions& opt, const std::string& ckp
     for (auto& l : claimRunDir(opt.out_dir, kRunOutputs, opt.overwrite, "mlps_train"))
       log.push_back(std::move(l));
   }
+  fs::create_directories(opt.out_dir);  // only now: a refused --out is left as it was
   for (const auto& l : log) std::fprintf(stderr, "mlps_train: %s\n", l.c_str());
   return found;
 }
