@@ -28,6 +28,12 @@ double boxDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Ei
   return outside.norm();
 }
 
+// How far moving geom g can reach this step: its bounding sphere, its collision margin and the
+// distance it may travel.
+double reach(const mjModel* m, int g, double travel) {
+  return m->geom_rbound[g] + m->geom_margin[g] + travel;
+}
+
 }  // namespace
 
 void CollisionCulling::bind(mjModel* m, const mjData* d) {
@@ -83,18 +89,15 @@ void CollisionCulling::update(mjModel* m, const mjData* d) {
     return;
   }
   active_ = 0;
-  // Each moving geom's reach this step: its bounding sphere, its collision margin and the
-  // distance it may travel. The union box rejects most static geoms in one test.
+  // The union box of the moving geoms' reaches rejects most static geoms in one test.
   bool overran = false;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
-  std::vector<double> reach(moving_.size());
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     const int g = moving_[k];
     const Eigen::Vector2d xy(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]);
     if (have_last_ && (xy - last_xy_[k]).norm() > margin_) overran = true;
     last_xy_[k] = xy;
-    reach[k] = m->geom_rbound[g] + m->geom_margin[g] + margin_;
-    const Eigen::Vector2d r = Eigen::Vector2d::Constant(reach[k]);
+    const Eigen::Vector2d r = Eigen::Vector2d::Constant(reach(m, g, margin_));
     lo = lo.cwiseMin(xy - r);
     hi = hi.cwiseMax(xy + r);
   }
@@ -106,8 +109,7 @@ void CollisionCulling::update(mjModel* m, const mjData* d) {
       near = false;
       for (std::size_t k = 0; k < moving_.size() && !near; ++k) {
         const int g = moving_[k];
-        const Eigen::Vector2d xy(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]);
-        near = boxDistance(xy, s.lo, s.hi) <= reach[k];
+        near = boxDistance(last_xy_[k], s.lo, s.hi) <= reach(m, g, margin_);
       }
     }
     m->geom_contype[s.id] = near ? s.contype : 0;
