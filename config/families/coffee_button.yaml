@@ -5,7 +5,7 @@
 # hand, grip, mug, mug_quat, button (3, the tip: its y grows as it is pressed). Reward:
 # 2 hamacher(1 - opening, near) + 8 pressed within 0.05 of the tip.
 horizon: 500
-end_on_success: true
+end_on_success: false   # run to the horizon (MetaWorld); true ends at success and pays loitering more (CoffeeRewards.*)
 # MetaWorld's button range (y [0.58, 0.68]) widened to cover make_coffee's buttons, which stand
 # at its push goal (y [0.70, 0.75]). Test CoffeeRanges.*.
 button_x_range: [-0.1, 0.1]

@@ -7,7 +7,7 @@
 # CoffeeRanges.*).
 # Read by mlps_sim::CoffeePullFamily::create. Observation and reward as coffee_push.
 horizon: 500
-end_on_success: true
+end_on_success: false   # run to the horizon (MetaWorld); true ends at success and pays loitering more (CoffeeRewards.*)
 goal_x_range: [-0.1, 0.1]
 goal_y_range: [0.55, 0.65]
 spout_x_range: [-0.1, 0.1]        # = coffee_push's goal range

@@ -4,7 +4,7 @@
 # mug (3), mug_quat (4) [+ goal (3) with observe_goal]. Reward: hamacher(caging, in_place)
 # + 1 + 5 in_place near the mug with the gripper open, 10 at the goal (ENVIRONMENTS.md).
 horizon: 500
-end_on_success: true              # false: run to the horizon as MetaWorld does
+end_on_success: false   # run to the horizon (MetaWorld); true ends at success and pays loitering more (CoffeeRewards.*)
 # The goal range covers make_coffee's push goals (MetaWorld's x [-0.05, 0.05], y [0.70, 0.75])
 # and coffee_smooth's push targets (x [-0.1, 0.1], y [0.72, 0.79]); the mug start range covers
 # their mug starts: make_coffee's (x [-0.1, 0.1], y [0.55, 0.65]) and wherever a pull left the

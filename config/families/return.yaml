@@ -3,7 +3,7 @@
 # end), the mug as for reach. Reward: 10 tolerance(d, (0, hand_success), initial d).
 # Read by mlps_sim::ReturnFamily::create.
 horizon: 500
-end_on_success: true
+end_on_success: false   # run to the horizon (MetaWorld); true ends at success and pays loitering more (CoffeeRewards.*)
 machine: [0.0, 0.945]
 mug_x_range: [-0.1, 0.1]
 mug_y_range: [0.55, 0.75]

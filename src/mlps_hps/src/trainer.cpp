@@ -170,20 +170,18 @@ void Trainer::prepareRunDir(bool resume, bool overwrite) {
 
 void Trainer::progress(double ret, double succ) {
   if (!e_.train.progress) return;
-  // Episodes end past the budget (the last one is finished), so clamp the bar.
-  const double frac = std::min(1.0, static_cast<double>(steps_) / e_.train.steps);
-  const int width = 30, filled = static_cast<int>(frac * width);
+  // Episodes end past the budget (the last one is finished), so the fraction is clamped.
+  const double frac = static_cast<double>(steps_) / e_.train.steps;
   const double elapsed = now() - start_time_;
   const double rate = (steps_ - start_steps_done_) / std::max(elapsed, 1e-9);
   const double eta = rate > 0 ? std::max<double>(0.0, e_.train.steps - steps_) / rate : 0.0;
-  const int em = static_cast<int>(eta) / 60, es = static_cast<int>(eta) % 60;
-  std::fprintf(stderr,
-               "\r[%s%s] %lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  "
-               "%.0f steps/s  ETA %02d:%02d ",
-               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-               static_cast<long long>(steps_), e_.train.steps, static_cast<long long>(episodes_),
-               ret, succ, last_eval_.success_rate, rate, em, es);
-  std::fflush(stderr);
+  char b[200];
+  std::snprintf(b, sizeof b,
+                "%lld/%d steps  ep %lld  return %.1f  success %.0f  eval %.2f  %.0f steps/s  "
+                "eta %s",
+                static_cast<long long>(steps_), e_.train.steps, static_cast<long long>(episodes_),
+                ret, succ, last_eval_.success_rate, rate, mlps_sim::formatDuration(eta).c_str());
+  progress_bar_.update(frac, b);
 }
 
 EvalResult Trainer::run(int stop_after) {
@@ -233,7 +231,7 @@ EvalResult Trainer::run(int stop_after) {
     }
     progress(ret, h.success ? 1.0 : 0.0);
   }
-  if (e_.train.progress) std::fprintf(stderr, "\n");
+  progress_bar_.finish();
   if (steps_ >= t.steps) {
     // A resumed finished run has its final evaluation in eval.csv and its checkpoint already;
     // only the artifact may be missing (a kill right after the final checkpoint).

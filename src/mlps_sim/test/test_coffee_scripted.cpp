@@ -25,7 +25,7 @@ TEST(MetaworldReward, ToleranceAndHamacherMatchMetaworld) {
 
 // Grasp from above and carry to the goal under the machine.
 TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
-  auto env = test::coffeeEnv("coffee_push", "{end_on_success: false}");
+  auto env = test::coffeeEnv("coffee_push");
   const Eigen::Vector3d goal(0.04, 0.72, 0.035);
   env->reset({goal.x(), goal.y()}, 3);
   double first = -1, near_bonus = 0;
@@ -44,7 +44,7 @@ TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
                                   Waypoint{mugTo(goal), 1.0, 0.0, 20, 0.3},
                               },
                               on);
-  EXPECT_FALSE(r.done);  // end_on_success: false runs to the horizon
+  EXPECT_FALSE(r.done);  // the default end_on_success: false runs to the horizon
   EXPECT_TRUE(r.success);
   EXPECT_LT((test::obsVec3(*env, "mug") - goal).norm(), 0.025);
   EXPECT_DOUBLE_EQ(r.reward, 10.0);  // scaled distance < 0.05
@@ -52,8 +52,8 @@ TEST(CoffeeScripted, PushCarriesTheMugUnderTheMachine) {
   EXPECT_GT(near_bonus, 1.0);        // + 1 + 5 in_place with the hand at the mug
   EXPECT_TRUE(grasp_paid);           // hamacher(caging, in_place) + bonus while carrying
 
-  // With the default end_on_success the same run ends at the 0.07 threshold.
-  auto ended = test::coffeeEnv("coffee_push");
+  // With end_on_success the same run ends at the 0.07 threshold.
+  auto ended = test::coffeeEnv("coffee_push", "{end_on_success: true}");
   ended->reset({goal.x(), goal.y()}, 3);
   auto e = test::runWaypoints(*ended, {
                                           Waypoint{atMug({0, 0, 0}), -1.0},
@@ -95,7 +95,7 @@ TEST(CoffeeScripted, PullHooksTheMugBackToTheGoal) {
 
 // Closed fingertips press the button slowly: it counts only past press_threshold (0.02).
 TEST(CoffeeScripted, ButtonCountsAsPressedOnlyPastTwoCentimetres) {
-  auto env = test::coffeeEnv("coffee_button");
+  auto env = test::coffeeEnv("coffee_button", "{end_on_success: true}");
   env->reset({0.05, 0.62}, 1);
   const Eigen::Vector3d rest = test::obsVec3(*env, "button");
   EXPECT_NEAR((rest - Eigen::Vector3d(0.05, 0.62, 0.3)).norm(), 0.0, 1e-9);
@@ -139,14 +139,14 @@ TEST(CoffeeScripted, ButtonIgnoresAnOpenHandFarAway) {
 }
 
 TEST(CoffeeScripted, ReachAndReturnHitTheirTargets) {
-  auto reach = test::coffeeEnv("reach");
+  auto reach = test::coffeeEnv("reach", "{end_on_success: true}");
   reach->resetSampled(4);
   auto r = test::runWaypoints(*reach, {Waypoint{atMug({0, 0, 0.02}), -1.0, 0.002}});
   EXPECT_TRUE(r.success);
   EXPECT_DOUBLE_EQ(r.reward, 10.0);
   EXPECT_LE((test::obsVec3(*reach, "hand") - test::obsVec3(*reach, "mug")).norm(), 0.05);
 
-  auto ret = test::coffeeEnv("return");
+  auto ret = test::coffeeEnv("return", "{end_on_success: true}");
   const Eigen::Vector3d home(0.0, 0.4, 0.2);
   ret->resetSampled(4);
   for (std::uint64_t seed = 5; (test::obsVec3(*ret, "hand") - home).norm() < 0.15; ++seed) {

@@ -14,6 +14,7 @@
 
 #include "mlps_hps/experiment.h"
 #include "mlps_hps/replay.h"
+#include "mlps_sim/common/progress.h"
 
 namespace mlps_hps {
 
@@ -87,6 +88,7 @@ class Trainer {
   double start_time_ = 0;
   int64_t start_steps_done_ = 0;
   std::string changed_settings_;
+  mlps_sim::ProgressReporter progress_bar_;
 };
 
 }  // namespace mlps_hps

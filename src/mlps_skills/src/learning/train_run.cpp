@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "mlps_sim/common/progress.h"
 #include "mlps_sim/common/threads.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/learning/bounds.h"
@@ -42,22 +43,15 @@ void truncateCsv(const std::string& path, long rows) {
   for (const auto& s : lines) out << s << "\n";
 }
 
-std::string fmtTime(double s) {
-  char b[32];
-  int t = static_cast<int>(s);
-  std::snprintf(b, sizeof b, "%d:%02d:%02d", t / 3600, (t / 60) % 60, t % 60);
+std::string progressText(const IterationMetrics& im, int total, double elapsed, int done_here,
+                         double success) {
+  const double eta = done_here > 0 ? elapsed / done_here * (total - im.iteration) : 0.0;
+  char b[160];
+  std::snprintf(b, sizeof b,
+                "%d/%d  elapsed %s  eta %s  collect return %.1f  meta-test success %.2f",
+                im.iteration, total, mlps_sim::formatDuration(elapsed).c_str(),
+                mlps_sim::formatDuration(eta).c_str(), im.collect_return, success);
   return b;
-}
-
-void progress(int it, int total, double elapsed, int done_here, double success) {
-  const int width = 30;
-  const double f = total ? static_cast<double>(it) / total : 1.0;
-  const double eta = done_here > 0 ? elapsed / done_here * (total - it) : 0.0;
-  std::string bar(static_cast<size_t>(f * width), '#');
-  bar.resize(width, '.');
-  std::fprintf(stderr, "\r[%s] %d/%d  elapsed %s  eta %s  meta-test success %.2f ", bar.c_str(), it,
-               total, fmtTime(elapsed).c_str(), fmtTime(eta).c_str(), success);
-  std::fflush(stderr);
 }
 
 // Bounds: repeated meta-tests over every training task (own generators: the training's random
@@ -203,6 +197,7 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   const auto t0 = std::chrono::steady_clock::now();
   int done_here = 0;
   double last_success = 0;
+  mlps_sim::ProgressReporter bar(opt.progress ? stderr : nullptr);
   while (!trainer.finished()) {
     if (opt.stop_after >= 0 && done_here >= opt.stop_after) break;
     IterationMetrics im = trainer.iterate();
@@ -237,10 +232,11 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
       trainer.saveCheckpoint(ckpt, rows);
     if (opt.progress) {
       double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress(im.iteration, m.iterations, el, done_here, last_success);
+      bar.update(m.iterations ? static_cast<double>(im.iteration) / m.iterations : 1.0,
+                 progressText(im, m.iterations, el, done_here, last_success));
     }
   }
-  if (opt.progress) std::fprintf(stderr, "\n");
+  bar.finish();
   res.iterations = trainer.iteration();
   res.completed = trainer.finished();
   if (!res.completed) return res;

@@ -103,9 +103,12 @@ struct CoffeeTaskSpec {
   CoffeeReward reward = CoffeeReward::Dense;
   double subtask_bonus = 5.0;
   double final_bonus = 100.0;
-  // Single-subtask tasks only: false runs to the horizon as MetaWorld does, reporting success
-  // on every step the threshold holds (the 10-point "at the goal" reward is then reachable).
-  bool end_on_success = true;
+  // Single-subtask tasks only. false (the default) runs to the horizon as MetaWorld does,
+  // reporting success on every step the threshold holds, so staying solved keeps paying the
+  // 10-point "at the goal" reward. true ends the episode at success, which forfeits the dense
+  // reward of the remaining steps: loitering next to the solution then outscores solving
+  // (test CoffeeRewards.*).
+  bool end_on_success = false;
 };
 
 class CoffeeTask : public Task {
@@ -154,7 +157,7 @@ class CoffeeFamily : public TaskFamily {
                bool single = true);
   std::string name_;
   int horizon_ = 500;
-  bool end_on_success_ = true;
+  bool end_on_success_ = false;
   CoffeeSceneConfig scene_;
   ParamSpec spec_;
 };
