@@ -109,7 +109,9 @@ HighLevelStep Tpamdp::step(int k, const std::vector<double>& z_unit) {
   out.reason = r.reason;
   out.subtasks_completed = r.subtasks_completed;
   out.terminal = r.done && !r.truncated;
-  if (!out.done && cfg_.max_decisions > 0 && decisions_ >= cfg_.max_decisions) {
+  // The decisions horizon also decides a call that ran into the env's own horizon (a cut): the
+  // episode ended because its calls were used up.
+  if ((!out.done || r.truncated) && cfg_.max_decisions > 0 && decisions_ >= cfg_.max_decisions) {
     out.done = true;
     out.truncated = true;
     out.terminal = cfg_.decisions_terminal;

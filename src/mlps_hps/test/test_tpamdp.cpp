@@ -91,6 +91,35 @@ TEST_F(TwoDoors, HighLevelHorizonTruncates) {
   EXPECT_TRUE(h.terminal);
 }
 
+// make_coffee's horizon is 5 x 500 steps: five failed calls reach it on the fifth decision. The
+// decisions horizon is what ends such an episode, so it must stay terminal, not turn into the
+// env's cut (which the critic bootstraps through, valuing five wasted calls like a fresh start).
+TEST_F(TwoDoors, TheDecisionsHorizonStaysTerminalWhenTheEnvTimesOutOnTheSameCall) {
+  e.family_config["horizon"] = 4 * 120;  // four wrong-door calls of 120 steps each
+  tp = makeTpamdp(e);
+  tp->reset(task, 2);
+  HighLevelStep h;
+  for (int i = 0; i < 4; ++i) h = tp->step(0, {-0.5});
+  EXPECT_EQ(tp->env().episodeStep(), 480);
+  EXPECT_TRUE(h.done);
+  EXPECT_TRUE(h.truncated);
+  EXPECT_EQ(h.reason, "decisions");
+  EXPECT_TRUE(h.terminal);
+}
+
+// An env that times out before the decisions horizon is a cut, as before.
+TEST_F(TwoDoors, AnEnvTimeoutBeforeTheLastDecisionIsACut) {
+  e.family_config["horizon"] = 2 * 120;
+  tp = makeTpamdp(e);
+  tp->reset(task, 2);
+  tp->step(0, {-0.5});
+  HighLevelStep h = tp->step(0, {-0.5});
+  EXPECT_TRUE(h.done);
+  EXPECT_TRUE(h.truncated);
+  EXPECT_FALSE(h.terminal);
+  EXPECT_EQ(h.reason, "timeout");
+}
+
 TEST_F(TwoDoors, HighLevelHorizonIsACutWhenConfigured) {
   e.tpamdp.decisions_terminal = false;
   tp = makeTpamdp(e);

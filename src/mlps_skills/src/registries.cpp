@@ -3,6 +3,7 @@
 #include "mlps_skills/runtime/learned_skill.h"
 #include "mlps_skills/runtime/scripted/box.h"
 #include "mlps_skills/runtime/scripted/bridge.h"
+#include "mlps_skills/runtime/scripted/coffee.h"
 #include "mlps_skills/runtime/scripted/doorway.h"
 #include "mlps_skills/runtime/scripted/gather.h"
 #include "mlps_skills/runtime/scripted/primitive.h"
@@ -21,8 +22,15 @@ SkillRegistry& skillRegistry() {
   return *r;
 }
 
+namespace {
+template <CoffeeMove M>
+std::unique_ptr<Skill> coffee(const SkillInfo& info, double, const mlps_sim::ConfigReader& r) {
+  return CoffeeSkill::create(M, info, r);
+}
+}  // namespace
+
 const std::vector<ScriptedController>& scriptedControllers() {
-  // name, default z_dim, default duration, z_dim configurable, factory
+  // name, default z_dim, default duration, z_dim configurable, factory, robot
   static const std::vector<ScriptedController> controllers = {
       {"doorway", 1, 150, false, &DoorwaySkill::create},
       {"bridge", 1, 150, false, &BridgeSkill::create},
@@ -30,6 +38,11 @@ const std::vector<ScriptedController>& scriptedControllers() {
       {"box", 0, 200, false, &BoxSkill::create},
       {"waypoint", 2, 60, false, &WaypointSkill::create},
       {"primitive", 2, 1, true, &PrimitiveSkill::create},
+      {"coffee_push", 2, 500, false, coffee<CoffeeMove::Push>, "gripper"},
+      {"coffee_pull", 2, 500, false, coffee<CoffeeMove::Pull>, "gripper"},
+      {"coffee_button", 2, 500, false, coffee<CoffeeMove::Button>, "gripper"},
+      {"coffee_reach", 0, 500, false, coffee<CoffeeMove::Reach>, "gripper"},
+      {"coffee_return", 0, 500, false, coffee<CoffeeMove::Return>, "gripper"},
   };
   return controllers;
 }

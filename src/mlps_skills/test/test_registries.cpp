@@ -1,6 +1,7 @@
 // Sweeps the registries of mlps_skills (registries.cpp): every skill kind and every scripted
-// controller builds from its defaults, binds to the point robot's gather task (x, y, proprio and
-// coins: what the controllers read) and acts finitely through one call, twice. A new entry is
+// controller builds from its defaults, binds to its robot's task (the point robot's gather: x, y,
+// proprio and coins; the gripper's make_coffee: hand and mug) and acts finitely through one call,
+// twice. A new entry is
 // covered by registering it; only a kind this sweep cannot build must be added below.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -45,10 +46,15 @@ void expectActsFinitely(mlps_sim::Env& env, Skill& skill) {
 }
 
 TEST(Registries, EveryScriptedControllerBuildsFromItsDefaultsAndActs) {
-  auto env = pointGather();
+  auto point = pointGather();
+  auto gripper =
+      mlps_sim::makeEnv("gripper", mlps_sim::ConfigReader::fromString("{}", "robot"), "make_coffee",
+                        mlps_sim::ConfigReader::fromString("{}", "family"));
   ASSERT_FALSE(scriptedControllers().empty());
   for (const ScriptedController& c : scriptedControllers()) {
     SCOPED_TRACE(c.name);
+    ASSERT_TRUE(c.robot == "point" || c.robot == "gripper") << c.robot;
+    auto& env = c.robot == "point" ? point : gripper;
     SkillLibrary lib =
         SkillLibrary::fromString("[{name: s, kind: scripted, controller: " + c.name + "}]");
     const SkillInfo& info = lib.info(0);

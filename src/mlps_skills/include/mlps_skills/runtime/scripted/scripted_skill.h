@@ -1,8 +1,8 @@
-// Small analytic controllers for the point robot in the obstacle course, one per file in this
-// folder. Each solves its barrier when z matches the barrier's hidden parameter
-// (z = parameter / scale), so they serve as test skills with a known optimum and as a
-// hand-designed baseline. All positions are in the frame the course observes: x, and y relative
-// to the current barrier's midlane.
+// Small analytic controllers, one per file in this folder: for the point robot in the obstacle
+// course and (coffee.h) for the gripper in the coffee scene. Each solves its barrier or subtask
+// when z matches the hidden parameter (z = parameter / scale), so they serve as test skills with
+// a known optimum and as a hand-designed baseline. The point controllers work in the frame the
+// course observes: x, and y relative to the current barrier's midlane.
 #pragma once
 
 #include <Eigen/Core>
@@ -51,6 +51,7 @@ struct ScriptedController {
   int duration = 1;        // default duration T, in steps
   bool z_dim_key = false;  // the entry may set z_dim (primitive)
   Factory create;
+  std::string robot = "point";  // the robot whose observation it reads
 };
 
 // Every scripted controller, in the order error messages list them (registries.cpp).
