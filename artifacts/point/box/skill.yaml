@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: box
 robot: point
 family: box
@@ -79,6 +79,7 @@ provenance:
     train_steps: 24000
 weights:
   file: weights.bin
+  sha256: 931152c8d778db845459a536a47bd0bdcc451b437c335e02cae48cee80088f8d
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: box
 robot: point
 family: box
@@ -81,6 +81,7 @@ provenance:
     train_steps: 24000
 weights:
   file: weights.bin
+  sha256: 8c416eb62557defc188fa5e6d068b8670e27473b3af128bdf492f887894e9b69
   tensors:
     actor.action_scale: [1]
     actor.log_std.bias: [2]

@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: bridge
 robot: point
 family: bridge
@@ -84,6 +84,7 @@ provenance:
     train_steps: 90000
 weights:
   file: weights.bin
+  sha256: 05c4e4b4ed47b29fb0fb20b49f38e3d1db7e94a0b0e8adbd1adbc467c374163c
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: bridge
 robot: point
 family: bridge
@@ -86,6 +86,7 @@ provenance:
   blas_core: Haswell
 weights:
   file: weights.bin
+  sha256: bc943b7dbffdfdc1a1421f9babc513f333d89f4e8ca43f5f2c2db38f0f8b21a5
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

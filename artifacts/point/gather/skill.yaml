@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: gather
 robot: point
 family: gather
@@ -84,6 +84,7 @@ provenance:
     train_steps: 90000
 weights:
   file: weights.bin
+  sha256: fa167292bbf97b487f72d8813c700d731519d12a25ed87a2d3321742a4c0a06e
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: gather_one_coin
 robot: point
 family: gather_one_coin
@@ -88,6 +88,7 @@ provenance:
     train_steps: 180000
 weights:
   file: weights.bin
+  sha256: e5502c812b52d19774abd9f766c90dd793f5c07398d7568e5b98f8acdd97313d
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

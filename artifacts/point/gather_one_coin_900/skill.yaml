@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: gather_one_coin
 robot: point
 family: gather_one_coin
@@ -91,6 +91,7 @@ provenance:
     train_steps: 234000
 weights:
   file: weights.bin
+  sha256: 328ece8ae8661b7b48e0ebacb0f418c1ecd5f31e0d83f2a359bea108dd7f740f
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: gather_one_coin
 robot: point
 family: gather_one_coin
@@ -90,6 +90,7 @@ provenance:
   blas_core: Haswell
 weights:
   file: weights.bin
+  sha256: 21c53e5871f15833b5fa06ebb735fa3e2a94a39f5f85961d71e7391bb6b3b871
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

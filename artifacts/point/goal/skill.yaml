@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: goal
 robot: point
 family: goal
@@ -106,6 +106,7 @@ provenance:
     train_steps: 90000
 weights:
   file: weights.bin
+  sha256: 3d1ecd3b67926dad5ee049d4336f210a193f980a4bdd8efff43322dc12945572
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

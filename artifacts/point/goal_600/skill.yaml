@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: goal
 robot: point
 family: goal
@@ -106,6 +106,7 @@ provenance:
     train_steps: 180000
 weights:
   file: weights.bin
+  sha256: 4aef78627c8c7c84a149da61cb6e8835697ee64db410ee45d1d527e86f377677
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

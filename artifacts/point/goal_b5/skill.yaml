@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: goal
 robot: point
 family: goal
@@ -108,6 +108,7 @@ provenance:
   blas_core: Haswell
 weights:
   file: weights.bin
+  sha256: 6f93947bb9f14f76328f7445b5d7c2b3e942c13a22be76d5da7373a272094cd0
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

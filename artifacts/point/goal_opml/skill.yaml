@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: goal
 robot: point
 family: goal
@@ -106,6 +106,7 @@ provenance:
     train_steps: 90000
 weights:
   file: weights.bin
+  sha256: 178f9220745d696ac293e93c6481ad9ce00de671fc5ec2f83626297d7fa886e6
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

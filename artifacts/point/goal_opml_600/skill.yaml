@@ -1,4 +1,4 @@
-format_version: 1
+format_version: 2
 name: goal
 robot: point
 family: goal
@@ -106,6 +106,7 @@ provenance:
     train_steps: 180000
 weights:
   file: weights.bin
+  sha256: f46d685b82e02de17486cd804be935cf9a020fdb4402e8dfb53e09692afb599f
   tensors:
     actor.log_std.bias: [2]
     actor.log_std.weight: [2, 64]

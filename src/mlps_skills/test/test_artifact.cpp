@@ -1,12 +1,16 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/artifacts/digest.h"
 #include "mlps_skills/runtime/policy_eigen.h"
+#include "repo_root.h"
 
 namespace fs = std::filesystem;
 
@@ -189,6 +193,131 @@ TEST_F(ArtifactTest, ChecksumMismatch) {
   EXPECT_CONTAINS(loadError(), "checksum mismatch");
 }
 
+// The weights digest (skill.yaml weights.sha256, artifacts/digest.h).
+
+TEST(Sha256, MatchesTheFips180TestVectors) {
+  EXPECT_EQ(sha256Hex(std::string()),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex(std::string("abc")),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  // 56 bytes: the padding spills into a second block.
+  EXPECT_EQ(sha256Hex(std::string("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq")),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_TRUE(isSha256Hex(sha256Hex(std::string("x"))));
+  EXPECT_FALSE(isSha256Hex(std::string(64, 'A')));
+  EXPECT_FALSE(isSha256Hex(std::string(63, 'a')));
+}
+
+TEST_F(ArtifactTest, RecordsTheDigestOfItsWeightsFile) {
+  saveSample();
+  const YAML::Node n = YAML::LoadFile(dir_ + "/skill.yaml");
+  EXPECT_EQ(n["format_version"].as<int>(), 2);
+  EXPECT_EQ(n["weights"]["sha256"].as<std::string>(), sha256Hex(readWeights()));
+}
+
+TEST_F(ArtifactTest, BitFlipInWeightsIsRefusedNamingFileAndDigests) {
+  saveSample();
+  const std::string expected = sha256Hex(readWeights());
+  // A bit flipped in a tensor and the file's own checksum redone (a tool that rewrote it, or an
+  // edit made through WeightFile): only the digest can tell.
+  WeightFile w = sampleWeights();
+  std::vector<float> bias = w.get("actor.mean.bias").data;
+  uint32_t bits;
+  std::memcpy(&bits, &bias[0], sizeof bits);
+  bits ^= 1u;
+  std::memcpy(&bias[0], &bits, sizeof bits);
+  w.set("actor.mean.bias", {2}, bias);
+  w.save(dir_ + "/weights.bin");
+  const std::string actual = sha256Hex(readWeights());
+  ASSERT_NE(actual, expected);
+  std::string e = loadError();
+  EXPECT_CONTAINS(e, dir_ + "/weights.bin");
+  EXPECT_CONTAINS(e, dir_ + "/skill.yaml");
+  EXPECT_CONTAINS(e, "has SHA-256 " + actual);
+  EXPECT_CONTAINS(e, "records " + expected);
+  // A raw flip: the digest names it, and the file's own checksum is reported too.
+  saveSample();
+  std::string raw = readWeights();
+  raw[raw.size() / 2] ^= 0x01;
+  writeWeights(raw);
+  e = loadError();
+  EXPECT_CONTAINS(e, "has SHA-256 " + sha256Hex(raw));
+  EXPECT_CONTAINS(e, "records " + expected);
+  EXPECT_CONTAINS(e, "checksum mismatch");
+}
+
+TEST_F(ArtifactTest, WeightsSwappedBetweenSkillsOfTheSameShapesAreRefused) {
+  saveSample();
+  // Another skill, every tensor of the same name and shape, other values.
+  const std::string other = (root_ / "other").string();
+  WeightFile w = sampleWeights();
+  w.set("actor.obs_std", {5}, std::vector<float>(5, 3.0f));
+  saveArtifact(other, sampleMeta(), w);
+  ASSERT_NO_THROW(loadArtifact(other));
+  fs::copy_file(other + "/weights.bin", dir_ + "/weights.bin",
+                fs::copy_options::overwrite_existing);
+  const std::string e = loadError();
+  EXPECT_CONTAINS(
+      e, "weights file '" + dir_ + "/weights.bin' has SHA-256 " + sha256Hex(w.serialize()));
+  EXPECT_CONTAINS(e, "belongs to another artifact");
+}
+
+TEST_F(ArtifactTest, DigestFieldIsRequiredAndChecked) {
+  saveSample();
+  editYaml([](YAML::Node& n) { n["weights"].remove("sha256"); });
+  EXPECT_CONTAINS(loadError(), "missing field 'weights.sha256'");
+  saveSample();
+  editYaml([](YAML::Node& n) { n["weights"]["sha256"] = "abc"; });
+  EXPECT_CONTAINS(loadError(), "field 'weights.sha256': value 'abc' is not a SHA-256 digest");
+  saveSample();
+  editYaml([](YAML::Node& n) { n["weights"]["md5"] = "abc"; });
+  EXPECT_CONTAINS(loadError(), "weights.md5");
+  // A version-1 artifact (no digest) is refused, naming the version allowed and the stamp tool.
+  saveSample();
+  editYaml([](YAML::Node& n) {
+    n["format_version"] = 1;
+    n["weights"].remove("sha256");
+  });
+  const std::string e = loadError();
+  EXPECT_CONTAINS(e, "format_version 1 is not supported (allowed: 2)");
+  EXPECT_CONTAINS(e, "scripts/stamp_digest.py");
+}
+
+// scripts/stamp_digest.py (how the shipped artifacts got their digest) turns a version-1
+// skill.yaml into exactly what saveArtifact writes today, and then leaves it alone.
+TEST_F(ArtifactTest, StampScriptTurnsAVersion1ArtifactIntoALoadableOne) {
+  saveSample();
+  std::string text;
+  {
+    std::ifstream in(dir_ + "/skill.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string v1 = text;
+  const auto ver = v1.find("format_version: 2\n");
+  ASSERT_NE(ver, std::string::npos);
+  v1.replace(ver, 17, "format_version: 1");
+  const auto sha = v1.find("  sha256: ");
+  ASSERT_NE(sha, std::string::npos);
+  v1.erase(sha, v1.find('\n', sha) + 1 - sha);
+  std::ofstream(dir_ + "/skill.yaml") << v1;
+  EXPECT_CONTAINS(loadError(), "format_version 1 is not supported");
+  const std::string script = (test::kRepoRoot / "scripts" / "stamp_digest.py").string();
+  const std::string cmd = "python3 " + script + " " + dir_ + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_NO_THROW(loadArtifact(dir_));
+  std::ifstream in(dir_ + "/skill.yaml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), text);
+  EXPECT_EQ(std::system(("python3 " + script + " --check " + dir_ + " > /dev/null").c_str()), 0);
+  // Weights swapped after stamping: --check fails, and stamping again refuses without --restamp.
+  auto raw = readWeights();
+  raw[raw.size() / 2] ^= 0x01;
+  writeWeights(raw);
+  EXPECT_NE(std::system(("python3 " + script + " --check " + dir_ + " 2> /dev/null").c_str()), 0);
+  EXPECT_NE(std::system(("python3 " + script + " " + dir_ + " 2> /dev/null").c_str()), 0);
+}
+
 TEST_F(ArtifactTest, WeightShapeDiffersFromTheListing) {
   saveSample();
   editYaml([](YAML::Node& n) { n["weights"]["tensors"]["actor.trunk.0.bias"][0] = 9; });
@@ -266,8 +395,8 @@ TEST_F(ArtifactTest, OtherBadFieldsAreNamed) {
   editYaml([](YAML::Node& n) { n["bounds"]["lower"][0] = 5.0; });
   EXPECT_CONTAINS(loadError(), "need finite lower <= upper");
   saveSample();
-  editYaml([](YAML::Node& n) { n["format_version"] = 2; });
-  EXPECT_CONTAINS(loadError(), "format_version 2 is not supported");
+  editYaml([](YAML::Node& n) { n["format_version"] = 3; });
+  EXPECT_CONTAINS(loadError(), "format_version 3 is not supported (allowed: 2)");
   saveSample();
   editYaml([](YAML::Node& n) { n["colour"] = "red"; });
   EXPECT_CONTAINS(loadError(), "unknown field 'colour'");

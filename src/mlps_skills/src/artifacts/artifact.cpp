@@ -11,6 +11,7 @@
 
 #include "artifacts/artifact_yaml.h"
 #include "artifacts/binary_io.h"
+#include "mlps_skills/artifacts/digest.h"
 
 namespace fs = std::filesystem;
 
@@ -102,8 +103,30 @@ Artifact loadArtifact(const std::string& dir) {
   if (!fs::exists(wfile)) throw ArtifactError(what + ": '" + wfile.string() + "' is missing");
   Artifact a;
   a.meta = std::move(p.meta);
+  std::string bytes;
   try {
-    a.weights = WeightFile::load(wfile.string());
+    bytes = binio::readFile(wfile.string());
+  } catch (const std::runtime_error& e) {
+    throw ArtifactError(what + ": " + e.what());
+  }
+  // Before parsing: a file of another artifact (same shapes) or with a flipped bit is refused
+  // here, whatever its own checksum says. Parsed from these same bytes, so what was checked is
+  // what is loaded.
+  const std::string actual = sha256Hex(bytes);
+  const std::string wwhat = "weight file '" + wfile.string() + "'";
+  if (actual != p.weights_sha256) {
+    std::string also;  // what the file's own checks say (truncated, checksum), if anything
+    try {
+      WeightFile::deserialize(bytes, wwhat);
+    } catch (const WeightFileError& e) {
+      also = std::string("; and the file itself: ") + e.what();
+    }
+    throw ArtifactError(
+        what + ": " + digestMismatch(wfile.string(), meta_file.string(), p.weights_sha256, actual) +
+        also);
+  }
+  try {
+    a.weights = WeightFile::deserialize(bytes, wwhat);
   } catch (const WeightFileError& e) {
     throw ArtifactError(what + ": " + e.what());
   }

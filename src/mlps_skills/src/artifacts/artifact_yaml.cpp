@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mlps_sim/config_reader.h"
+#include "mlps_skills/artifacts/digest.h"
 
 namespace mlps_skills {
 namespace {
@@ -48,6 +49,7 @@ YAML::Node toYaml(const SkillMeta& m, const WeightFile& w) {
   for (const auto& [k, v] : m.provenance.metrics) n["provenance"]["metrics"][k] = v;
   if (!m.provenance.blas_core.empty()) n["provenance"]["blas_core"] = m.provenance.blas_core;
   n["weights"]["file"] = kWeightsFile;
+  n["weights"]["sha256"] = sha256Hex(w.serialize());  // of weights.bin's bytes, checked on load
   n["weights"]["tensors"] = YAML::Node(YAML::NodeType::Map);
   for (const auto& [name, t] : w.tensors()) {
     YAML::Node shape(YAML::NodeType::Sequence);
@@ -82,8 +84,11 @@ ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& 
     int version = 0;
     r.get("format_version", version, 1, 1 << 20);
     if (version != SkillMeta::kFormatVersion)
-      fail("format_version " + std::to_string(version) + " is not supported (this build reads " +
-           std::to_string(SkillMeta::kFormatVersion) + ")");
+      fail("format_version " + std::to_string(version) +
+           " is not supported (allowed: " + std::to_string(SkillMeta::kFormatVersion) + ")" +
+           (version == 1 ? "; version 1 records no weights digest: add it with "
+                           "scripts/stamp_digest.py <artifact dir>"
+                         : ""));
     r.get("name", m.name);
     r.get("robot", m.robot);
     r.get("family", m.family);
@@ -131,8 +136,13 @@ ParsedArtifactYaml parseArtifactYaml(const YAML::Node& node, const std::string& 
     prov.rejectUnknownKeys();
     const auto w = r.child("weights");
     require(w, "file");
+    require(w, "sha256");
     require(w, "tensors");
     w.get("file", p.weights_file);
+    w.get("sha256", p.weights_sha256);
+    if (!isSha256Hex(p.weights_sha256))
+      fail("field 'weights.sha256': value '" + p.weights_sha256 +
+           "' is not a SHA-256 digest (64 lowercase hex digits)");
     if (p.weights_file.empty() || p.weights_file.find('/') != std::string::npos ||
         p.weights_file == "." || p.weights_file == "..")
       fail("field 'weights.file': value '" + p.weights_file +

@@ -13,6 +13,7 @@ namespace mlps_skills {
 struct ParsedArtifactYaml {
   SkillMeta meta;
   std::string weights_file;                            // weights.file
+  std::string weights_sha256;                          // weights.sha256 (of the file's bytes)
   std::map<std::string, std::vector<int64_t>> shapes;  // weights.tensors
 };
 

@@ -3,7 +3,7 @@
 // adds). Written by mlps_train, read by mlps_eval, the skill servers and the HPS trainer.
 //
 // skill.yaml:
-//   format_version: 1
+//   format_version: 2   (1 had no weights.sha256; scripts/stamp_digest.py turns a 1 into a 2)
 //   name, robot, family: strings;  kind: parameterized | discrete
 //   z_dim: int (0 for discrete);  action_dim: int;  duration: default T (low-level steps)
 //   bounds: {lower: [z_dim numbers], upper: [z_dim numbers]}
@@ -12,7 +12,8 @@
 //   encoder_inputs: [names]   layout entries the context encoder (and DTW) sees
 //   hyperparameters: {...}    copied from the training config
 //   provenance: {git_commit, seed, steps, metrics: {name: number}}
-//   weights: {file: weights.bin, tensors: {name: [shape], ...}}   every tensor and its shape
+//   weights: {file: weights.bin, sha256: <64 hex digits>, tensors: {name: [shape], ...}}
+//     the SHA-256 of the weights file's bytes (artifacts/digest.h) and every tensor's shape
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -51,7 +52,7 @@ struct Provenance {
 };
 
 struct SkillMeta {
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;
   std::string name, robot, family;
   std::string kind = "parameterized";  // parameterized | discrete
   int z_dim = 0;
@@ -95,9 +96,10 @@ struct Artifact {
 // (replacing an existing artifact). On any failure nothing exists under `dir` that was not there
 // before, and the temporary directory is removed. Throws ArtifactError.
 void saveArtifact(const std::string& dir, const SkillMeta& meta, const WeightFile& weights);
-// Checks every field, the weight file (truncation, checksum), that its tensors are exactly the
-// ones skill.yaml lists with those shapes, and validateWeights. Throws ArtifactError naming the
-// directory and what is wrong.
+// Checks every field, the weight file's SHA-256 against skill.yaml's weights.sha256 (the error
+// names the file, the expected and the actual digest), the file itself (truncation, checksum),
+// that its tensors are exactly the ones skill.yaml lists with those shapes, and validateWeights.
+// Throws ArtifactError naming the directory and what is wrong.
 Artifact loadArtifact(const std::string& dir);
 
 namespace detail {
