@@ -78,7 +78,8 @@ mlps:
   steps_extra_posterior: 600  # z from the posterior (RL buffer only)
   train_steps: 2000       # gradient steps per iteration
   replay_capacity: 50000  # RL transitions kept per task (ring, ~90 B each); the encoder
-                          # buffer holds one collection (it is cleared before each)
+                          # buffer holds one collection (it is cleared before each). Allocated
+                          # up front: a replay larger than MemAvailable is refused at start
   checkpoint_every: 10    # iterations between checkpoints (0 = only at the end)
   seed: 0                 # everything (tasks, init, sampling) follows from it
   meta_test:

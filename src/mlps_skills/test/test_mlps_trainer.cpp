@@ -10,7 +10,9 @@
 
 #include "mlps_skills/artifacts/torch_weights.h"
 #include "mlps_skills/learning/mlps_trainer.h"
+#include "mlps_skills/learning/replay_memory.h"
 #include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/learning/stream_trainer.h"
 #include "repo_root.h"
 
 namespace mlps_skills {
@@ -170,6 +172,58 @@ TEST(MlpsTrainer, OwnStepScaleWithoutAClampIsRefusedNamingTheKey) {
     ADD_FAILURE() << "expected a ConfigError";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("context_clip"), std::string::npos) << e.what();
+  }
+}
+
+// The replay is allocated up front (capacity x tasks x transition size): a replay_capacity whose
+// replay cannot fit is refused at construction, before allocating, naming replay_capacity, the
+// bytes needed and the bytes available (it used to die in bad_alloc, or take the machine's memory).
+std::string constructionError(const std::string& extra) {
+  try {
+    MlpsTrainer t(readSkillTrainConfigString(tinyConfig(extra)));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MlpsTrainer, ReplayThatDoesNotFitInMemoryIsRefusedBeforeAllocating) {
+  // 4 tasks x 100000 transitions of the goal family: tens of MB, against 1 MB available.
+  detail::availableMemoryHook() = [] { return std::uint64_t{1} << 20; };
+  const std::string e = constructionError("{replay_capacity: 100000}");
+  detail::availableMemoryHook() = nullptr;
+  EXPECT_NE(e.find("'mlps.replay_capacity': value '100000'"), std::string::npos) << e;
+  EXPECT_NE(e.find("but only 1048576 bytes of memory are available"), std::string::npos) << e;
+  // The bytes needed, as the rings add up: 4 x (100000 + encoder) x one transition.
+  const std::size_t at = e.find(" needs ");
+  ASSERT_NE(at, std::string::npos) << e;
+  const unsigned long long needed = std::stoull(e.substr(at + 7));
+  EXPECT_GT(needed, 4ull * 100000 * replayTransitionBytes(1, 2)) << e;
+  EXPECT_NE(e.find(std::to_string(needed) + " bytes of replay (4 train_tasks x (100000 + "),
+            std::string::npos)
+      << e;
+  // The same capacity with the memory it needs builds.
+  detail::availableMemoryHook() = [needed] { return needed; };
+  EXPECT_EQ(constructionError("{replay_capacity: 100000}"), "");
+  detail::availableMemoryHook() = nullptr;
+}
+
+TEST(MlpsTrainer, ReplayCapacityAtItsMaximumIsRefusedWithTheRealAvailableMemory) {
+  // 16 tasks x 10^8 transitions of >= 60 bytes: about 100 GB.
+  const std::uint64_t needed = 16ull * 100000000ull * replayTransitionBytes(1, 2);
+  const std::uint64_t available = availableMemoryBytes();
+  ASSERT_GT(available, 0u) << "no MemAvailable in /proc/meminfo";
+  if (available >= needed) GTEST_SKIP() << "this machine has " << available << " bytes available";
+  const std::string extra = "{replay_capacity: 100000000, train_tasks: 16}";
+  const std::string e = constructionError(extra);
+  EXPECT_NE(e.find("'mlps.replay_capacity': value '100000000' needs "), std::string::npos) << e;
+  EXPECT_NE(e.find("bytes of memory are available"), std::string::npos) << e;
+  // The stream trainer (trainer_node) builds the same replay: refused the same way.
+  try {
+    StreamTrainer st(readSkillTrainConfigString(tinyConfig(extra)), StreamTrainerConfig{});
+    ADD_FAILURE() << "the stream trainer allocated a replay of " << needed << " bytes";
+  } catch (const std::exception& err) {
+    EXPECT_NE(std::string(err.what()).find("replay_capacity"), std::string::npos) << err.what();
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "mlps_skills/analysis/dtw.h"
 #include "mlps_skills/artifacts/torch_weights.h"
+#include "mlps_skills/learning/replay_memory.h"
 
 namespace mlps_skills {
 
@@ -78,6 +79,9 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
       1, std::min<int64_t>(
              m.replay_capacity,
              std::max(m.initial_steps, m.steps_prior + m.steps_posterior) + env_->horizon()));
+  // Before allocating: a replay that cannot fit is refused naming replay_capacity.
+  checkReplayMemory(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
+                    m.latent_dim > 0 ? enc_cap : 1);
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw_idx_);
   refreshPolicy();

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "mlps_skills/artifacts/artifact.h"
+#include "mlps_skills/learning/replay_memory.h"
 #include "mlps_skills/learning/rollout.h"
 #include "mlps_skills/learning/train_run.h"
 
@@ -44,6 +45,9 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
     dtw = trainer_->layout().indices(m.dtw_dims.empty() ? m.encoder_dims : m.dtw_dims);
   const int64_t enc_cap = std::max<int64_t>(
       1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior)));
+  // Its own replay beside the trainer's (already allocated, so no longer available).
+  checkReplayMemory(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
+                    m.latent_dim > 0 ? enc_cap : 1);
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw);
   trainer_->initialize();  // no data yet: samples its (unused) tasks so checkpoints load
