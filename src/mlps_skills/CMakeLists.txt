@@ -79,6 +79,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(mlps_skills_core_test ${CORE_TESTS})
     target_link_libraries(mlps_skills_core_test mlps_skills_core gtest_main)
     target_compile_options(mlps_skills_core_test PRIVATE ${MLPS_WARNINGS})
+    # test_tool_arguments.cpp runs the CLI itself.
+    add_dependencies(mlps_skills_core_test mlps_eval)
+    target_compile_definitions(mlps_skills_core_test PRIVATE MLPS_EVAL_BIN="$<TARGET_FILE:mlps_eval>")
   endif()
   # The MLPS acceptance learning test (fast profile of config/skills/point_goal.yaml, ~3.5 min of
   # one core): its thresholds and the measured values are in the source.

@@ -31,27 +31,41 @@ int main(int argc, char** argv) {
   double percent = -1;
   long seed = 12345;
   bool bounds = false, write_bounds = false;
+  // Every range is the training config's for the same setting (mlps_config.cpp: meta_test.tasks,
+  // meta_test.context_episodes, bounds.repeats, bounds.percent), so a value the run would refuse is
+  // refused here, before any rollout.
   mlps_sim::CommandLine cli(
       "mlps_eval",
-      "usage: mlps_eval --artifact DIR [--tasks N >= 0] [--seed S >= 0] "
-      "[--episodes K >= 1] [--bounds] [--repeats R >= 1] [--percent T in [1, 100]] "
-      "[--z-csv FILE] [--write-bounds] [--sweep G >= 0]\n"
-      "  --tasks 0: as many as the run's training tasks");
+      "usage: mlps_eval --artifact DIR [--tasks N in [0, 100000]] [--seed S >= 0] "
+      "[--episodes K in [1, 1000]] [--bounds] [--repeats R in [1, 1000]] "
+      "[--percent T in [90, 99.999]] [--z-csv FILE] [--write-bounds] [--sweep G in [0, 1000]]\n"
+      "  --tasks 0: as many as the run's training tasks; --z-csv needs --bounds or "
+      "--write-bounds; --sweep needs a parameterized skill");
   cli.text("--artifact", &dir, /*required=*/true);
-  cli.number("--tasks", &tasks, 0);
+  cli.number("--tasks", &tasks, 0, 100000);
   cli.number("--seed", &seed, 0L);
-  cli.number("--episodes", &episodes, 1);
+  cli.number("--episodes", &episodes, 1, 1000);
   cli.flag("--bounds", &bounds);
-  cli.number("--repeats", &repeats, 1);
-  cli.number("--percent", &percent, 1.0, 100.0);
+  cli.number("--repeats", &repeats, 1, 1000);
+  cli.number("--percent", &percent, 90.0, 99.999);
   cli.text("--z-csv", &zcsv);
   cli.flag("--write-bounds", &write_bounds);
-  cli.number("--sweep", &sweep, 0);
+  cli.number("--sweep", &sweep, 0, 1000);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
+  if (!zcsv.empty() && !bounds && !write_bounds) {
+    std::fprintf(stderr, "mlps_eval: --z-csv '%s' needs --bounds or --write-bounds\n",
+                 zcsv.c_str());
+    return 2;
+  }
   bounds = bounds || write_bounds;
   try {
     Artifact art = loadArtifact(dir);
     const SkillMeta& meta = art.meta;
+    // What needs the artifact is checked once it is loaded, still before any rollout.
+    if (sweep > 0 && (meta.z_dim == 0 || meta.bounds.dim() != meta.z_dim))
+      throw std::runtime_error("--sweep needs a parameterized skill with bounds (z dim " +
+                               std::to_string(meta.z_dim) + ", bounds dim " +
+                               std::to_string(meta.bounds.dim()) + ")");
     MlpsConfig m = artifactMlpsConfig(meta);
     if (tasks >= 0) m.meta_test.tasks = tasks;
     if (episodes >= 1) m.meta_test.context_episodes = episodes;
@@ -86,10 +100,6 @@ int main(int argc, char** argv) {
     std::printf("meta-test: %zu tasks, success rate %.3f, mean return %.2f\n", r.tasks.size(),
                 r.success_rate, r.mean_return);
     if (sweep > 0) {
-      if (meta.z_dim == 0 || meta.bounds.dim() != meta.z_dim)
-        throw std::runtime_error("--sweep needs a parameterized skill with bounds (z dim " +
-                                 std::to_string(meta.z_dim) + ", bounds dim " +
-                                 std::to_string(meta.bounds.dim()) + ")");
       ZSweepResult zs = sweepZ(*env, policy, meta.bounds, sweep, test_tasks,
                                static_cast<std::uint64_t>(seed), obs_select);
       for (size_t i = 0; i < zs.tasks.size(); ++i) {
