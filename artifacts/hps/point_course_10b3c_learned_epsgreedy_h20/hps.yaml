@@ -1,4 +1,4 @@
-format: mlps_hps/1
+format: mlps_hps/2
 algorithm: hps
 state: [x, y_course, barriers]
 state_dim: 3
@@ -18,3 +18,4 @@ agent:
   discrete_entropy: 1.0
   state_mean: [0.0, 100.0, 5.0]
   state_std: [5.0, 100.0, 5.0]
+weights: {file: weights.pt, sha256: 88072e7ee22db001f33eefaa712fe9dfcacdad99f68117a1be79e48cfd77a100}

@@ -1,4 +1,4 @@
-format: mlps_hps/1
+format: mlps_hps/2
 algorithm: hps
 state: [x, y_course, barriers]
 state_dim: 3
@@ -19,3 +19,4 @@ agent:
   gamma: 0.9
   state_mean: [0.0, 100.0, 5.0]
   state_std: [5.0, 100.0, 5.0]
+weights: {file: weights.pt, sha256: 6d36669c1daf0d7662ab6e10e96994b97aceaddbffe57a9e227769eedb6f2845}

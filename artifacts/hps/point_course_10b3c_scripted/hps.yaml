@@ -1,4 +1,4 @@
-format: mlps_hps/1
+format: mlps_hps/2
 algorithm: hps
 state: [x, y_course, barriers]
 state_dim: 3
@@ -13,3 +13,4 @@ agent:
   state_std: [5.0, 100.0, 5.0]
   discrete_update: expected
   discrete_entropy: 1.0
+weights: {file: weights.pt, sha256: debd14ecc04d6e26e6681a3b2d7461e11628f702d719c7733ff7c2d89c6d4851}

@@ -1,4 +1,4 @@
-format: mlps_hps/1
+format: mlps_hps/2
 algorithm: hps
 state: [x, y_course, barriers]
 state_dim: 3
@@ -20,5 +20,6 @@ agent:
   discrete_entropy: 1.0
   discrete_loss: forward_kl
   gamma: 0.9
+weights: {file: weights.pt, sha256: 5fe9bba7c022152fef2afda00c8456007e1ed6980500e8b608020690642abb97}
 provenance:
   blas_core: Haswell

@@ -1,4 +1,4 @@
-format: mlps_hps/1
+format: mlps_hps/2
 algorithm: hps
 state: [x, y_course, barriers]
 state_dim: 3
@@ -13,3 +13,4 @@ agent:
   state_std: [5.0, 25.0, 1.0]
   discrete_update: expected
   discrete_entropy: 1.0
+weights: {file: weights.pt, sha256: 429493a18d7bc6f918eb30e90575d7029ef5ffd01f54799060f7e9a2dd758b88}

@@ -2,16 +2,24 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "mlps_hps/experiment.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_skills/artifacts/digest.h"
 
 namespace mlps_hps {
 
 namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kMetaFile = "hps.yaml";
+constexpr const char* kWeightsFile = "weights.pt";
+}  // namespace
 
 void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& agent) {
   // Written beside and renamed into place, so that a reader never sees half an artifact.
@@ -20,9 +28,22 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   const fs::path tmp = final_dir.string() + ".tmp-" + pid;
   fs::remove_all(tmp);
   fs::create_directories(tmp);
+  // The weights first: hps.yaml records their digest.
+  torch::serialize::OutputArchive a;
+  agent.saveWeights(a);
+  std::ostringstream weights;
+  a.save_to(weights);
+  const std::string bytes = weights.str();
+  {
+    std::ofstream f(tmp / kWeightsFile, std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f.flush())
+      throw ArtifactError("HPS artifact '" + dir + "': cannot write " +
+                          (tmp / kWeightsFile).string());
+  }
   YAML::Emitter out;
   out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << "mlps_hps/1";
+  out << YAML::Key << "format" << YAML::Value << kArtifactFormat;
   out << YAML::Key << "algorithm" << YAML::Value << m.algorithm;
   out << YAML::Key << "state" << YAML::Value << YAML::Flow << m.state;
   out << YAML::Key << "state_dim" << YAML::Value << m.state_dim;
@@ -37,13 +58,13 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
   out << YAML::EndSeq;
   out << YAML::Key << "agent" << YAML::Value
       << (m.agent ? m.agent : YAML::Node(YAML::NodeType::Map));
+  out << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "file" << YAML::Value << kWeightsFile << YAML::Key << "sha256" << YAML::Value
+      << mlps_skills::sha256Hex(bytes) << YAML::EndMap;
   out << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "blas_core"
       << YAML::Value << mlps_sim::blasCoreName() << YAML::EndMap;
   out << YAML::EndMap;
-  std::ofstream(tmp / "hps.yaml") << out.c_str() << "\n";
-  torch::serialize::OutputArchive a;
-  agent.saveWeights(a);
-  a.save_to((tmp / "weights.pt").string());
+  std::ofstream(tmp / kMetaFile) << out.c_str() << "\n";
   // rename(2) cannot replace a non-empty directory: the previous artifact is moved aside and
   // removed only once the new one is in place, so a kill in between leaves it as <dir>.old-<pid>
   // (the trainer's next start renames it back: mlps_skills::cleanStaleTemporaries).
@@ -55,28 +76,94 @@ void saveArtifact(const std::string& dir, const ArtifactMeta& m, PamdpAgent& age
 }
 
 ArtifactMeta readArtifactMeta(const std::string& dir) {
-  const fs::path file = fs::path(dir) / "hps.yaml";
+  const fs::path file = fs::path(dir) / kMetaFile;
   if (!fs::exists(file)) throw ArtifactError("HPS artifact '" + dir + "' has no hps.yaml");
-  ArtifactMeta m;
+  const std::string where = "HPS artifact '" + file.string() + "'";
+  YAML::Node n;
   try {
-    YAML::Node n = YAML::LoadFile(file.string());
-    m.algorithm = n["algorithm"].as<std::string>();
-    m.state = n["state"].as<std::vector<std::string>>();
-    m.state_dim = n["state_dim"].as<int>();
-    for (const auto& s : n["skills"]) {
+    n = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ArtifactError(where + " is not valid YAML: " + e.what());
+  }
+  ArtifactMeta m;
+  using mlps_sim::ConfigReader;
+  auto fail = [](const std::string& msg) { throw ArtifactError(msg); };
+  try {
+    if (!n || !n.IsMap()) fail("not a YAML map");
+    mlps_sim::rejectDuplicateKeys(n, file.string());
+    static const std::vector<std::string> known = {"format", "algorithm", "state",   "state_dim",
+                                                   "skills", "agent",     "weights", "provenance"};
+    auto require = [&](const ConfigReader& r, const std::string& key) {
+      if (!r.has(key)) fail("missing field '" + r.keyPath(key) + "'");
+    };
+    const ConfigReader r(n, "");
+    // The format first: another version's fields are not this one's.
+    require(r, "format");
+    std::string format;
+    r.get("format", format);
+    if (format != kArtifactFormat)
+      fail("format '" + format + "' is not supported (allowed: " + kArtifactFormat + ")" +
+           (format == "mlps_hps/1" ? "; mlps_hps/1 records no weights digest: add it with "
+                                     "scripts/stamp_digest.py <artifact dir>"
+                                   : ""));
+    for (const auto& kv : n) {
+      const auto key = kv.first.as<std::string>();
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        fail("unknown field '" + key + "'; known: " + mlps_sim::joinStrings(known));
+    }
+    for (const auto& key : known)
+      if (key != "provenance") require(r, key);
+    r.get("algorithm", m.algorithm);
+    if (m.algorithm.empty()) fail("field 'algorithm' is empty");
+    r.get("state", m.state);
+    if (m.state.empty()) fail("field 'state' is empty");
+    r.get("state_dim", m.state_dim, 1, 1 << 20);
+    const YAML::Node skills = n["skills"];
+    if (!skills.IsSequence() || skills.size() == 0)
+      fail(
+          "field 'skills' must be a non-empty list of {name, kind, z_dim, z_lower, z_upper, "
+          "duration}");
+    for (std::size_t k = 0; k < skills.size(); ++k) {
+      const ConfigReader s(skills[k], "skills[" + std::to_string(k) + "]");
+      for (const char* key : {"name", "kind", "z_dim", "z_lower", "z_upper", "duration"})
+        require(s, key);
       mlps_skills::SkillInfo i;
-      i.name = s["name"].as<std::string>();
-      i.kind = mlps_skills::skillKindFromString(s["kind"].as<std::string>());
-      i.z_dim = s["z_dim"].as<int>();
-      i.z_lower = s["z_lower"].as<std::vector<double>>();
-      i.z_upper = s["z_upper"].as<std::vector<double>>();
-      i.duration = s["duration"].as<int>();
+      std::string kind;
+      s.get("name", i.name);
+      s.getChoice("kind", kind, {"parameterized", "discrete"});
+      i.kind = mlps_skills::skillKindFromString(kind);
+      s.get("z_dim", i.z_dim, 0, 4096);
+      s.get("z_lower", i.z_lower);
+      s.get("z_upper", i.z_upper);
+      s.get("duration", i.duration, 1, 1 << 30);
+      s.rejectUnknownKeys();
+      if (static_cast<int>(i.z_lower.size()) != i.z_dim ||
+          static_cast<int>(i.z_upper.size()) != i.z_dim)
+        fail("field '" + s.path() + "': z_lower has " + std::to_string(i.z_lower.size()) +
+             " and z_upper " + std::to_string(i.z_upper.size()) + " entries, but z_dim is " +
+             std::to_string(i.z_dim));
       m.skills.push_back(i);
     }
+    if (!n["agent"].IsMap()) fail("field 'agent' must be a map (the agent config)");
     m.agent = n["agent"];
-    if (const YAML::Node core = n["provenance"]["blas_core"]) m.blas_core = core.as<std::string>();
-  } catch (const std::exception& e) {
-    throw ArtifactError("HPS artifact '" + file.string() + "' is malformed: " + e.what());
+    const ConfigReader w = r.child("weights");
+    require(w, "file");
+    require(w, "sha256");
+    std::string wfile;
+    w.get("file", wfile);
+    if (wfile != kWeightsFile)
+      fail("field 'weights.file': value '" + wfile + "' is not allowed (allowed: " + kWeightsFile +
+           ")");
+    w.get("sha256", m.weights_sha256);
+    if (!mlps_skills::isSha256Hex(m.weights_sha256))
+      fail("field 'weights.sha256': value '" + m.weights_sha256 +
+           "' is not a SHA-256 digest (64 lowercase hex digits)");
+    w.rejectUnknownKeys();
+    const ConfigReader prov = r.child("provenance");
+    prov.get("blas_core", m.blas_core);  // optional: artifacts saved before it was recorded
+    prov.rejectUnknownKeys();
+  } catch (const std::exception& e) {  // ArtifactError, ConfigError, YAML conversion errors
+    throw ArtifactError(where + " is malformed: " + e.what());
   }
   return m;
 }
@@ -150,8 +237,25 @@ std::unique_ptr<PamdpAgent> loadArtifact(const std::string& dir,
   agent_cfg["algorithm"] = m.algorithm;
   auto agent =
       agentRegistry().create(m.algorithm, ctx, mlps_sim::ConfigReader(agent_cfg, "hps.yaml:agent"));
+  const fs::path wfile = fs::path(dir) / kWeightsFile;
+  std::string bytes;
+  {
+    std::ifstream f(wfile, std::ios::binary);
+    if (!f) throw ArtifactError("HPS artifact '" + dir + "': cannot open " + wfile.string());
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    if (f.bad()) throw ArtifactError("HPS artifact '" + dir + "': cannot read " + wfile.string());
+    bytes = ss.str();
+  }
+  // Checked before libtorch parses anything, and loaded from these same bytes.
+  const std::string actual = mlps_skills::sha256Hex(bytes);
+  if (actual != m.weights_sha256)
+    throw ArtifactError("HPS artifact '" + dir + "': " +
+                        mlps_skills::digestMismatch(wfile.string(),
+                                                    (fs::path(dir) / kMetaFile).string(),
+                                                    m.weights_sha256, actual));
   torch::serialize::InputArchive a;
-  a.load_from((fs::path(dir) / "weights.pt").string());
+  a.load_from(bytes.data(), bytes.size());
   agent->loadWeights(a);
   return agent;
 }

@@ -1,8 +1,12 @@
 // hps_node's ROS-free core (solver.h): the artifact check against served skills and the
 // observation layout, decisions as the TPAMDP maps them, and the episode bookkeeping.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "mlps_hps/solver.h"
 #include "mlps_hps/tpamdp.h"
@@ -129,6 +133,33 @@ TEST_F(Solver, RefusesAnotherStateLayoutOrDimNamingIt) {
   EXPECT_NE(msg.find("state dim is 3 in the artifact but 4"), std::string::npos) << msg;
 
   EXPECT_EQ(refusal(served, layout, {"x", "y_course", "barriers"}), "");
+}
+
+// hps_node (start and ~reload build a HighLevelPolicy): a flipped bit in weights.pt is refused,
+// naming the file and both digests, before libtorch reads it.
+TEST_F(Solver, RefusesAnArtifactWhoseWeightsAreNotTheRecordedOnes) {
+  namespace fs = std::filesystem;
+  const fs::path copy =
+      fs::temp_directory_path() / ("hps_solver_flip_" + std::to_string(::getpid()));
+  fs::remove_all(copy);
+  fs::copy(kFixture, copy);
+  const fs::path w = copy / "weights.pt";
+  std::string bytes;
+  {
+    std::ifstream in(w, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 0x10;
+  std::ofstream(w, std::ios::binary | std::ios::trunc) << bytes;
+  std::string err;
+  try {
+    HighLevelPolicy p(copy.string(), {}, served, layout);
+  } catch (const ArtifactError& ex) {
+    err = ex.what();
+  }
+  fs::remove_all(copy);
+  EXPECT_NE(err.find("weights file '" + w.string() + "' has SHA-256 "), std::string::npos) << err;
+  EXPECT_NE(err.find("hps.yaml' records "), std::string::npos) << err;
 }
 
 TEST_F(Solver, SubtaskSignatureWatchesOnlyEntriesTheLayoutHas) {
