@@ -102,9 +102,12 @@ def comparisons(results, figures, name="hps_10b3c_comparisons", prefix="hps10", 
     for metric in ("success_rate", "mean_barriers"):
         groups = ["%s=%s" % (LABELS.get(m, m), ",".join(runs[m])) for m in order
                   if m not in PRIMITIVE_STEP_METHODS]
-        out = os.path.join(figures, "%s_%s.png" % (name, "success" if metric == "success_rate" else "barriers"))
+        out = os.path.join(figures, "%s_%s.png" % (name.replace("/", "_"),
+                                                   "success" if metric == "success_rate" else "barriers"))
+        title = "%s, %s" % (course, skills) if course.startswith("make-coffee") else \
+            "point course %s, %s" % (course, skills)
         subprocess.run([sys.executable, os.path.join(HERE, "hps_plot.py"), *groups, "--metric", metric,
-                        "--out", out, "--title", "point course %s, %s" % (course, skills)],
+                        "--out", out, "--title", title],
                        check=True, stdout=subprocess.DEVNULL)
     for m in order:
         finals = {"success_rate": [], "mean_barriers": [], "mean_decisions": []}
@@ -399,6 +402,11 @@ COMPARISONS = [
      "box at 3/4 force, idle-call penalty 15", "15b-4c"),
     ("hps_15b4c_one_coin_box_gentle_idle15_60k", "hps15onecoinboxgentleidle1560k",
      "box at 3/4 force, idle-call penalty 15, 60k calls", "15b-4c"),
+    # make-coffee (gripper) over the scripted coffee skills, one directory per layout (the family
+    # seed); layout 0 is the one the settings were checked on
+    ("hps_make_coffee_scripted/layout0", "coffee0", "scripted coffee skills", "make-coffee layout 0"),
+    ("hps_make_coffee_scripted/layout1", "coffee1", "scripted coffee skills", "make-coffee layout 1"),
+    ("hps_make_coffee_scripted/layout2", "coffee2", "scripted coffee skills", "make-coffee layout 2"),
 ]
 
 

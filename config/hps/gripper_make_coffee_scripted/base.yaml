@@ -17,14 +17,20 @@ skills:
   - {name: reach, kind: scripted, controller: coffee_reach, duration: 500}
   - {name: pull, kind: scripted, controller: coffee_pull, duration: 500}
 tpamdp:
-  state: [hand, mug, subtask, subtasks_done]
+  # `decisions` (calls made so far) makes the state Markov under the 5-call terminal horizon:
+  # without it a wasted call led back to the same state, and the critic valued it like the
+  # right call (Q 192-211 for every skill at the start, HPS seed 1 of layout 0).
+  state: [hand, mug, subtask, subtasks_done, decisions]
   max_decisions: 5
 agent:
   algorithm: hps
+  # hand, mug (table frame, metres), subtask one-hot (5), subtasks_done, decisions
+  state_mean: [0.0, 0.6, 0.15, 0.0, 0.65, 0.035, 0.2, 0.2, 0.2, 0.2, 0.2, 2.5, 2.5]
+  state_std: [0.1, 0.15, 0.1, 0.1, 0.1, 0.02, 0.4, 0.4, 0.4, 0.4, 0.4, 2.5, 2.5]
   discrete_update: expected
   discrete_entropy: 1.0
 train:
-  steps: 5000
+  steps: 10000             # the point course's budget; seed 2 of layout 0 first solved at 4.5k
   start_steps: 256
   eval_every: 500
   eval_episodes: 5

@@ -45,8 +45,8 @@ OracleRun runOracle(std::uint64_t layout_seed, bool shuffle) {
   OracleRun out;
   HighLevelStep h;
   while (!tp->done()) {
-    // State: hand (3), mug (3), subtask one-hot over `labels`, subtasks_done; the skills are
-    // listed in the labels' order.
+    // State: hand (3), mug (3), subtask one-hot over `labels`, subtasks_done, decisions; the
+    // skills are listed in the labels' order.
     int k = 0;
     for (int i = 1; i < static_cast<int>(labels.size()); ++i)
       if (s.at(6 + i) > s.at(6 + k)) k = i;
