@@ -8,6 +8,7 @@ import unittest
 
 import rospy
 import rostest
+from mlps_msgs.msg import ExecuteSkillResult
 from mlps_msgs.srv import ResetEnv
 from mlps_skills.client import Outcome, SkillClient
 
@@ -75,6 +76,18 @@ class PythonClientTest(unittest.TestCase):
         # The server took the cancel: the next call runs normally.
         self.assertTrue(self.reset().success)
         self.assertIs(self.skills.call("door", z=[0.4], timeout=60.0).outcome, Outcome.SUCCEEDED)
+
+    def test_outcome_contract(self):
+        """A result nobody filled in is UNKNOWN, never success; a value the client does not know
+        is UNKNOWN too, not an exception; running out of steps is TIMED_OUT, not success.
+        Bound: the call returns within its 60 s timeout."""
+        self.assertIs(Outcome.of(ExecuteSkillResult().outcome), Outcome.UNKNOWN)
+        self.assertIs(Outcome.of(42), Outcome.UNKNOWN)
+        self.assertIs(Outcome.of(ExecuteSkillResult.SUCCEEDED), Outcome.SUCCEEDED)
+        r = self.skills.call("go", z=[0.5, 0.5], max_steps=3, timeout=60.0)
+        self.assertIs(r.outcome, Outcome.TIMED_OUT, r)
+        self.assertFalse(r.succeeded)
+        self.assertEqual(r.steps, 3)
 
     def test_a_missing_server_is_an_outcome_not_a_hang(self):
         nowhere = SkillClient(action_ns="/no_such_skills", connect_timeout=1.0)

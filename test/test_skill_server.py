@@ -185,6 +185,42 @@ class SkillServerTest(unittest.TestCase):
         self.assertEqual(result.outcome, R.FAILED)
         self.assertIn("reset", result.message)
 
+    def test_outcome_contract_as_a_client_sees_it(self):
+        """src/mlps_skills/README.md, "Outcomes": each outcome with its actionlib terminal state.
+        ABORTED (sim_node gone, server shutdown) is covered by skills_launch_sim_crash.test and
+        skill_server_signals.test. Bound: each call within RESULT s of wall time."""
+        # A result nobody filled in (outcome 0) reads as UNKNOWN, never as success.
+        self.assertEqual(R().outcome, R.UNKNOWN)
+        outcomes = [R.UNKNOWN, R.SUCCEEDED, R.TIMED_OUT, R.FAILED, R.PREEMPTED, R.REJECTED, R.ABORTED]
+        self.assertEqual(len(set(outcomes)), len(outcomes))
+        self.assertEqual(R.UNKNOWN, 0)
+        rows = []
+        self.reset()
+        state, result, _ = self.call("door", [0.4])
+        rows.append(("subtask done", result.outcome, state))
+        state, result, _ = self.call("go", [0.5, 0.5], max_steps=3)  # go needs more than 3 steps
+        rows.append(("step limit", result.outcome, state))
+        state, result, _ = self.call("door", [0.1, 0.2])
+        rows.append(("bad goal", result.outcome, state))
+        c = self.clients["door"]
+        started = threading.Event()
+        done = self.send(c, ExecuteSkillGoal(z=[-0.9], max_steps=10000), lambda f: started.set())
+        self.assertTrue(started.wait(RESULT))
+        c.cancel_goal()
+        self.assertTrue(done.wait(RESULT))
+        rows.append(("canceled", c.get_result().outcome, c.get_state()))
+        state, result, _ = self.call("door", [-0.9], max_steps=10000)  # into the wall to the horizon
+        rows.append(("episode ended", result.outcome, state))
+        self.assertEqual(rows, [
+            ("subtask done", R.SUCCEEDED, GoalStatus.SUCCEEDED),
+            # The skill ran out of steps before its subtask was done: not a success, for SMACH's
+            # SimpleActionState ('aborted') as for BehaviorTree.ROS (FAILURE).
+            ("step limit", R.TIMED_OUT, GoalStatus.ABORTED),
+            ("bad goal", R.REJECTED, GoalStatus.REJECTED),
+            ("canceled", R.PREEMPTED, GoalStatus.PREEMPTED),
+            ("episode ended", R.FAILED, GoalStatus.ABORTED),
+        ])
+
     def test_reset_between_goals(self):
         self.reset()
         state, result, _ = self.call("go", [0.1, 0.2])

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "mlps_hps/tpamdp.h"
+#include "mlps_skills/runtime/skill_runner.h"
 
 namespace mlps_hps {
 
@@ -101,24 +102,12 @@ PlannedCall HighLevelPolicy::decide(const std::vector<double>& state, bool explo
 }
 
 const char* outcomeName(int outcome) {
-  switch (outcome) {
-    case 0:
-      return "SUCCEEDED";
-    case 1:
-      return "TIMED_OUT";
-    case 2:
-      return "FAILED";
-    case 3:
-      return "PREEMPTED";
-    case 4:
-      return "REJECTED";
-    case 5:
-      return "ABORTED";
-    case CallResult::kNoResult:
-      return "NO_RESULT";
-    default:
-      return "UNKNOWN";
-  }
+  using mlps_skills::SkillOutcome;
+  if (outcome == CallResult::kNoResult) return "NO_RESULT";
+  if (outcome < static_cast<int>(SkillOutcome::Unknown) ||
+      outcome > static_cast<int>(SkillOutcome::Aborted))
+    return "UNKNOWN";
+  return mlps_skills::toString(static_cast<SkillOutcome>(outcome));
 }
 
 HighLevelTransition SolveEpisode::record(const PlannedCall& call, const std::vector<double>& state,

@@ -6,6 +6,7 @@
 
 #include "mlps_hps/solver.h"
 #include "mlps_hps/tpamdp.h"
+#include "mlps_skills/runtime/skill_runner.h"
 #include "test_helpers.h"
 
 namespace mlps_hps {
@@ -147,10 +148,12 @@ PlannedCall call(int k) {
   return c;
 }
 
-CallResult result(int outcome, double reward, bool done, const std::string& reason = "",
+using O = mlps_skills::SkillOutcome;
+
+CallResult result(O outcome, double reward, bool done, const std::string& reason = "",
                   bool success = false) {
   CallResult r;
-  r.outcome = outcome;
+  r.outcome = static_cast<int>(outcome);
   r.reward = reward;
   r.low_steps = 10;
   r.have_obs = true;
@@ -164,15 +167,15 @@ CallResult result(int outcome, double reward, bool done, const std::string& reas
 TEST(SolveEpisode, FailedAbortedAndPreemptedCallsAreThatStepsOutcomeUntilTheSimEndsTheEpisode) {
   SolveEpisode ep(10);
   const std::vector<double> s{0, 0, 0}, s2{1, 1, 1};
-  HighLevelTransition t = ep.record(call(1), s, result(5, 0.0, false), s2);  // ABORTED
+  HighLevelTransition t = ep.record(call(1), s, result(O::Aborted, 0.0, false), s2);
   EXPECT_FALSE(t.done);
   EXPECT_FALSE(ep.finished());
-  t = ep.record(call(0), s, result(3, 5.0, false), s2);  // PREEMPTED (our subtask cancel)
+  t = ep.record(call(0), s, result(O::Preempted, 5.0, false), s2);  // our subtask cancel
   EXPECT_FALSE(ep.finished());
   CallResult none;  // the server never answered and no observation came
   t = ep.record(call(0), s, none, s);
   EXPECT_FALSE(t.done);
-  t = ep.record(call(1), s, result(2, 0.0, true, "fell"), s2);  // FAILED: fell into the gap
+  t = ep.record(call(1), s, result(O::Failed, 0.0, true, "fell"), s2);  // fell into the gap
   EXPECT_TRUE(t.done);
   EXPECT_TRUE(t.terminal);
   EXPECT_FALSE(t.success);
@@ -181,24 +184,25 @@ TEST(SolveEpisode, FailedAbortedAndPreemptedCallsAreThatStepsOutcomeUntilTheSimE
   EXPECT_EQ(ep.decisions(), 4);
   EXPECT_DOUBLE_EQ(ep.totalReturn(), 5.0);
   EXPECT_EQ(ep.lowLevelSteps(), 30);
-  EXPECT_THROW(ep.record(call(0), s, result(0, 0, false), s), std::logic_error);
+  EXPECT_THROW(ep.record(call(0), s, result(O::Succeeded, 0, false), s), std::logic_error);
 }
 
 TEST(SolveEpisode, SuccessIsTerminalTheEnvTimeoutAndTheHorizonAreCuts) {
   SolveEpisode win(10);
-  HighLevelTransition t = win.record(call(1), {0}, result(0, 105.0, true, "success", true), {1});
+  HighLevelTransition t =
+      win.record(call(1), {0}, result(O::Succeeded, 105.0, true, "success", true), {1});
   EXPECT_TRUE(t.terminal);
   EXPECT_TRUE(win.success());
   EXPECT_EQ(t.stored, std::vector<double>{0.5});
 
   SolveEpisode timeout(10);
-  t = timeout.record(call(0), {0}, result(1, 0.0, true, "timeout"), {1});
+  t = timeout.record(call(0), {0}, result(O::TimedOut, 0.0, true, "timeout"), {1});
   EXPECT_TRUE(t.done);
   EXPECT_FALSE(t.terminal);
 
   SolveEpisode horizon(2);
-  horizon.record(call(0), {0}, result(1, 0.0, false), {1});
-  t = horizon.record(call(0), {0}, result(1, 0.0, false), {1});
+  horizon.record(call(0), {0}, result(O::TimedOut, 0.0, false), {1});
+  t = horizon.record(call(0), {0}, result(O::TimedOut, 0.0, false), {1});
   EXPECT_TRUE(t.done);
   EXPECT_FALSE(t.terminal);
   EXPECT_EQ(horizon.reason(), "decisions");

@@ -42,10 +42,11 @@ int main(int argc, char** argv) {
   });
   client.waitForResult(ros::Duration(120));
   const auto r = client.getResult();
-  static const char* names[] = {"SUCCEEDED", "TIMED_OUT", "FAILED",
+  // ExecuteSkill.action's outcome values; 0 (UNKNOWN) is never sent by skill_server.
+  static const char* names[] = {"UNKNOWN",   "SUCCEEDED", "TIMED_OUT", "FAILED",
                                 "PREEMPTED", "REJECTED",  "ABORTED"};
   std::printf("state %s, outcome %s: %s (steps %u, return %.3f)\n",
-              client.getState().toString().c_str(), r && r->outcome < 6 ? names[r->outcome] : "?",
+              client.getState().toString().c_str(), r && r->outcome < 7 ? names[r->outcome] : "?",
               r ? r->message.c_str() : "", r ? r->steps : 0, r ? r->total_return : 0.0);
   return r && r->outcome == mlps_msgs::ExecuteSkillResult::SUCCEEDED ? 0 : 1;
 }

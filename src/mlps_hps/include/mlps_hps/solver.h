@@ -93,6 +93,7 @@ struct CallResult {
   bool success = false;
   std::string reason;
 };
+// The outcome's name: ExecuteSkill.action's constants (0 = UNKNOWN), NO_RESULT, else UNKNOWN.
 const char* outcomeName(int outcome);
 
 struct HighLevelTransition {

@@ -107,8 +107,14 @@ TEST(HpsConversions, ResultKeepsTheFinalObservationOnlyIfItFitsTheLayout) {
   r.final_observation.done = true;
   r.final_observation.reason = "fell";
   CallResult c = ros_conv::callResultFromMsg(r, 8);
-  EXPECT_EQ(c.outcome, 2);
+  EXPECT_EQ(c.outcome, mlps_msgs::ExecuteSkillResult::FAILED);
   EXPECT_STREQ(outcomeName(c.outcome), "FAILED");
+  // A result nobody filled in is not a success (issue 31): outcome 0 is UNKNOWN.
+  EXPECT_STREQ(outcomeName(ros_conv::callResultFromMsg(mlps_msgs::ExecuteSkillResult(), 8).outcome),
+               "UNKNOWN");
+  EXPECT_STREQ(outcomeName(mlps_msgs::ExecuteSkillResult::SUCCEEDED), "SUCCEEDED");
+  EXPECT_STREQ(outcomeName(mlps_msgs::ExecuteSkillResult::ABORTED), "ABORTED");
+  EXPECT_STREQ(outcomeName(42), "UNKNOWN");
   EXPECT_EQ(c.low_steps, 42);
   EXPECT_DOUBLE_EQ(c.reward, 5.0);
   EXPECT_TRUE(c.have_obs);

@@ -41,7 +41,9 @@ def _connected(client):
 
 
 class Outcome(enum.IntEnum):
-    """ExecuteSkillResult's outcomes, then the client's own (never sent by a server)."""
+    """ExecuteSkillResult's outcomes, then the client's own (never sent by a server).
+    Only SUCCEEDED is a success (src/mlps_skills/README.md, "Outcomes")."""
+    UNKNOWN = ExecuteSkillResult.UNKNOWN        # 0: no outcome set (never sent by skill_server)
     SUCCEEDED = ExecuteSkillResult.SUCCEEDED
     TIMED_OUT = ExecuteSkillResult.TIMED_OUT    # the skill ran its whole duration
     FAILED = ExecuteSkillResult.FAILED          # the episode ended without success (fell, ...)
@@ -51,6 +53,14 @@ class Outcome(enum.IntEnum):
     NO_SERVER = 100       # no action server within the connect timeout
     CLIENT_TIMEOUT = 101  # no result within the call's timeout; the goal was canceled
     LOST = 102            # the server disappeared mid-call
+
+    @classmethod
+    def of(cls, value):
+        """The Outcome of a result's outcome value; UNKNOWN for one this client does not know."""
+        try:
+            return cls(value)
+        except ValueError:
+            return cls.UNKNOWN
 
 
 class SkillResult(object):
@@ -78,7 +88,7 @@ def _from_result(result, wall_s, outcome=None, note=""):
     if result is None:
         return SkillResult(outcome, note, wall_s=wall_s)
     message = result.message + ("; " + note if note else "")
-    return SkillResult(outcome if outcome is not None else Outcome(result.outcome), message,
+    return SkillResult(outcome if outcome is not None else Outcome.of(result.outcome), message,
                        result.steps, result.total_return, result.final_observation, wall_s)
 
 

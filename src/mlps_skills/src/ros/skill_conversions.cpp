@@ -70,6 +70,19 @@ ObservedStep observedStep(const mlps_msgs::Observation& o) {
   return s;
 }
 
+namespace {
+using R = mlps_msgs::ExecuteSkillResult;
+constexpr bool sameValue(SkillOutcome o, int v) { return static_cast<int>(o) == v; }
+static_assert(sameValue(SkillOutcome::Unknown, R::UNKNOWN) &&
+                  sameValue(SkillOutcome::Succeeded, R::SUCCEEDED) &&
+                  sameValue(SkillOutcome::TimedOut, R::TIMED_OUT) &&
+                  sameValue(SkillOutcome::Failed, R::FAILED) &&
+                  sameValue(SkillOutcome::Preempted, R::PREEMPTED) &&
+                  sameValue(SkillOutcome::Rejected, R::REJECTED) &&
+                  sameValue(SkillOutcome::Aborted, R::ABORTED),
+              "SkillOutcome must match mlps_msgs/ExecuteSkill.action's outcome constants");
+}  // namespace
+
 mlps_msgs::ExecuteSkillResult toResultMsg(const RunStatus& st, int steps, double total_return,
                                           const mlps_msgs::Observation* final_obs) {
   mlps_msgs::ExecuteSkillResult r;

@@ -9,6 +9,8 @@ namespace mlps_skills {
 
 const char* toString(SkillOutcome o) {
   switch (o) {
+    case SkillOutcome::Unknown:
+      return "UNKNOWN";
     case SkillOutcome::Succeeded:
       return "SUCCEEDED";
     case SkillOutcome::TimedOut:

@@ -36,7 +36,13 @@ TEST(SkillServerConfig, ReadsSkillsOrADirectoryAndRejectsUnknownKeys) {
 TEST(SkillConversions, OutcomesMatchTheActionConstants) {
   RunStatus st;
   st.finished = true;
+  // Nothing filled in reads as UNKNOWN (0), never as success (issue 31).
+  EXPECT_EQ(mlps_msgs::ExecuteSkillResult().outcome, mlps_msgs::ExecuteSkillResult::UNKNOWN);
+  EXPECT_NE(mlps_msgs::ExecuteSkillResult().outcome, mlps_msgs::ExecuteSkillResult::SUCCEEDED);
+  EXPECT_EQ(RunStatus().outcome, SkillOutcome::Unknown);
+  EXPECT_STREQ(toString(SkillOutcome::Unknown), "UNKNOWN");
   const std::pair<SkillOutcome, int> pairs[] = {
+      {SkillOutcome::Unknown, mlps_msgs::ExecuteSkillResult::UNKNOWN},
       {SkillOutcome::Succeeded, mlps_msgs::ExecuteSkillResult::SUCCEEDED},
       {SkillOutcome::TimedOut, mlps_msgs::ExecuteSkillResult::TIMED_OUT},
       {SkillOutcome::Failed, mlps_msgs::ExecuteSkillResult::FAILED},

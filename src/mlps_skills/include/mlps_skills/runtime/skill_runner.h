@@ -14,14 +14,16 @@
 
 namespace mlps_skills {
 
-// The values of mlps_msgs/ExecuteSkillResult's outcome constants.
+// The values of mlps_msgs/ExecuteSkillResult's outcome constants. 0 is Unknown (no outcome set
+// yet), so a default-constructed status or result message never reads as success.
 enum class SkillOutcome {
-  Succeeded = 0,
-  TimedOut = 1,
-  Failed = 2,
-  Preempted = 3,
-  Rejected = 4,
-  Aborted = 5
+  Unknown = 0,
+  Succeeded = 1,
+  TimedOut = 2,
+  Failed = 3,
+  Preempted = 4,
+  Rejected = 5,
+  Aborted = 6
 };
 const char* toString(SkillOutcome o);
 
@@ -73,7 +75,7 @@ struct ObservedStep {
 
 struct RunStatus {
   bool finished = false;
-  SkillOutcome outcome = SkillOutcome::Succeeded;
+  SkillOutcome outcome = SkillOutcome::Unknown;  // set when finished
   std::string message;
 };
 
