@@ -18,6 +18,17 @@ using Obs = mlps_msgs::Observation;
 Clock::time_point after(double seconds) {
   return Clock::now() + std::chrono::microseconds(static_cast<long long>(seconds * 1e6));
 }
+
+// After shutdown() ended a goal: wall time for its result and status messages to leave the
+// process before ros::shutdown() closes the connections (roscpp has no flush).
+constexpr double kResultGrace = 0.3;
+
+mlps_msgs::ExecuteSkillResult resultMsg(std::uint8_t outcome, const std::string& message) {
+  mlps_msgs::ExecuteSkillResult r;
+  r.outcome = outcome;
+  r.message = message;
+  return r;
+}
 }  // namespace
 
 ros_conv::SkillServerConfig SkillServer::loadConfig(const ros::NodeHandle& pnh) {
@@ -66,15 +77,32 @@ SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::Skil
            cfg_.runner.mode.c_str());
 }
 
-SkillServer::~SkillServer() {
+SkillServer::~SkillServer() { shutdown("skill_server shutting down"); }
+
+void SkillServer::shutdown(const std::string& why) {
+  std::optional<GoalHandle> queued;
+  bool had_goal = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (stop_) return;
     stop_ = true;
-    preempt_ = true;
-    preempt_why_ = "skill_server shutting down";
+    stop_why_ = why;
+    preempt_ = true;  // wakes the active goal's waits
+    had_goal = active_ || pending_;
+    if (pending_) queued = pending_->gh;
+    pending_.reset();
+  }
+  if (queued) {
+    const auto r =
+        resultMsg(mlps_msgs::ExecuteSkillResult::ABORTED, why + " before the goal started");
+    queued->setAborted(r, r.message);
   }
   wakeWorker();
-  if (worker_.joinable()) worker_.join();
+  if (worker_.joinable()) worker_.join();  // the active goal ends ABORTED (execute, interrupt)
+  if (had_goal && ros::ok()) {
+    ROS_WARN("skill_server: %s: ended the goals", why.c_str());
+    ros::WallDuration(kResultGrace).sleep();
+  }
 }
 
 namespace {
@@ -118,6 +146,14 @@ bool SkillServer::preempted() {
   return preempt_;
 }
 
+bool SkillServer::interrupt(SkillRun& run, RunStatus* st) {
+  if (stop_)
+    *st = run.abort(stop_why_ + " after " + std::to_string(run.steps()) + " steps");
+  else if (preempt_)
+    *st = run.preempt(preempt_why_);
+  return stop_ || preempt_;
+}
+
 bool SkillServer::simConnected() const {
   return obs_sub_.getNumPublishers() > 0 && cmd_pub_.getNumSubscribers() > 0;
 }
@@ -135,17 +171,34 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
     gh.setRejected(ros_conv::rejectedResult(checked.message), checked.message);
     return;
   }
+  std::string stopping;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stop_) stopping = stop_why_;
+  }
+  if (!stopping.empty()) {
+    gh.setRejected(resultMsg(mlps_msgs::ExecuteSkillResult::REJECTED, stopping), stopping);
+    return;
+  }
   gh.setAccepted(checked.clipped ? checked.message : "");
   std::optional<GoalHandle> superseded;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (pending_) superseded = pending_->gh;
-    pending_ = Pending{gh, checked};
-    if (active_) {  // one robot: the newest goal wins (see README, "Preemption")
-      preempt_ = true;
-      preempt_why_ = "preempted by a new goal on " + cfg_.action_ns + "/" +
-                     (server.empty() ? "execute" : server);
+    if (stop_) {  // shutdown() began after the check above: it would not see this goal
+      stopping = stop_why_ + " before the goal started";
+    } else {
+      if (pending_) superseded = pending_->gh;
+      pending_ = Pending{gh, checked};
+      if (active_) {  // one robot: the newest goal wins (see README, "Preemption")
+        preempt_ = true;
+        preempt_why_ = "preempted by a new goal on " + cfg_.action_ns + "/" +
+                       (server.empty() ? "execute" : server);
+      }
     }
+  }
+  if (!stopping.empty()) {
+    gh.setAborted(resultMsg(mlps_msgs::ExecuteSkillResult::ABORTED, stopping), stopping);
+    return;
   }
   if (superseded) {
     mlps_msgs::ExecuteSkillResult r;
@@ -270,7 +323,8 @@ void SkillServer::execute(Pending p) {
   Obs::ConstPtr obs = waitForSim(cfg_.runner.sim_wait);
   if (!obs) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (preempt_) return finish(run.preempt(preempt_why_), nullptr);
+    RunStatus st;
+    if (interrupt(run, &st)) return finish(st, nullptr);
     return finish(run.abort("no sim_node at " + cfg_.sim + " (waited " +
                             std::to_string(cfg_.runner.sim_wait) + " s for " + cfg_.sim +
                             "/observation and a subscriber of " + cfg_.sim + "/command)"),
@@ -307,10 +361,7 @@ void SkillServer::execute(Pending p) {
   while (!st.finished) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (preempt_) {
-        st = run.preempt(preempt_why_);
-        break;
-      }
+      if (interrupt(run, &st)) break;
     }
     if (!command_in_flight) sendCommand(run.action());
     command_in_flight = false;

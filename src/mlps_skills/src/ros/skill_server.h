@@ -46,7 +46,15 @@ class SkillServer {
   static ros_conv::SkillServerConfig loadConfig(const ros::NodeHandle& pnh);
 
   SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::SkillServerConfig cfg);
+  // Calls shutdown("skill_server shutting down") if nobody did.
   ~SkillServer();
+
+  // Ends every goal while ROS is still up, so each client sees a terminal state: the active goal
+  // (after its command in flight) and an accepted one not started yet end ABORTED with `why` in
+  // the message; goals that arrive later are REJECTED. Returns once the results are published
+  // plus a short grace for them to leave the process. Call it before ros::shutdown() (the
+  // executable's SIGINT/SIGTERM handler does). Idempotent.
+  void shutdown(const std::string& why);
 
  private:
   struct Pending {
@@ -72,7 +80,9 @@ class SkillServer {
   std::string checkArtifacts(bool force, bool* ok);
   // Worker thread only. Services obs_queue_ until `deadline` or one batch of callbacks ran.
   void pump(std::chrono::steady_clock::time_point deadline);
-  bool preempted();
+  bool preempted();  // a cancel, a newer goal or shutdown() asks the active goal to end
+  // Ends the run if preempted: ABORTED by shutdown(), else PREEMPTED. Caller holds mutex_.
+  bool interrupt(SkillRun& run, RunStatus* st);
   // Waits until sim_node is connected and has sent an observation; null after `timeout` or on
   // preemption.
   mlps_msgs::Observation::ConstPtr waitForSim(double timeout);
@@ -101,7 +111,8 @@ class SkillServer {
   std::optional<GoalHandle> active_;
   bool preempt_ = false;
   std::string preempt_why_;
-  bool stop_ = false;
+  bool stop_ = false;  // shutdown(): end the active goal ABORTED, take no new ones
+  std::string stop_why_;
 
   std::mutex run_mutex_;  // held by the worker while a goal runs (reloads apply outside it)
   std::mutex lib_mutex_;  // skill infos vs. swapping in reloaded artifacts
