@@ -1,5 +1,9 @@
 <!-- sim_node on one robot x task family, configured from a YAML file (config/sim/*.yaml) loaded
-     into its private namespace; robot/family/mode args override the file's values. -->
+     into its private namespace; robot/family/mode args override the file's values.
+     A sim_node that crashes is started again (respawn, after respawn_delay s) and the rest of the
+     launch stays up: skill_server ends the goal it was running ABORTED and the next goal finds
+     the new sim_node (src/mlps_skills/README.md, "Robustness"). required:=true respawn:=false
+     instead ends the whole launch with sim_node (roslaunch refuses both at once). -->
 <launch>
   <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"/>
   <arg name="robot" default=""/>    <!-- e.g. point, ant (its robot.config must fit) -->
@@ -10,11 +14,13 @@
   <arg name="name" default="sim"/>
   <arg name="use_sim_time" default="true"/>
   <arg name="output" default="screen"/>
-  <arg name="required" default="true"/>
+  <arg name="required" default="false"/>
+  <arg name="respawn" default="true"/>
+  <arg name="respawn_delay" default="1.0"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node name="$(arg name)" pkg="mlps_sim" type="sim_node" output="$(arg output)"
-        required="$(arg required)">
+        required="$(arg required)" respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(arg config)"/>
     <param if="$(eval config_dir != '')" name="config_dir" value="$(arg config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>

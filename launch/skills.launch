@@ -3,7 +3,9 @@
      skill_dir:=DIR serves every artifact in DIR instead (k = sorted folders, or skill_order), each
      under its skill.yaml name; a DIR with two folders of one name (artifacts/point) needs
      skill_order to pick one per name, e.g.
-     skill_dir:=$PWD/artifacts/point skill_order:="[goal, bridge, gather, box]" -->
+     skill_dir:=$PWD/artifacts/point skill_order:="[goal, bridge, gather, box]"
+     A crashed sim_node is respawned (sim.launch) and skill_server stays up: the goal it was
+     running ends ABORTED within a few seconds, the next one runs on the new sim_node. -->
 <launch>
   <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
   <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->

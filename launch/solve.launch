@@ -41,7 +41,10 @@
   <arg name="output" default="screen"/>
 
   <param name="/use_sim_time" value="true"/>
-  <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" required="true">
+  <!-- Respawned when it crashes; skill_server and hps_node stay up (the skill call that was
+       running ends ABORTED). -->
+  <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" respawn="true"
+        respawn_delay="1.0">
     <rosparam command="load" file="$(arg sim_config)"/>
     <param name="config_dir" value="$(arg sim_config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
