@@ -196,8 +196,9 @@ class SkillServerTest(unittest.TestCase):
         self.assertEqual(R.UNKNOWN, 0)
         rows = []
         self.reset()
-        state, result, _ = self.call("door", [0.4])
+        state, result, _ = self.call("door", [0.4])  # through the door: the episode's success
         rows.append(("subtask done", result.outcome, state))
+        self.reset()
         state, result, _ = self.call("go", [0.5, 0.5], max_steps=3)  # go needs more than 3 steps
         rows.append(("step limit", result.outcome, state))
         state, result, _ = self.call("door", [0.1, 0.2])
