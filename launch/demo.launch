@@ -1,9 +1,12 @@
 <!-- Headless demo: sim_node (point robot, goal family, lockstep) and the scripted doorway
      controller, which drives through the door to the goal and ends the launch (required). -->
 <launch>
-  <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"/>
-  <arg name="mode" default="lockstep"/>
-  <arg name="timeout" default="60"/>
+  <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"
+       doc="sim_node config YAML (config/sim/*.yaml): robot, task family, mode"/>
+  <arg name="mode" default="lockstep"
+       doc="sim_node stepping: lockstep (a step per command) or realtime"/>
+  <arg name="timeout" default="60"
+       doc="s the doorway controller waits for sim_node and for the episode's end, then fails"/>
   <include file="$(dirname)/sim.launch">
     <arg name="config" value="$(arg config)"/>
     <arg name="mode" value="$(arg mode)"/>

@@ -3,9 +3,10 @@
      Any Transition topic can be listed (e.g. "/actor0/sim/transition /actor1/sim/transition").
      Start it next to launch/sim.launch (or train_distributed.launch) and a collector. -->
 <launch>
-  <arg name="bag" default="/tmp/mlps_transitions.bag"/>
-  <arg name="topics" default="/sim/transition"/>
-  <arg name="output" default="log"/>
+  <arg name="bag" default="/tmp/mlps_transitions.bag" doc="bag file to write (rosbag record -O)"/>
+  <arg name="topics" default="/sim/transition"
+       doc="Transition topics to record, space-separated (default: sim.launch's sim_node)"/>
+  <arg name="output" default="log" doc="rosbag's output: log or screen"/>
   <node name="$(anon record_transitions)" pkg="rosbag" type="record" output="$(arg output)"
         args="--tcpnodelay -O $(arg bag) $(arg topics)"/>
 </launch>

@@ -5,18 +5,25 @@
      the new sim_node (src/mlps_skills/README.md, "Robustness"). required:=true respawn:=false
      instead ends the whole launch with sim_node (roslaunch refuses both at once). -->
 <launch>
-  <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"/>
-  <arg name="robot" default=""/>    <!-- e.g. point, ant (its robot.config must fit) -->
-  <arg name="family" default=""/>   <!-- e.g. goal, bridge, gather, box, course -->
-  <arg name="mode" default=""/>     <!-- lockstep or realtime -->
-  <!-- Where the config's relative config_file paths resolve (rosparam loses the file's place). -->
-  <arg name="config_dir" default="$(dirname)/../config/sim"/>
-  <arg name="name" default="sim"/>
-  <arg name="use_sim_time" default="true"/>
-  <arg name="output" default="screen"/>
-  <arg name="required" default="false"/>
-  <arg name="respawn" default="true"/>
-  <arg name="respawn_delay" default="1.0"/>
+  <arg name="config" default="$(dirname)/../config/sim/point_goal.yaml"
+       doc="sim config YAML (config/sim/*.yaml), loaded into sim_node's private namespace"/>
+  <arg name="robot" default=""
+       doc="robot/name override, e.g. point, ant (its robot config must fit); empty: config's"/>
+  <arg name="family" default=""
+       doc="family/name override, e.g. goal, bridge, gather, box, course; empty: config's"/>
+  <arg name="mode" default="" doc="mode override: lockstep or realtime; empty: the config's"/>
+  <arg name="config_dir" default="$(dirname)/../config/sim"
+       doc="base of the config's relative config_file paths (rosparam loses the file's place)"/>
+  <arg name="name" default="sim"
+       doc="sim_node's node name: its topics and services are under &lt;ns&gt;/&lt;name&gt;"/>
+  <arg name="use_sim_time" default="true"
+       doc="set /use_sim_time: true, nodes follow sim_node's /clock; false, wall time"/>
+  <arg name="output" default="screen" doc="sim_node's output: screen or log"/>
+  <arg name="required" default="false"
+       doc="true: the launch ends when sim_node ends (needs respawn:=false)"/>
+  <arg name="respawn" default="true"
+       doc="true: restart sim_node when it crashes (not together with required:=true)"/>
+  <arg name="respawn_delay" default="1.0" doc="s before a crashed sim_node is started again"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node name="$(arg name)" pkg="mlps_sim" type="sim_node" output="$(arg output)"

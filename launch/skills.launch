@@ -7,16 +7,25 @@
      A crashed sim_node is respawned (sim.launch) and skill_server stays up: the goal it was
      running ends ABORTED within a few seconds, the next one runs on the new sim_node. -->
 <launch>
-  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
-  <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
-  <arg name="skill_order" default=""/>    <!-- folder names, e.g. "[goal, bridge]"; default: all, sorted -->
-  <arg name="robot" default=""/>          <!-- passed to sim.launch -->
-  <arg name="family" default=""/>
-  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
-  <arg name="mode" default="lockstep"/>   <!-- lockstep | realtime, for both nodes -->
-  <arg name="sim" default="sim"/>         <!-- sim_node's name (namespace /<sim>) -->
-  <arg name="with_sim" default="true"/>
-  <arg name="output" default="screen"/>
+  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"
+       doc="skill_server config YAML (config/skills_server/*.yaml): the skills it serves"/>
+  <arg name="skill_dir" default=""
+       doc="directory of skill artifacts to serve instead of config's skills; empty: none"/>
+  <arg name="skill_order" default=""
+       doc="with skill_dir: list of folder names, e.g. '[goal, bridge]'; empty: all, sorted"/>
+  <arg name="robot" default=""
+       doc="robot/name override for sim.launch, e.g. point, ant; empty: sim_config's"/>
+  <arg name="family" default=""
+       doc="family/name override for sim.launch, e.g. goal, box; empty: sim_config's"/>
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"
+       doc="sim_node config YAML (config/sim/*.yaml)"/>
+  <arg name="mode" default="lockstep"
+       doc="lockstep or realtime, for both sim_node and skill_server"/>
+  <arg name="sim" default="sim"
+       doc="sim_node's name (namespace /&lt;sim&gt;) that skill_server drives"/>
+  <arg name="with_sim" default="true"
+       doc="true: start sim_node too (sim.launch); false: use one already running"/>
+  <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
 
   <include if="$(arg with_sim)" file="$(dirname)/sim.launch">
     <arg name="config" value="$(arg sim_config)"/>

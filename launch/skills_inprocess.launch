@@ -12,23 +12,31 @@
      observations' stamps by less than that), use_sim_time:=false publish_clock:=false not at
      all, when nobody needs sim time. -->
 <launch>
-  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"/>
-  <arg name="skill_dir" default=""/>      <!-- a directory of skill artifacts (overrides skills) -->
-  <arg name="skill_order" default=""/>    <!-- folder names, e.g. "[goal, bridge]"; default: all, sorted -->
-  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
-  <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>
-  <arg name="robot" default=""/>          <!-- override the sim config's robot/name -->
-  <arg name="family" default=""/>         <!-- override the sim config's family/name -->
-  <arg name="mode" default="lockstep"/>   <!-- lockstep | realtime, for both nodelets -->
-  <arg name="sim" default="sim"/>         <!-- sim_node's name (namespace /<sim>) -->
-  <arg name="use_sim_time" default="true"/>
-  <arg name="publish_clock" default="true"/>
-  <arg name="clock_period" default="0.0"/>  <!-- sim s between /clock messages; 0: every step -->
-  <arg name="manager" default="skills_manager"/>
-  <!-- Only the actions and services run on these; sim_node and the server's observation loop
-       have a thread each. -->
-  <arg name="num_worker_threads" default="2"/>
-  <arg name="output" default="screen"/>
+  <arg name="config" default="$(dirname)/../config/skills_server/point_goal.yaml"
+       doc="skill_server config YAML (config/skills_server/*.yaml): the skills it serves"/>
+  <arg name="skill_dir" default=""
+       doc="directory of skill artifacts to serve instead of config's skills; empty: none"/>
+  <arg name="skill_order" default=""
+       doc="with skill_dir: list of folder names, e.g. '[goal, bridge]'; empty: all, sorted"/>
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"
+       doc="sim nodelet config YAML (config/sim/*.yaml)"/>
+  <arg name="sim_config_dir" default="$(dirname)/../config/sim"
+       doc="base of sim_config's relative config_file paths"/>
+  <arg name="robot" default=""
+       doc="override the sim config's robot/name, e.g. point, ant; empty: keep it"/>
+  <arg name="family" default=""
+       doc="override the sim config's family/name, e.g. goal, box; empty: keep it"/>
+  <arg name="mode" default="lockstep" doc="lockstep or realtime, for both nodelets"/>
+  <arg name="sim" default="sim" doc="sim nodelet's name (namespace /&lt;sim&gt;)"/>
+  <arg name="use_sim_time" default="true"
+       doc="set /use_sim_time: true, nodes follow the sim's /clock; false, wall time"/>
+  <arg name="publish_clock" default="true"
+       doc="sim publishes /clock (false only with use_sim_time:=false)"/>
+  <arg name="clock_period" default="0.0" doc="sim s between /clock messages; 0: every step"/>
+  <arg name="manager" default="skills_manager" doc="nodelet manager's node name"/>
+  <arg name="num_worker_threads" default="2"
+       doc="manager worker threads: actions and services only (sim and obs loop have own)"/>
+  <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node name="$(arg manager)" pkg="nodelet" type="nodelet" args="manager" output="$(arg output)"

@@ -11,34 +11,53 @@
        roslaunch launch/solve.launch solve_on_start:=true
        roslaunch launch/solve.launch artifact:=runs/hps/artifact headless:=false -->
 <launch>
-  <arg name="artifact" default="$(dirname)/../artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"/>
-  <!-- sim_node: a config/sim-style file, optionally with another robot / family on top -->
-  <arg name="sim_config" default="$(dirname)/../config/hps/solve/point_course_10b3c_one_coin_sim.yaml"/>
-  <arg name="sim_config_dir" default="$(dirname)/../config/sim"/>  <!-- base of its relative paths -->
-  <arg name="robot" default=""/>            <!-- e.g. point, ant -->
-  <arg name="robot_config" default=""/>     <!-- e.g. $(dirname)/../config/robots/ant.yaml -->
-  <arg name="family" default=""/>           <!-- e.g. course -->
-  <arg name="family_config" default=""/>    <!-- e.g. $(dirname)/../config/families/course_10b3c.yaml -->
-  <!-- skill_server: a YAML list of skills, or a directory of learned skill artifacts -->
-  <arg name="skill_config" default="$(dirname)/../config/hps/solve/point_course_learned_skills.yaml"/>
-  <arg name="skill_dir" default=""/>
-  <arg name="skill_order" default=""/>      <!-- with skill_dir, e.g. "[doorway, bridge, gather, box]" -->
+  <arg name="artifact" default="$(dirname)/../artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90"
+       doc="HPS artifact directory hps_node loads; default: the shipped point course policy"/>
+  <!-- sim_node -->
+  <arg name="sim_config" default="$(dirname)/../config/hps/solve/point_course_10b3c_one_coin_sim.yaml"
+       doc="sim_node config (config/sim style); default: point on course 10b-3c, one coin"/>
+  <arg name="sim_config_dir" default="$(dirname)/../config/sim"
+       doc="base of sim_config's relative config_file paths"/>
+  <arg name="robot" default="" doc="robot/name override, e.g. point, ant; empty: sim_config's"/>
+  <arg name="robot_config" default=""
+       doc="robot/config_file override, e.g. config/robots/ant.yaml; empty: sim_config's"/>
+  <arg name="family" default="" doc="family/name override, e.g. course; empty: sim_config's"/>
+  <arg name="family_config" default=""
+       doc="family/config_file override, e.g. config/families/course_10b3c.yaml"/>
+  <!-- skill_server -->
+  <arg name="skill_config" default="$(dirname)/../config/hps/solve/point_course_learned_skills.yaml"
+       doc="skill_server's YAML list of skills; default: the shipped learned MLPS skills"/>
+  <arg name="skill_dir" default=""
+       doc="directory of learned skill artifacts to serve instead of skill_config; empty: none"/>
+  <arg name="skill_order" default=""
+       doc="with skill_dir: folder names, e.g. '[doorway, bridge, gather, box]'; empty: all"/>
   <!-- hps_node -->
-  <arg name="max_decisions" default="10"/>
-  <arg name="explore" default="false"/>     <!-- false: the deterministic policy -->
-  <arg name="record" default="false"/>      <!-- publish /hps_node/transition -->
-  <arg name="solve_on_start" default="false"/>
-  <arg name="skill_timeout" default="60.0"/>
-  <arg name="startup_timeout" default="120.0"/>
-  <!-- hps_trainer_node: train on the transitions hps_node records (turns record on) -->
-  <arg name="train" default="false"/>
-  <arg name="experiment" default="$(dirname)/../config/hps/point_10b3c_one_coin/base.yaml"/>
-  <arg name="train_out" default="/tmp/hps_trainer"/>  <!-- writes <train_out>/artifact -->
-  <arg name="artifact_every" default="50"/>
+  <arg name="max_decisions" default="10"
+       doc="high-level decisions (k, z) per solve before the episode ends"/>
+  <arg name="explore" default="false"
+       doc="true: hps_node's exploring policy; false: the deterministic one"/>
+  <arg name="record" default="false"
+       doc="true: publish /hps_node/transition (train:=true turns it on)"/>
+  <arg name="solve_on_start" default="false"
+       doc="true: solve once, print RESULT and end the launch; false: serve /hps_node/solve"/>
+  <arg name="skill_timeout" default="60.0"
+       doc="s a skill call may take, then it counts as NO_RESULT"/>
+  <arg name="startup_timeout" default="120.0"
+       doc="s hps_node waits for the first observation and for ListSkills"/>
+  <!-- hps_trainer_node -->
+  <arg name="train" default="false"
+       doc="true: add hps_trainer_node, which trains on hps_node's transitions"/>
+  <arg name="experiment" default="$(dirname)/../config/hps/point_10b3c_one_coin/base.yaml"
+       doc="config/hps experiment file for hps_trainer_node (agent, skills, state, train)"/>
+  <arg name="train_out" default="/tmp/hps_trainer"
+       doc="hps_trainer_node's out_dir: it writes &lt;train_out&gt;/artifact"/>
+  <arg name="artifact_every" default="50"
+       doc="transitions between two artifact writes of hps_trainer_node"/>
   <!-- graph -->
-  <arg name="lockstep" default="true"/>     <!-- false: sim_node steps in real time -->
-  <arg name="headless" default="true"/>     <!-- false: rviz -->
-  <arg name="output" default="screen"/>
+  <arg name="lockstep" default="true"
+       doc="true: sim_node and skill_server in lockstep; false: sim_node steps in real time"/>
+  <arg name="headless" default="true" doc="true: no rviz; false: start rviz"/>
+  <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
 
   <param name="/use_sim_time" value="true"/>
   <!-- Respawned when it crashes; skill_server and hps_node stay up (the skill call that was

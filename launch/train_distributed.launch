@@ -5,20 +5,26 @@
      Multi-machine: src/mlps_skills/README.md ("Scale-out"); machine="..." attributes or one
      launch per machine with the same ROS_MASTER_URI. -->
 <launch>
-  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"/>
-  <arg name="skill_config" default="$(dirname)/../config/skills_server/trainer_point_goal.yaml"/>
-  <arg name="robot" default=""/>
-  <arg name="family" default=""/>
-  <arg name="out_dir" default="/tmp/mlps_distributed"/>
-  <arg name="tasks_per_actor" default="2"/>   <!-- the skill config's train_tasks = 2 x this -->
-  <!-- Per task visit (PEARL): steps with z from the prior, then from the posterior of that
-       context (kept as context), then from the posterior (not kept); whole episodes. -->
-  <arg name="steps_prior" default="400"/>
-  <arg name="steps_posterior" default="0"/>
-  <arg name="steps_extra_posterior" default="400"/>
-  <arg name="rounds" default="0"/>            <!-- collector passes over its tasks (0: forever) -->
-  <arg name="max_rounds" default="0"/>        <!-- trainer rounds (0: forever) -->
-  <arg name="output" default="screen"/>
+  <arg name="sim_config" default="$(dirname)/../config/sim/point_goal.yaml"
+       doc="sim config YAML of both actors' sim_nodes"/>
+  <arg name="skill_config" default="$(dirname)/../config/skills_server/trainer_point_goal.yaml"
+       doc="trainer_node's skill config; its mlps.train_tasks must be 2 x tasks_per_actor"/>
+  <arg name="robot" default="" doc="robot/name override for both sims; empty: sim_config's"/>
+  <arg name="family" default="" doc="family/name override for both sims; empty: sim_config's"/>
+  <arg name="out_dir" default="/tmp/mlps_distributed"
+       doc="trainer's output dir: the artifact (a folder named after the skill) and checkpoint/"/>
+  <arg name="tasks_per_actor" default="2"
+       doc="task ids per actor (actor0: 0..n-1, actor1: n..2n-1)"/>
+  <!-- Per task visit (PEARL), in this order and in whole episodes: -->
+  <arg name="steps_prior" default="400" doc="steps per task visit with z from the prior"/>
+  <arg name="steps_posterior" default="0"
+       doc="steps per task visit with z from the posterior, kept as context"/>
+  <arg name="steps_extra_posterior" default="400"
+       doc="steps per task visit with z from the posterior, not kept"/>
+  <arg name="rounds" default="0" doc="collector passes over its tasks; 0: forever"/>
+  <arg name="max_rounds" default="0"
+       doc="trainer rounds, then it stops and ends the launch; 0: until shutdown"/>
+  <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
   <param name="/use_sim_time" value="false"/>  <!-- two sims: each keeps its own clock topic off -->
 
   <group ns="actor0">
