@@ -36,6 +36,7 @@ test: build
 	@$(SETUP) && $(CATKIN) run_tests -j1 > test.log 2>&1; true
 	@bash scripts/lib/check_format.sh build/test_results/habits/clang_format.xml; true
 	@/usr/bin/python3 scripts/lib/check_duplicates.py --junit build/test_results/habits/duplicates.xml; true
+	@/usr/bin/python3 scripts/lib/check_launch_docs.py --junit build/test_results/habits/launch_docs.xml; true
 	@/usr/bin/python3 scripts/lib/test_summary.py build/test_results test.log
 
 demo: build
