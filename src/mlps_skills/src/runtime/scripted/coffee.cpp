@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "mlps_sim/families/coffee_scene.h"
+
 namespace mlps_skills {
 
 namespace {
@@ -26,12 +28,6 @@ Eigen::Vector3d readVec3(const mlps_sim::ConfigReader& r, const char* key, Eigen
   return {x[0], x[1], x[2]};
 }
 
-Eigen::Vector2d readVec2(const mlps_sim::ConfigReader& r, const char* key, Eigen::Vector2d v) {
-  std::vector<double> x(v.data(), v.data() + 2);
-  r.get(key, x);
-  if (x.size() != 2) r.fail(key, std::to_string(x.size()) + " entries", "2 entries [x, y]");
-  return {x[0], x[1]};
-}
 }  // namespace
 
 CoffeeSkill::CoffeeSkill(SkillInfo info, CoffeeMove move, CoffeeSkillConfig cfg)
@@ -43,8 +39,8 @@ std::unique_ptr<Skill> CoffeeSkill::create(CoffeeMove move, const SkillInfo& inf
                                            const mlps_sim::ConfigReader& r) {
   CoffeeSkillConfig c = defaults(move);
   if (info.z_dim > 0) {
-    c.center = readVec2(r, "center", c.center);
-    c.half_range = readVec2(r, "half_range", c.half_range);
+    c.center = mlps_sim::readVec2(r, "center", c.center);
+    c.half_range = mlps_sim::readVec2(r, "half_range", c.half_range);
   }
   r.get("button_height", c.button_height, 0.0, 1.0);
   c.home = readVec3(r, "home", c.home);
