@@ -6,9 +6,11 @@
 //   BENCH sim.<robot>.env_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
-// and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family),
-// with the collision culling and without it:
+// and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family):
+// as shipped (collision culling + the floor plane), without the floor plane (floor boxes only),
+// and without either:
 //   BENCH sim.ant.course_step_time_over_plane <v> ratio   (target <= 1.3)
+//   BENCH sim.ant.course_box_floor_step_time_over_plane <v> ratio
 //   BENCH sim.ant.course_unculled_step_time_over_plane <v> ratio
 // Not a test: it never fails on a slow figure.
 #include <algorithm>
@@ -33,12 +35,15 @@ struct BenchCase {
   const char* robot;
   const char* family;
   const char* family_yaml;
+  const char* robot_yaml = "{}";
   double culling_margin = mlps_sim::CollisionCulling::kDefaultMargin;  // <= 0: off
 };
 
 // The paper's 10b-3c (config/families/course_10b3c_one_coin.yaml) for the Ant's course cost.
 constexpr const char* kCourse10b3c =
     "{families: [goal, bridge, gather_one_coin], n_barriers: 10, seed: 0, reward: sparse}";
+
+constexpr const char* kBoxFloor = "{floor_plane: false}";
 
 // Extend here (one line per robot or scene).
 const BenchCase kCases[] = {
@@ -47,7 +52,8 @@ const BenchCase kCases[] = {
     {"gripper", "gripper", "coffee_push", "{}"},
     {"ant_plane", "ant", "forward", "{}"},
     {"ant_course", "ant", "course", kCourse10b3c},
-    {"ant_course_unculled", "ant", "course", kCourse10b3c, 0.0},
+    {"ant_course_box_floor", "ant", "course", kCourse10b3c, kBoxFloor},
+    {"ant_course_unculled", "ant", "course", kCourse10b3c, kBoxFloor, 0.0},
 };
 
 constexpr double kSecondsPerCase = 2.0;
@@ -68,8 +74,9 @@ double median(std::vector<double> v) {
 
 // Returns the median env step time (s).
 double run(const BenchCase& c) {
-  auto env = mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString("{}", "robot"), c.family,
-                               mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
+  auto env =
+      mlps_sim::makeEnv(c.robot, mlps_sim::ConfigReader::fromString(c.robot_yaml, "robot"),
+                        c.family, mlps_sim::ConfigReader::fromString(c.family_yaml, "family"));
   env->setCollisionCullingMargin(c.culling_margin);
   std::uint64_t seed = 1;
   env->resetSampled(seed);
@@ -126,7 +133,10 @@ int main() {
   // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
   std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
               step_time["ant_course"] / step_time["ant_plane"]);
-  // The same without the collision culling (collision_culling.h): what the culling saves.
+  // Floor boxes only (robot floor_plane: false), and neither the floor plane nor the culling
+  // (collision_culling.h): what each saves.
+  std::printf("BENCH sim.ant.course_box_floor_step_time_over_plane %.3f ratio\n",
+              step_time["ant_course_box_floor"] / step_time["ant_plane"]);
   std::printf("BENCH sim.ant.course_unculled_step_time_over_plane %.3f ratio\n",
               step_time["ant_course_unculled"] / step_time["ant_plane"]);
   return 0;

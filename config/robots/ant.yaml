@@ -5,3 +5,6 @@ reset_noise_qvel: 0.1    # qvel + n * N(0, 1)
 healthy_z_min: 0.2       # healthy while the torso z is in [min, max] (floors are at z = 0)
 healthy_z_max: 1.0
 frame_skip: 5            # control dt 0.05 s
+floor_plane: true        # corridor floors collide as one plane wherever solid under the ant, boxes
+                         # near gaps and edges (collision_culling.h): the course at near-plane
+                         # speed; false: the floor boxes always (docs/experiments/ant_tier.md)

@@ -14,6 +14,17 @@ std::string buildSceneMjcf(const Robot& robot, const Scene& scene) {
   os << "<worldbody>\n"
      << "<light name=\"sun\" directional=\"true\" pos=\"0 0 30\" dir=\"0 0 -1\"/>\n";
   for (const auto& p : scene.primitives) os << primitiveToMjcf(p) << "\n";
+  if (robot.floorPlane()) {
+    // The floor plane at the floor boxes' top (collision_culling.h), with their friction, in a
+    // geom group that renders hidden; the culling switches it on where the floor is solid.
+    for (const auto& p : scene.primitives) {
+      if (p.kind != PrimitiveKind::Floor || p.shape != Shape::Box || !p.collides) continue;
+      os << "<geom name=\"" << CollisionCulling::kFloorPlaneGeom
+         << "\" type=\"plane\" size=\"0 0 1\" group=\"4\" rgba=\"0 0 0 0\" friction=\""
+         << p.friction << " 0.005 0.0001\"/>\n";
+      break;
+    }
+  }
   os << scene.extra_worldbody << "\n</worldbody>\n" << scene.extra_sections << "\n";
   doc.insert(close, os.str());
   return doc;

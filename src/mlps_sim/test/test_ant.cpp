@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -102,9 +103,11 @@ TEST(AntRobot, ModelMatchesTheGymAnt) {
   const int torso = requireId(m, mjOBJ_GEOM, "ant_torso_geom");
   EXPECT_EQ(m->geom_type[torso], mjGEOM_SPHERE);
   EXPECT_DOUBLE_EQ(m->geom_size[3 * torso], 0.25);
-  // The scene's floor keeps MuJoCo's default contact filter, so the ant stands on it.
+  // The scene's floor keeps MuJoCo's default contact filter, so the ant stands on it: the box,
+  // or the floor plane standing in for it where the floor is solid (collision_culling.h).
   const int floor = requireId(m, mjOBJ_GEOM, "b0_floor");
-  EXPECT_EQ(m->geom_conaffinity[floor], 1);
+  const int plane = requireId(m, mjOBJ_GEOM, CollisionCulling::kFloorPlaneGeom);
+  EXPECT_EQ(std::max(m->geom_conaffinity[floor], m->geom_conaffinity[plane]), 1);
 }
 
 TEST(AntRobot, ResetPlacesTheTorsoAboveTheFloorWithNoise) {

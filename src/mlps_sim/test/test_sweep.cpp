@@ -84,8 +84,10 @@ TEST(Registries, CollisionCullingLeavesEveryEpisodeBitIdentical) {
       EXPECT_EQ(a.rewards, b.rewards);
       EXPECT_EQ(a.reasons, b.reasons);
       EXPECT_EQ(culled->collisionCulling().overruns(), 0);
-      EXPECT_EQ(full->collisionCulling().activeStaticGeoms(),
-                full->collisionCulling().staticGeoms());
+      // Unculled, every static geom collides but the floor boxes the floor plane stands in for.
+      const CollisionCulling& c = full->collisionCulling();
+      EXPECT_EQ(c.activeStaticGeoms() + (c.floorPlaneActive() ? c.floorBoxes() : 0),
+                c.staticGeoms());
     }
   }
 }

@@ -51,6 +51,11 @@ class Robot {
 
   // Why the robot can no longer act (e.g. ant torso height out of range); nullopt if healthy.
   virtual std::optional<std::string> unhealthy(const mjData* data) const = 0;
+
+  // Whether the scene gets a floor plane that stands in for the floor boxes wherever they are
+  // solid under the robot (collision_culling.h): much cheaper contacts for a many-legged robot,
+  // but not the boxes' physics to the bit.
+  virtual bool floorPlane() const { return false; }
 };
 
 using RobotRegistry = Registry<Robot, const ConfigReader&>;

@@ -12,6 +12,7 @@ struct AntConfig {
   double healthy_z_min = 0.2;     // torso height (world z; corridor floors are at z = 0)
   double healthy_z_max = 1.0;
   int frame_skip = 5;
+  bool floor_plane = true;  // corridor floors as a plane where solid (Robot::floorPlane)
 };
 
 class AntRobot : public Robot {
@@ -35,6 +36,7 @@ class AntRobot : public Robot {
   int proprioDim() const override { return kNq - 2 + kNv; }
   void proprio(const mjData* data, double* out) const override;
   std::optional<std::string> unhealthy(const mjData* data) const override;
+  bool floorPlane() const override { return cfg_.floor_plane; }
 
  private:
   AntConfig cfg_;
