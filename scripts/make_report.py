@@ -32,6 +32,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_heldout import heldout  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
           "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
@@ -555,6 +558,7 @@ def main():
     pdqn_vs_hps(a.results, a.figures)
     dtw_cv(a.results)
     smoothness_10k(a.results)
+    heldout(a.results, report)
     print("figures in %s" % a.figures)
 
 
