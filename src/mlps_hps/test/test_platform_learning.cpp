@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kBudget = 6000;          // actions (about 1500 episodes)
+constexpr int kPlatformBudget = 6000;  // actions (about 1500 episodes)
 constexpr double kThreshold = 0.9;     // Bester et al. 2019: P-DQN 0.96 after 20000 episodes
 constexpr double kRandomAtMost = 0.2;  // a uniformly random policy: ~0.1 (measured below)
 
@@ -24,7 +24,7 @@ Experiment platformPdqn() {
   Experiment e = loadExperiment((test::kRepoRoot / "config/hps/platform/pdqn.yaml").string(),
                                 {"train.progress=false"});
   e.seed = 7;  // not one of the documented evaluation seeds (0 1 2) nor the development ones
-  e.train.steps = kBudget;
+  e.train.steps = kPlatformBudget;
   e.train.eval_every = 0;
   e.train.eval_episodes = 50;
   e.train.checkpoint_every = 0;
