@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(catkin REQUIRED COMPONENTS roscpp mlps_msgs std_msgs geometry_msgs
-  visualization_msgs rosgraph_msgs tf2_ros)
+  visualization_msgs rosgraph_msgs tf2_ros rosbag_storage)
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -14,7 +14,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES mlps_sim_core mlps_sim_ros mlps_loopback_bind
-  CATKIN_DEPENDS roscpp mlps_msgs geometry_msgs visualization_msgs
+  CATKIN_DEPENDS roscpp mlps_msgs geometry_msgs visualization_msgs rosbag_storage
   CFG_EXTRAS mlps_ros_free.cmake mlps_loopback_bind.cmake
 )
 include(cmake/mlps_ros_free.cmake)
@@ -88,7 +88,8 @@ endif()
 # code here that includes ros/ headers. See README.md for the nodes' interfaces.
 get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_library(mlps_sim_ros src/ros/conversions.cpp src/ros/xmlrpc_yaml.cpp src/ros/node_params.cpp
-  src/ros/sim_node.cpp src/ros/inprocess_sim.cpp src/ros/graceful_shutdown.cpp)
+  src/ros/sim_node.cpp src/ros/inprocess_sim.cpp src/ros/graceful_shutdown.cpp
+  src/ros/bag_reader.cpp)  # bag_reader: the trainer nodes' bag input (mlps_skills, mlps_hps)
 target_include_directories(mlps_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(mlps_sim_ros PUBLIC mlps_sim_core ${catkin_LIBRARIES})
 target_compile_options(mlps_sim_ros PRIVATE ${MLPS_WARNINGS})

@@ -31,6 +31,9 @@ HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   if (c.experiment.empty())
     r.fail("experiment", "''", "an HPS experiment file (config/hps/*.yaml)");
   r.get("topics", c.topics);
+  r.get("bags", c.bags);
+  r.get("bag_topic", c.bag_topic);
+  if (c.topics.empty() && c.bags.empty()) r.fail("topics", "[]", "at least one topic or one bag");
   r.get("out_dir", c.out_dir);
   if (c.out_dir.empty()) r.fail("out_dir", "''", "a directory");
   r.get("artifact_every", c.artifact_every, 1, 100000000);
@@ -65,20 +68,26 @@ std::string HpsStreamTrainer::artifactDir() const {
   return (std::filesystem::path(out_) / "artifact").string();
 }
 
-bool HpsStreamTrainer::add(const HighLevelTransition& t) {
-  auto bad = [](const std::string& what) {
-    throw std::invalid_argument("HPS transition refused: " + what);
-  };
+std::string HpsStreamTrainer::mismatch(const HighLevelTransition& t,
+                                       const std::string& recorded_by) const {
+  if (!recorded_by.empty() && recorded_by != e_.algorithm)
+    return "recorded by a " + recorded_by + " agent, the experiment trains " + e_.algorithm;
   if (static_cast<int>(t.state.size()) != state_dim_ ||
       static_cast<int>(t.next_state.size()) != state_dim_)
-    bad("state dims " + std::to_string(t.state.size()) + " / " +
-        std::to_string(t.next_state.size()) + ", the experiment's high-level state has " +
-        std::to_string(state_dim_));
+    return "state dims " + std::to_string(t.state.size()) + " / " +
+           std::to_string(t.next_state.size()) + ", the experiment's high-level state has " +
+           std::to_string(state_dim_);
   if (t.k < 0 || t.k >= static_cast<int>(skills_.size()))
-    bad("k = " + std::to_string(t.k) + " outside 0.." + std::to_string(skills_.size() - 1));
+    return "k = " + std::to_string(t.k) + " outside 0.." + std::to_string(skills_.size() - 1);
   if (static_cast<int>(t.stored.size()) != agent_->storedZDim())
-    bad("z_stored has " + std::to_string(t.stored.size()) + " entries; " + e_.algorithm +
-        " stores " + std::to_string(agent_->storedZDim()));
+    return "z_stored has " + std::to_string(t.stored.size()) + " entries; " + e_.algorithm +
+           " stores " + std::to_string(agent_->storedZDim());
+  return "";
+}
+
+bool HpsStreamTrainer::add(const HighLevelTransition& t) {
+  const std::string why = mismatch(t);
+  if (!why.empty()) throw std::invalid_argument("HPS transition refused: " + why);
   replay_->add(t.state, t.k, t.stored, storedReward(t.reward, e_.train), t.next_state, t.terminal);
   agent_->onEnvStep();
   ++transitions_;

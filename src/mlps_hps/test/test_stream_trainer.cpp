@@ -97,6 +97,25 @@ TEST_F(StreamTrainer, RefusesTransitionsOfOtherDimsNamingThem) {
   EXPECT_EQ(tr.transitions(), 1);
 }
 
+// hps_trainer_node checks every transition of a bag with mismatch() before it adds any (a bag
+// from another agent, course or skill set is refused before any update).
+TEST_F(StreamTrainer, MismatchNamesTheAgentThatRecordedATransitionAndAddsNothing) {
+  HpsStreamTrainer tr(e, dir, 1000);
+  const HighLevelTransition t = record(1)[0];
+  EXPECT_EQ(tr.mismatch(t), "");
+  EXPECT_EQ(tr.mismatch(t, e.algorithm), "");
+  const std::string other = e.algorithm == "pdqn" ? "hyar" : "pdqn";
+  EXPECT_EQ(tr.mismatch(t, other),
+            "recorded by a " + other + " agent, the experiment trains " + e.algorithm);
+  HighLevelTransition s = t;
+  s.next_state.pop_back();
+  EXPECT_NE(tr.mismatch(s).find("state dims 3 / 2, the experiment's high-level state has 3"),
+            std::string::npos)
+      << tr.mismatch(s);
+  EXPECT_EQ(tr.transitions(), 0);
+  EXPECT_EQ(tr.updates(), 0);
+}
+
 TEST(IdleCallPenalty, ChargesOnlyCallsThatGainNothingAndIsValidatedOnLoad) {
   TrainConfig t;
   EXPECT_EQ(storedReward(0.0, t), 0.0);  // default: the paper's reward
@@ -134,6 +153,15 @@ TEST(HpsTrainerNodeConfig, NeedsAnExperimentAndRefusesUnknownKeys) {
       YAML::Load("{experiment: a.yaml, topics: [/a, /b], artifact_every: 7}"), ""));
   EXPECT_EQ(c.topics, (std::vector<std::string>{"/a", "/b"}));
   EXPECT_EQ(c.artifact_every, 7);
+  EXPECT_TRUE(c.bags.empty());
+  // Bags instead of topics; neither is refused naming topics.
+  c = readHpsTrainerNodeConfig(mlps_sim::ConfigReader(
+      YAML::Load("{experiment: a.yaml, topics: [], bags: [/x.bag], bag_topic: /t}"), ""));
+  EXPECT_EQ(c.bags, (std::vector<std::string>{"/x.bag"}));
+  EXPECT_EQ(c.bag_topic, "/t");
+  EXPECT_NE(error("{experiment: a.yaml, topics: []}").find("at least one topic or one bag"),
+            std::string::npos)
+      << error("{experiment: a.yaml, topics: []}");
 }
 
 }  // namespace

@@ -284,6 +284,46 @@ TEST(MlpsTrainer, ReplayCapacityAtItsMaximumIsRefusedWithTheRealAvailableMemory)
   }
 }
 
+// trainer_node refuses a bag from another robot, family or skill by this check, before any
+// update: the error names both sides, and nothing of the refused transition is stored.
+TEST(StreamTrainer, RefusesTransitionsOfAnotherEnvNamingTheMismatch) {
+  StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), StreamTrainerConfig{});
+  const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
+  StreamTransition t;
+  t.robot = "point";
+  t.family = "goal";
+  t.obs.assign(obs, 0.0);
+  t.next_obs.assign(obs, 0.0);
+  t.action.assign(act, 0.0);
+  std::string error;
+  ASSERT_TRUE(st.add(t, error)) << error;
+  auto refused = [&](StreamTransition bad) {
+    std::string e;
+    EXPECT_FALSE(st.add(bad, e));
+    EXPECT_EQ(st.added(), 1);
+    return e;
+  };
+  StreamTransition ant = t;
+  ant.robot = "ant";
+  EXPECT_NE(refused(ant).find("recorded on ant x goal, the skill 'goal' trains on point x goal"),
+            std::string::npos)
+      << refused(ant);
+  StreamTransition bridge = t;
+  bridge.family = "bridge";
+  EXPECT_NE(refused(bridge).find("point x bridge"), std::string::npos) << refused(bridge);
+  StreamTransition wide = t;
+  wide.robot.clear();  // not recorded by sim_node: only the dims are checked
+  wide.obs.assign(obs + 3, 0.0);
+  wide.next_obs.assign(obs + 3, 0.0);
+  const std::string dims = "obs " + std::to_string(obs + 3);
+  EXPECT_NE(refused(wide).find(dims), std::string::npos) << refused(wide);
+  EXPECT_NE(refused(wide).find("has obs " + std::to_string(obs) + " and action"), std::string::npos)
+      << refused(wide);
+  StreamTransition task = t;
+  task.task = 4;  // train_tasks: 4
+  EXPECT_NE(refused(task).find("task id 4 is outside [0, 4)"), std::string::npos) << refused(task);
+}
+
 // task_sampling: stratified puts one training door in each of the train_tasks equal stretches of
 // the door range (uniform draws of 8 doors with this seed leave some stretches empty); resume
 // keeps them (expectResumeIdentical compares the whole run).

@@ -29,7 +29,9 @@ ArtifactMeta artifactMeta(const Experiment& e, int state_dim,
 // hps_trainer_node's parameters.
 struct HpsTrainerNodeConfig {
   std::string experiment;  // config/hps/<experiment>.yaml: agent, skills, train
-  std::vector<std::string> topics{"/hps_node/transition"};
+  std::vector<std::string> topics{"/hps_node/transition"};  // [] = bags only
+  std::vector<std::string> bags;  // read first, in order (rosbag files of HpsTransition)
+  std::string bag_topic;          // only this topic of the bags ("" = every HpsTransition topic)
   std::string out_dir = "/tmp/hps_trainer";  // <out_dir>/artifact (what hps_node loads)
   int artifact_every = 100;                  // transitions between artifact writes
   int max_transitions = 0;  // stop (writing the artifact) after this many; 0 = never
@@ -40,8 +42,12 @@ HpsTrainerNodeConfig readHpsTrainerNodeConfig(const mlps_sim::ConfigReader& r);
 class HpsStreamTrainer {
  public:
   HpsStreamTrainer(const Experiment& e, std::string out_dir, int artifact_every);
-  // Throws std::invalid_argument for a transition of other dims (state, k, stored z) than the
-  // experiment's. Returns true when this call wrote the artifact.
+  // Why t does not fit the experiment, "" when it does: its state dims, k or stored z dims, or
+  // the agent that recorded it (recorded_by: HpsTransition.algorithm; "" = not checked) when
+  // that is not the experiment's algorithm (its z_stored means something else).
+  std::string mismatch(const HighLevelTransition& t, const std::string& recorded_by = "") const;
+  // Throws std::invalid_argument ("HPS transition refused: " + mismatch(t)) for a transition
+  // that does not fit. Returns true when this call wrote the artifact.
   bool add(const HighLevelTransition& t);
   void writeArtifact();
 

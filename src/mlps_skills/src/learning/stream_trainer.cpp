@@ -54,18 +54,27 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
 }
 
 bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
+  const int env_obs = trainer_->envLayout().size();
+  auto dims = [&] {  // only built for an error message
+    return "obs " + std::to_string(t.obs.size()) + ", next_obs " +
+           std::to_string(t.next_obs.size()) + ", action " + std::to_string(t.action.size()) +
+           " entries; the skill's env (" + cfg_.robot + " x " + cfg_.family + ") has obs " +
+           std::to_string(env_obs) + " and action " + std::to_string(act_dim_);
+  };
+  if ((!t.robot.empty() && t.robot != cfg_.robot) ||
+      (!t.family.empty() && t.family != cfg_.family)) {
+    error = "transition recorded on " + t.robot + " x " + t.family + ", the skill '" + cfg_.name +
+            "' trains on " + cfg_.robot + " x " + cfg_.family + " (" + dims() + ")";
+    return false;
+  }
   if (t.task < 0 || t.task >= replay_.numTasks()) {
     error = "task id " + std::to_string(t.task) + " is outside [0, " +
             std::to_string(replay_.numTasks()) + ") (mlps.train_tasks)";
     return false;
   }
-  const int env_obs = trainer_->envLayout().size();
   if (static_cast<int>(t.obs.size()) != env_obs || static_cast<int>(t.next_obs.size()) != env_obs ||
       static_cast<int>(t.action.size()) != act_dim_) {
-    error = "transition has obs " + std::to_string(t.obs.size()) + ", next_obs " +
-            std::to_string(t.next_obs.size()) + ", action " + std::to_string(t.action.size()) +
-            " entries; the skill's env (" + cfg_.robot + " x " + cfg_.family + ") has obs " +
-            std::to_string(env_obs) + " and action " + std::to_string(act_dim_);
+    error = "transition has " + dims();
     return false;
   }
   // Only the policy's inputs are stored (mlps.policy_dims), as the in-process trainer does.

@@ -1,14 +1,13 @@
 #include "trainer_node.h"
 #include "mlps_sim/common/threads.h"
 
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <torch/torch.h>
 
 #include <unistd.h>
 
 #include <filesystem>
 
+#include "mlps_sim/ros/bag_reader.h"
 #include "mlps_sim/ros/node_params.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
 
@@ -58,8 +57,12 @@ void TrainerNode::onTransition(const mlps_msgs::Transition::ConstPtr& m) {
   queue_.push_back(m);
 }
 
-void TrainerNode::add(const mlps_msgs::Transition& m) {
+namespace {
+
+StreamTransition fromMsg(const mlps_msgs::Transition& m) {
   StreamTransition t;
+  t.robot = m.robot;
+  t.family = m.family;
   t.task = static_cast<int>(m.task_id);
   t.obs = m.obs;
   t.action = m.action;
@@ -68,29 +71,44 @@ void TrainerNode::add(const mlps_msgs::Transition& m) {
   t.done = m.done;
   t.success = m.success;
   t.reason = m.reason;
+  return t;
+}
+
+}  // namespace
+
+void TrainerNode::add(const mlps_msgs::Transition& m) {
   std::string error;
-  if (!trainer_->add(t, error) && rejected_++ % 1000 == 0)
+  if (!trainer_->add(fromMsg(m), error) && rejected_++ % 1000 == 0)
     ROS_ERROR("trainer_node: transition dropped (%ld so far): %s", rejected_, error.c_str());
 }
 
-void TrainerNode::readBags() {
+bool TrainerNode::readBags() {
   for (const auto& file : cfg_.bags) {
-    rosbag::Bag bag(file, rosbag::bagmode::Read);
-    std::unique_ptr<rosbag::View> view;
-    if (cfg_.bag_topic.empty())
-      view = std::make_unique<rosbag::View>(bag, rosbag::TypeQuery("mlps_msgs/Transition"));
-    else
-      view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(cfg_.bag_topic));
-    long n = 0;
-    for (const rosbag::MessageInstance& mi : *view) {
-      if (auto m = mi.instantiate<mlps_msgs::Transition>()) {
-        add(*m);
-        ++n;
-      }
+    // A bag is refused at its first transition that does not fit the skill (another robot,
+    // family or skill, other dims): before any update, since rounds start after the bags.
+    std::string refused;
+    long seen = 0;
+    const auto r = mlps_sim::ros_conv::readBagMessages<mlps_msgs::Transition>(
+        file, cfg_.bag_topic, [&](const mlps_msgs::Transition& m) {
+          std::string error;
+          ++seen;
+          if (refused.empty() && !trainer_->add(fromMsg(m), error))
+            refused = "transition " + std::to_string(seen) + " (" + m.robot + " x " + m.family +
+                      ", task " + std::to_string(m.task_id) + "): " + error;
+        });
+    if (!refused.empty()) {
+      ROS_ERROR("trainer_node: bag %s refused before any update: %s", file.c_str(),
+                refused.c_str());
+      return false;
     }
-    ROS_INFO("trainer_node: %s: %ld transitions (%s)", file.c_str(), n,
+    if (r.truncated)
+      ROS_WARN("trainer_node: bag %s is truncated: %s; training on its %ld transitions",
+               file.c_str(), r.note.c_str(), r.messages);
+    const std::string on = cfg_.bag_topic.empty() ? "" : " on " + cfg_.bag_topic;
+    ROS_INFO("trainer_node: %s: read %ld transitions%s (%s)", file.c_str(), r.messages, on.c_str(),
              trainer_->readiness().c_str());
   }
+  return true;
 }
 
 std::string TrainerNode::writeArtifact() {
@@ -128,7 +146,7 @@ std::string TrainerNode::writeArtifact() {
 
 int TrainerNode::run() {
   mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
-  readBags();
+  if (!readBags()) return 1;
   const bool live = !cfg_.topics.empty();
   ros::WallTime last_wait_log;
   while (ros::ok()) {

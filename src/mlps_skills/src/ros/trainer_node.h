@@ -43,14 +43,16 @@ class TrainerNode {
  public:
   static TrainerNodeConfig loadConfig(const ros::NodeHandle& pnh);
   TrainerNode(ros::NodeHandle nh, TrainerNodeConfig cfg);
-  // Reads the bags, then trains while ros::ok(); returns the process exit code.
+  // Reads the bags (exit code 1 when one does not fit the skill), then trains while ros::ok();
+  // returns the process exit code.
   int run();
   std::string artifactDir() const;
 
  private:
   void onTransition(const mlps_msgs::Transition::ConstPtr& m);
   void add(const mlps_msgs::Transition& m);
-  void readBags();
+  // Reads every bag; false (logged) when one is refused.
+  bool readBags();
   // The artifact with its bounds (see `bounds`), written atomically; returns a log line.
   std::string writeArtifact();
 

@@ -29,6 +29,7 @@ struct StreamTrainerConfig {
 StreamTrainerConfig readStreamTrainerConfig(const mlps_sim::ConfigReader& r);
 
 struct StreamTransition {
+  std::string robot, family;  // the env that recorded it (registry names; "" = not checked)
   int task = 0;
   std::vector<double> obs, action, next_obs;
   double reward = 0.0;
@@ -42,7 +43,8 @@ class StreamTrainer {
   // cfg.mlps.train_tasks = the number of task ids the collectors use (0 .. train_tasks - 1).
   StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerConfig& s);
 
-  // Stores one transition; false with `error` (dims or task id wrong), nothing stored then.
+  // Stores one transition; false with `error` naming the mismatch (robot or family not the
+  // skill's, obs or action dims, task id), nothing stored then.
   bool add(const StreamTransition& t, std::string& error);
   long added() const { return added_; }
   long episodes() const { return episodes_; }
