@@ -5,108 +5,34 @@ bounds) -> skill_server; and hot reload of an artifact between goals (never duri
 Robust under load: every wait is on a condition (a connection, a process exit, a result,
 feedback) with a generous timeout; rosbag stops by itself after the expected message count."""
 import os
-import shutil
-import signal
-import subprocess
-import tempfile
 import threading
-import time
 import unittest
 
-import actionlib
 import rosbag
-import rosgraph
-import roslib.packages
 import yaml
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult
+from mlps_msgs.msg import ExecuteSkillGoal, ExecuteSkillResult
 from mlps_msgs.srv import ListSkills, ResetEnv
 from std_srvs.srv import Trigger
 
-try:
-    from xmlrpc.client import ServerProxy
-except ImportError:  # python 2
-    from xmlrpclib import ServerProxy
-
-STARTUP = 120.0  # s: nodes start slowly on a loaded machine
+from ros_graph_test import STARTUP, GraphProcs, exe
 
 
-def exe(pkg, name):
-    found = roslib.packages.find_node(pkg, name)
-    assert found, "%s/%s not built" % (pkg, name)
-    return found[0]
-
-
-class LearnedSkillsTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        rospy.init_node("test_skills_learned")
-        cls.tmp = tempfile.mkdtemp(prefix="skills_learned_")
-        cls.procs = []
-
-    @classmethod
-    def tearDownClass(cls):
-        for p in cls.procs:
-            if p.poll() is None:
-                p.terminate()
-                p.wait(10)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def spawn(self, args, name):
-        log = open(os.path.join(self.tmp, name + ".log"), "w")
-        p = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT)
-        self.procs.append(p)
-        return p
-
-    def log(self, name):
-        with open(os.path.join(self.tmp, name + ".log")) as f:
-            return f.read()
-
-    def wait_connected(self, node, topic, timeout=STARTUP):
-        """Waits until `node` has an outgoing connection on `topic` (a subscriber that is really
-        connected, not only registered with the master: messages before that are lost)."""
-        master = rosgraph.Master("/test_skills_learned")
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            try:
-                _, _, bus = ServerProxy(master.lookupNode(node)).getBusInfo("/test_skills_learned")
-                if any(len(c) > 4 and c[2] == "o" and c[4] == topic for c in bus):
-                    return
-            except Exception:  # node not registered yet
-                pass
-            time.sleep(0.05)  # polls the graph state; bounded by the deadline above
-        self.fail("no connection from %s on %s within %g s" % (node, topic, timeout))
-
-    def start_server(self, name, sim, action_ns, skill_dir, reload_period=0.0):
-        self.spawn([exe("mlps_skills", "skill_server"), "__name:=" + name, "_sim:=" + sim,
-                    "_action_ns:=" + action_ns, "_skill_dir:=" + skill_dir,
-                    "_reload_period:=%g" % reload_period], name)
-        rospy.wait_for_service("/%s/list_skills" % name, STARTUP)
-
-    def client(self, server):
-        c = actionlib.SimpleActionClient(server, ExecuteSkillAction)
-        self.assertTrue(c.wait_for_server(rospy.Duration(STARTUP)), server)
-        return c
+class LearnedSkillsTest(GraphProcs, unittest.TestCase):
+    NODE = "/test_skills_learned"
 
     def test_bag_to_trainer_to_served_artifact(self):
         bag = os.path.join(self.tmp, "transitions.bag")
         # 4 tasks x 1 episode of the 60-step horizon = 240 transitions, random actions (no
         # artifact yet). rosbag stops by itself after 240 messages (--limit).
-        rec = self.spawn(["rosbag", "record", "--tcpnodelay", "-l", "240", "-O", bag, "/sim/transition"],
-                         "record")
-        self.wait_connected("/sim", "/sim/transition")
+        rec = self.record(bag, "/sim/transition", 240, "/sim")
         collector = self.spawn([exe("mlps_skills", "collector"), "__name:=collector", "_sim:=/sim",
                                 "_tasks:=4", "_steps_prior:=60", "_steps_posterior:=0",
                                 "_steps_extra_posterior:=0", "_rounds:=1"], "collector")
         self.assertEqual(collector.wait(STARTUP), 0, self.log("collector"))
-        try:
-            rec.wait(STARTUP)
-        except subprocess.TimeoutExpired:
-            rec.send_signal(signal.SIGINT)
-            rec.wait(STARTUP)
-            self.fail("rosbag did not receive 240 transitions: " + self.log("record"))
+        self.wait_recorded(rec, 240)
         with rosbag.Bag(bag) as b:
             msgs = [m for _, m, _ in b.read_messages(topics=["/sim/transition"])]
         self.assertEqual(len(msgs), 240)
@@ -157,16 +83,11 @@ class LearnedSkillsTest(unittest.TestCase):
         self.assertIn("posterior z from its encoder", self.log("collector2"))
         self.assertIn("2 episodes (1 with posterior z), 120 steps", self.log("collector2"))
 
-    def make_artifact(self, d, bias_x):
-        subprocess.check_call([exe("mlps_skills", "mlps_make_artifact"), "--sim-config",
-                               rospy.get_param("~sim_config"), "--out", d, "--name", "push",
-                               "--bias", "%g,0" % bias_x], stdout=subprocess.DEVNULL)
-
     def test_hot_reload_swaps_weights_between_goals(self):
         skills = os.path.join(self.tmp, "reload")
         os.makedirs(skills)
         art = os.path.join(skills, "push")
-        self.make_artifact(art, 0.3)  # pushes +x
+        self.make_artifact(art, "push", 0.3)  # pushes +x
         self.start_server("reload_server", "/sim_long", "/reload", skills, reload_period=0.2)
         c = self.client("/reload/push")
         rospy.ServiceProxy("/sim_long/reset", ResetEnv)()
@@ -197,7 +118,7 @@ class LearnedSkillsTest(unittest.TestCase):
 
         c.send_goal(ExecuteSkillGoal(z=[0.0, 0.0], max_steps=100000), feedback_cb=on_feedback)
         self.assertTrue(wait_feedback(1))
-        self.make_artifact(art, -0.3)  # pushes -x
+        self.make_artifact(art, "push", -0.3)  # pushes -x
         res = rospy.ServiceProxy("/reload_server/reload", Trigger)()
         self.assertTrue(res.success, res.message)
         self.assertIn("next goal", res.message)
