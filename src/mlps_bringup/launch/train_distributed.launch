@@ -25,6 +25,13 @@
   <arg name="rounds" default="0" doc="collector passes over its tasks; 0: forever"/>
   <arg name="max_rounds" default="0"
        doc="trainer rounds, then it stops and ends the launch; 0: until shutdown"/>
+  <arg name="skill_name" default="point_goal"
+       doc="the skill's name in skill_config (the artifact folder the collectors act with)"/>
+  <arg name="profile" default="" doc="a profile of skill_config; empty: the file's settings"/>
+  <arg name="updates_per_round" default="100" doc="trainer_node: gradient steps per round"/>
+  <arg name="min_transitions_per_task" default="200"
+       doc="trainer_node: transitions every task needs before the first round"/>
+  <arg name="artifact_every" default="1" doc="trainer_node: rounds between artifact writes"/>
   <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
   <param name="/use_sim_time" value="false"/>  <!-- two sims: each keeps its own clock topic off -->
 
@@ -47,7 +54,7 @@
       <param name="steps_extra_posterior" value="$(arg steps_extra_posterior)"/>
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="1"/>
-      <param name="artifact" value="$(arg out_dir)/point_goal"/>
+      <param name="artifact" value="$(arg out_dir)/$(arg skill_name)"/>
     </node>
   </group>
   <group ns="actor1">
@@ -69,7 +76,7 @@
       <param name="steps_extra_posterior" value="$(arg steps_extra_posterior)"/>
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="2"/>
-      <param name="artifact" value="$(arg out_dir)/point_goal"/>
+      <param name="artifact" value="$(arg out_dir)/$(arg skill_name)"/>
     </node>
   </group>
   <node name="trainer" pkg="mlps_skills" type="trainer_node" output="$(arg output)" required="true">
@@ -77,5 +84,9 @@
     <rosparam param="topics">[/actor0/sim/transition, /actor1/sim/transition]</rosparam>
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="max_rounds" value="$(arg max_rounds)"/>
+    <param name="profile" value="$(arg profile)"/>
+    <param name="updates_per_round" value="$(arg updates_per_round)"/>
+    <param name="min_transitions_per_task" value="$(arg min_transitions_per_task)"/>
+    <param name="artifact_every" value="$(arg artifact_every)"/>
   </node>
 </launch>
