@@ -15,7 +15,7 @@
 namespace mlps_hps {
 namespace {
 
-AgentContext context() {
+AgentContext warmupContext() {
   torch::set_num_threads(1);
   AgentContext c;
   c.state_dim = 2;
@@ -52,7 +52,7 @@ void expectThePolicy(HyarAgent& agent, int n) {
 
 TEST(HyarWarmup, FirstActionsAreUniformOverKAndZThenThePolicyActs) {
   const int n = 6000;
-  HyarAgent agent(context(), quiet(n));
+  HyarAgent agent(warmupContext(), quiet(n));
   std::array<int, 3> count{};
   std::array<int, 4> bins{};  // z of the continuous skills, 4 equal bins over [-1, 1]
   int zs = 0;
@@ -82,15 +82,16 @@ TEST(HyarWarmup, FirstActionsAreUniformOverKAndZThenThePolicyActs) {
 TEST(HyarWarmup, OffByDefaultAndInEvaluation) {
   EXPECT_EQ(HyarConfig{}.random_warmup_steps, 0);
   auto fromYaml = [](const std::string& extra) {
-    return HyarAgent::create(context(), mlps_sim::ConfigReader::fromString(
-                                            "{algorithm: hyar, exploration_noise: 0.0, hidden: "
-                                            "[32, 32]" +
-                                                extra + "}",
-                                            "agent"));
+    return HyarAgent::create(
+        warmupContext(),
+        mlps_sim::ConfigReader::fromString("{algorithm: hyar, exploration_noise: 0.0, hidden: "
+                                           "[32, 32]" +
+                                               extra + "}",
+                                           "agent"));
   };
   auto agent = fromYaml("");
   expectThePolicy(static_cast<HyarAgent&>(*agent), 200);
-  HyarAgent warm(context(), quiet(1000));
+  HyarAgent warm(warmupContext(), quiet(1000));
   const Decision greedy = warm.act(kState, false);
   for (int i = 0; i < 50; ++i) {  // evaluation never draws the warm-up's random actions
     const Decision d = warm.act(kState, false);
@@ -106,7 +107,7 @@ TEST(HyarWarmup, OffByDefaultAndInEvaluation) {
 }
 
 TEST(HyarWarmup, AResumedCheckpointContinuesTheWarmupWhereItStopped) {
-  HyarAgent agent(context(), quiet(30));
+  HyarAgent agent(warmupContext(), quiet(30));
   for (int i = 0; i < 20; ++i) {
     agent.act(kState, true);
     agent.onEnvStep();
@@ -117,7 +118,7 @@ TEST(HyarWarmup, AResumedCheckpointContinuesTheWarmupWhereItStopped) {
     agent.saveState(out);
     out.save_to(state);
   }
-  HyarAgent resumed(context(), quiet(30));
+  HyarAgent resumed(warmupContext(), quiet(30));
   torch::serialize::InputArchive in;
   in.load_from(state);
   resumed.loadState(in);
@@ -135,7 +136,7 @@ TEST(HyarWarmup, ExplorationNoiseDecaysFromItsStartAfterTheWarmup) {
   HyarConfig cfg = quiet(100);
   cfg.exploration_noise_start = 1.0;  // down to exploration_noise 0 over 400 policy actions
   cfg.exploration_decay_steps = 400;
-  HyarAgent agent(context(), cfg);
+  HyarAgent agent(warmupContext(), cfg);
   for (int i = 0; i < 100; ++i) {
     agent.act(kState, true);
     agent.onEnvStep();
