@@ -88,7 +88,8 @@ endif()
 # code here that includes ros/ headers. See README.md for the nodes' interfaces.
 get_filename_component(MLPS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_library(mlps_sim_ros src/ros/conversions.cpp src/ros/xmlrpc_yaml.cpp src/ros/node_params.cpp
-  src/ros/sim_node.cpp src/ros/inprocess_sim.cpp src/ros/graceful_shutdown.cpp)
+  src/ros/sim_node.cpp src/ros/inprocess_sim.cpp src/ros/graceful_shutdown.cpp
+  src/ros/scene_markers.cpp)
 target_include_directories(mlps_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(mlps_sim_ros PUBLIC mlps_sim_core ${catkin_LIBRARIES})
 target_compile_options(mlps_sim_ros PRIVATE ${MLPS_WARNINGS})

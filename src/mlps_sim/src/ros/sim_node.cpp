@@ -5,17 +5,21 @@
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "mlps_sim/ros/conversions.h"
 #include "mlps_sim/ros/node_params.h"
+#include "mlps_sim/ros/scene_markers.h"
 
 namespace mlps_sim {
 
 SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
   // kClockPeriod is the node's own (constructor), not part of the simulator's config.
-  return ros_conv::loadNodeConfig(
-      pnh, "sim_node", [](const ConfigReader& r) { return readSimConfig(r); }, {kClockPeriod});
+  return ros_conv::loadNodeConfig(pnh, "sim_node",
+                                  [](const ConfigReader& r) { return readSimConfig(r); },
+                                  {kClockPeriod, kSceneRate, kPathWidth});
 }
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
@@ -26,6 +30,14 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
     throw ConfigError("sim_node parameter " + pnh_.resolveName(kClockPeriod) + " = " +
                       std::to_string(clock_period_) +
                       ": must be >= 0 (sim seconds between /clock messages; 0 = every tick)");
+  pnh_.param(kSceneRate, scene_rate_, 10.0);
+  pnh_.param(kPathWidth, path_width_, 0.0);
+  for (const auto& [key, value] : {std::pair{kSceneRate, scene_rate_}, {kPathWidth, path_width_}}) {
+    if (!std::isfinite(value) || value < 0 || value > 1000)
+      throw ConfigError("sim_node parameter " + pnh_.resolveName(key) + " = " +
+                        std::to_string(value) + ": must be in [0, 1000] (0 = " +
+                        (key == kSceneRate ? "only at resets" : "automatic") + ")");
+  }
   held_.assign(env_->actionDim(), 0.0);
   // The observation, markers and /clock are latched so that a late peer gets the current state
   // (and, in lockstep, a valid sim time while the simulator waits for a command) at once.
@@ -35,6 +47,17 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
   if (cfg_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   if (cfg_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  // Not latched: a new subscriber gets the whole scene and the path from its connect callback
+  // (a latched ~scene would hand it the last update of the moving geoms only).
+  scene_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>(
+      "scene", 10, [this](const ros::SingleSubscriberPublisher& peer) {
+        peer.publish(ros_conv::geomMarkers(listGeoms(env_->model(), env_->data()), true,
+                                           plane_half_, stamp_, cfg_.world_frame));
+      });
+  path_pub_ = pnh_.advertise<visualization_msgs::Marker>(
+      "path", 10, [this](const ros::SingleSubscriberPublisher& peer) {
+        peer.publish(ros_conv::pathMarker(path_, path_width_, stamp_, cfg_.world_frame));
+      });
 
   std::string error;
   if (!startEpisode(task_, cfg_.seed, error)) throw ConfigError(error);
@@ -52,6 +75,10 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
   if (cfg_.marker_rate > 0) {
     marker_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / cfg_.marker_rate),
                                         &SimNode::onMarkerTimer, this);
+  }
+  if (scene_rate_ > 0) {
+    scene_timer_ =
+        pnh_.createWallTimer(ros::WallDuration(1.0 / scene_rate_), &SimNode::onSceneTimer, this);
   }
   ROS_INFO("sim_node: robot %s, family %s, task [%s], mode %s (control dt %.4f s)",
            cfg_.robot.c_str(), cfg_.family.c_str(),
@@ -104,6 +131,10 @@ bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::st
   tick();
   publishState(nullptr);
   publishMarkers();
+  recordPath(true);
+  scene_sent_ = false;
+  publishScene(true);
+  publishPath();
   return true;
 }
 
@@ -145,6 +176,49 @@ void SimNode::publishMarkers() {
   marker_pub_.publish(arr);
 }
 
+void SimNode::recordPath(bool restart) {
+  if (restart) {
+    path_.clear();
+    if (path_width_ <= 0) {  // automatic: a fifth of the robot's size
+      const mjModel* m = env_->model();
+      for (int g = 0; g < m->ngeom && path_width_ <= 0; ++g)
+        if (m->body_weldid[m->geom_bodyid[g]] != 0) path_width_ = 0.2 * m->geom_rbound[g];
+      if (path_width_ <= 0) path_width_ = 0.05;
+    }
+    plane_half_ = std::max(10.0, 2.0 * env_->model()->stat.extent);  // infinite planes
+  }
+  const Eigen::Vector3d p = env_->robot().basePosition(env_->data());
+  if (!p.allFinite()) return;
+  if (!path_.empty() && (p - path_.back()).norm() < 0.5 * path_width_) return;
+  // Bounded: past 20000 points every other one goes (the shape stays, the detail halves).
+  if (path_.size() >= 20000) {
+    std::vector<Eigen::Vector3d> kept;
+    for (std::size_t i = 0; i < path_.size(); i += 2) kept.push_back(path_[i]);
+    path_.swap(kept);
+  }
+  path_.push_back(p);
+  path_changed_ = true;
+}
+
+void SimNode::publishScene(bool full) {
+  if (scene_pub_.getNumSubscribers() == 0) return;
+  scene_pub_.publish(ros_conv::geomMarkers(listGeoms(env_->model(), env_->data(), !full), full,
+                                           plane_half_, stamp_, cfg_.world_frame));
+  if (full) scene_sent_ = true;
+}
+
+void SimNode::publishPath() {
+  if (path_pub_.getNumSubscribers() == 0) return;
+  path_pub_.publish(ros_conv::pathMarker(path_, path_width_, stamp_, cfg_.world_frame));
+  path_changed_ = false;
+}
+
+void SimNode::onSceneTimer(const ros::WallTimerEvent&) {
+  // A scene missed at a reset (no subscriber then) goes out whole once someone listens.
+  publishScene(!scene_sent_);
+  if (path_changed_) publishPath();
+}
+
 void SimNode::step(const std::vector<double>& action) {
   std::vector<double> obs;
   if (cfg_.publish_transitions) obs = env_->observation();
@@ -158,6 +232,7 @@ void SimNode::step(const std::vector<double>& action) {
   }
   tick();
   publishState(&r);
+  recordPath(false);
   if (cfg_.publish_transitions) {
     mlps_msgs::Transition t;
     t.header.stamp = stamp_;

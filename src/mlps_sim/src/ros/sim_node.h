@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mlps_sim/env.h"
+#include "mlps_sim/model_geoms.h"
 #include "mlps_sim/sim_config.h"
 
 namespace mlps_sim {
@@ -29,6 +30,11 @@ class SimNode {
   // messages (default 0: every tick). In lockstep every message wakes every node on sim time;
   // with a period, their clocks lag the observations' stamps by less than it.
   static constexpr const char* kClockPeriod = "clock_period";
+  // ~scene_rate: wall-clock Hz of ~scene updates of the moving geoms and of ~path (default 10;
+  // 0: only at resets and to a new subscriber). ~path_width: the path's line width in m (default
+  // 0: a fifth of the bounding radius of the model's first moving geom).
+  static constexpr const char* kSceneRate = "scene_rate";
+  static constexpr const char* kPathWidth = "path_width";
 
   // Starts the first episode and publishes its observation. Throws on a bad config.
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg);
@@ -48,6 +54,12 @@ class SimNode {
   ros::Time tick();  // advances sim time by one control step and publishes /clock
   void publishState(const StepResult* result);
   void publishMarkers();
+  // rviz: the model's geoms on ~scene (all after a reset or to a new subscriber, the moving ones
+  // at ~scene_rate) and the base path on ~path, only while someone subscribes.
+  void onSceneTimer(const ros::WallTimerEvent&);
+  void publishScene(bool full);
+  void publishPath();
+  void recordPath(bool restart);
   // Rate-limited by wall time: sim time may stand still while commands are rejected.
   bool throttle(ros::WallTime& last) const;
 
@@ -69,10 +81,15 @@ class SimNode {
   // One throttle per kind of complaint, so a NaN is reported even right after a wrong length.
   ros::WallTime last_length_error_, last_value_error_, last_warn_;
 
-  ros::Publisher obs_pub_, transition_pub_, clock_pub_, marker_pub_;
+  double scene_rate_ = 10.0, path_width_ = 0.0, plane_half_ = 50.0;
+  bool scene_sent_ = false;  // this episode's full scene went to the subscribers
+  bool path_changed_ = false;
+  std::vector<Eigen::Vector3d> path_;  // the base, one point per path_width_ / 2 moved
+
+  ros::Publisher obs_pub_, transition_pub_, clock_pub_, marker_pub_, scene_pub_, path_pub_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_, set_task_srv_, pause_srv_;
-  ros::WallTimer step_timer_, marker_timer_;
+  ros::WallTimer step_timer_, marker_timer_, scene_timer_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 
