@@ -29,6 +29,7 @@ HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r) {
   r.get("record", c.record);
   r.get("solve_on_start", c.solve_on_start);
   r.get("frame_id", c.frame_id);
+  r.get("marker_scale", c.marker_scale, 1e-3, 1e3);
   r.rejectUnknownKeys();
   return c;
 }

@@ -37,6 +37,7 @@ struct HpsNodeConfig {
   bool record = false;             // publish ~transition (mlps_msgs/HpsTransition)
   bool solve_on_start = false;     // solve once at start-up, then exit (launch without client)
   std::string frame_id = "world";  // of the rviz markers
+  double marker_scale = 1.0;       // their size: 1 for the courses (m), 0.05 for the coffee table
 };
 // Keys: the fields above. Throws ConfigError naming key, value and what is allowed.
 HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r);

@@ -118,14 +118,21 @@ visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
                                                 const std::vector<double>& obs,
                                                 const mlps_sim::ObsLayout& layout,
                                                 std::uint32_t step, const std::string& frame_id,
-                                                const ros::Time& stamp) {
-  double x = 0.0, y = 0.0;
+                                                const ros::Time& stamp, double scale) {
+  double x = 0.0, y = 0.0, z = 0.0;
   if (layout.has("x") && layout.entry("x").start < static_cast<int>(obs.size()))
     x = obs[layout.entry("x").start];
   if (layout.has("y_course") && layout.entry("y_course").start < static_cast<int>(obs.size()))
     y = obs[layout.entry("y_course").start];
   else if (layout.has("y") && layout.entry("y").start < static_cast<int>(obs.size()))
     y = obs[layout.entry("y").start];
+  if (!layout.has("x") && layout.has("hand") && layout.entry("hand").size == 3 &&
+      layout.entry("hand").start + 3 <= static_cast<int>(obs.size())) {
+    const int h = layout.entry("hand").start;
+    x = obs[h];
+    y = obs[h + 1];
+    z = obs[h + 2];
+  }
   std::string label =
       std::to_string(step) + ": " + call.skill + " (k " + std::to_string(call.k) + ") z=[";
   char buf[32];
@@ -144,10 +151,11 @@ visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
   m.pose.orientation.w = 1.0;
   m.pose.position.x = x;
   m.pose.position.y = y;
+  m.pose.position.z = z;
   m.ns = "hps_decision";
   m.id = static_cast<int>(step);
   m.type = visualization_msgs::Marker::SPHERE;
-  m.scale.x = m.scale.y = m.scale.z = 0.4;
+  m.scale.x = m.scale.y = m.scale.z = 0.4 * scale;
   // Colour by skill so the sequence of k reads at a glance.
   static const float palette[][3] = {{0.9f, 0.3f, 0.2f}, {0.2f, 0.6f, 0.9f}, {0.3f, 0.8f, 0.3f},
                                      {0.9f, 0.7f, 0.1f}, {0.7f, 0.3f, 0.8f}, {0.5f, 0.5f, 0.5f}};
@@ -159,9 +167,11 @@ visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
   arr.markers.push_back(m);
   m.ns = "hps_label";
   m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-  m.pose.position.z = 1.0;
+  // Lifted by 1, 1.6, 2.2, 2.8, 3.4 (x scale) in turn, so that the labels of decisions taken near
+  // one another (the gripper's) do not overlap.
+  m.pose.position.z = z + scale * (1.0 + 0.6 * (step % 5));
   m.scale.x = m.scale.y = 0.0;
-  m.scale.z = 0.5;
+  m.scale.z = 0.5 * scale;
   m.color.r = m.color.g = m.color.b = 1.0f;
   m.text = label;
   arr.markers.push_back(m);

@@ -41,12 +41,14 @@ mlps_msgs::HpsTransition toTransitionMsg(const HighLevelTransition& t, const std
 HighLevelTransition transitionFromMsg(const mlps_msgs::HpsTransition& m);
 
 // A text label "k skill z=[..] Q=.." and a sphere where the decision was taken (x, y_course of
-// the observation when it has them), one id per step so that an episode's decisions stay visible.
+// the observation when it has them, else the gripper's hand), one id per step so that an
+// episode's decisions stay visible; `scale` sizes both (sphere 0.4, text 0.5, lifted 1.0 + 0.6 x
+// (step mod 5) so that nearby labels do not overlap).
 visualization_msgs::MarkerArray decisionMarkers(const PlannedCall& call,
                                                 const std::vector<double>& obs,
                                                 const mlps_sim::ObsLayout& layout,
                                                 std::uint32_t step, const std::string& frame_id,
-                                                const ros::Time& stamp);
+                                                const ros::Time& stamp, double scale = 1.0);
 
 }  // namespace ros_conv
 }  // namespace mlps_hps

@@ -368,7 +368,8 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal,
       const PlannedCall call = policy_->decide(state, explore);
       const auto step = static_cast<std::uint32_t>(ep.decisions());
       marker_pub_.publish(ros_conv::decisionMarkers(call, obs.data, policy_->layout(), step,
-                                                    cfg_.frame_id, ros::Time::now()));
+                                                    cfg_.frame_id, ros::Time::now(),
+                                                    cfg_.marker_scale));
       Obs last = obs;
       const CallResult res = runCall(call, obs, preempted, &last);
       const std::vector<double> next_state =

@@ -189,5 +189,24 @@ TEST(HpsConversions, MarkersSitWhereTheDecisionWasTakenOnePerStep) {
   EXPECT_EQ(a.markers[1].header.frame_id, "world");
 }
 
+TEST(HpsConversions, MarkersOfTheGripperSitAtItsHandScaledToTheTable) {
+  PlannedCall c;
+  c.skill = "button";
+  c.z = {0.25, 0.5};
+  mlps_sim::ObsLayout l;
+  l.add("hand", 3);
+  l.add("grip", 1);
+  const std::vector<double> obs{0.1, 0.6, 0.2, 1.0};
+  auto a = ros_conv::decisionMarkers(c, obs, l, 2, "world", ros::Time(3), 0.1);
+  ASSERT_EQ(a.markers.size(), 2u);
+  EXPECT_DOUBLE_EQ(a.markers[0].pose.position.x, 0.1);
+  EXPECT_DOUBLE_EQ(a.markers[0].pose.position.y, 0.6);
+  EXPECT_DOUBLE_EQ(a.markers[0].pose.position.z, 0.2);
+  EXPECT_NEAR(a.markers[0].scale.x, 0.04, 1e-12);
+  EXPECT_NEAR(a.markers[1].pose.position.z, 0.42, 1e-12);  // above the hand: 0.1 x (1 + 0.6 x 2)
+  EXPECT_NEAR(a.markers[1].scale.z, 0.05, 1e-12);
+  EXPECT_NE(a.markers[1].text.find("z=[0.25, 0.50]"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mlps_hps
