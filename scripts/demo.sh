@@ -50,7 +50,8 @@ case "${DEMO:-10b3c}" in
               "sim_config:=$share/config/hps/solve/point_course_2b_sim.yaml" "max_decisions:=10") ;;
   make_coffee_scripted) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_scripted_layout1"
                                 "skill_config:=$share/config/hps/solve/gripper_make_coffee_scripted_skills.yaml"
-                                "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout1_sim.yaml" "max_decisions:=5") ;;
+                                "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout1_sim.yaml" "max_decisions:=5"
+                                "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
   *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned or make_coffee_scripted, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch mlps_bringup solve.launch solve_on_start:=true ${course[*]//$share\//} (roscore on port $port)"

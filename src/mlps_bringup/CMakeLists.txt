@@ -9,7 +9,7 @@ project(mlps_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 foreach(dir config artifacts)
   # The real folder (a trailing / installs its contents, not the symlink).
   get_filename_component(real ${CMAKE_CURRENT_SOURCE_DIR}/${dir} REALPATH)

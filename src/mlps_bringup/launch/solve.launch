@@ -58,6 +58,10 @@
   <arg name="lockstep" default="true"
        doc="true: sim_node and skill_server in lockstep; false: sim_node steps in real time"/>
   <arg name="headless" default="true" doc="true: no rviz; false: start rviz"/>
+  <arg name="rviz_config" default="$(find mlps_bringup)/rviz/solve_course.rviz"
+       doc="rviz config with headless:=false; rviz/make_coffee.rviz frames the coffee table"/>
+  <arg name="marker_scale" default="1.0"
+       doc="size of hps_node's decision markers: 1 for the courses, 0.05 for the coffee table"/>
   <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -99,6 +103,7 @@
     <param name="skill_timeout" value="$(arg skill_timeout)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="frame_id" value="world"/>
+    <param name="marker_scale" value="$(arg marker_scale)"/>
   </node>
 
   <node if="$(arg train)" name="hps_trainer_node" pkg="mlps_hps" type="hps_trainer_node" output="$(arg output)">
@@ -110,7 +115,8 @@
 
   <!-- Debian's rviz binary does not link the loopback bind() interposer: preload it, so that its
        XML-RPC server listens on loopback like every other node (src/mlps_skills/README.md). -->
-  <node unless="$(arg headless)" name="rviz" pkg="rviz" type="rviz" output="log">
+  <node unless="$(arg headless)" name="rviz" pkg="rviz" type="rviz" output="log"
+        args="-d $(arg rviz_config)">
     <env name="LD_PRELOAD" value="libmlps_loopback_bind.so $(optenv LD_PRELOAD)"/>
   </node>
 </launch>
