@@ -15,3 +15,4 @@ sim_wait: 5.0             # s to wait for sim_node before a goal ends ABORTED
 step_timeout: 2.0         # s to wait for the observation of a command before ABORTED
 reset_if_done: false      # goal while the episode has ended: call <sim>/reset first (else FAILED)
 reload_period: 1.0        # s between checks of learned skills' artifacts (0: only ~reload)
+diagnostics_period: 1.0   # s between /diagnostics messages (also at every call end; 0: only then)

@@ -15,6 +15,7 @@
   <depend>actionlib</depend>
   <depend>std_srvs</depend>
   <depend>rosbag</depend>
+  <depend>diagnostic_msgs</depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>rostest</test_depend>
   <export>

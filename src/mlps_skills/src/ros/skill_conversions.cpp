@@ -20,6 +20,7 @@ SkillServerConfig readSkillServerConfig(const mlps_sim::ConfigReader& in) {
   r.get("skill_order", c.skill_order);
   r.get("config_dir", c.config_dir);
   r.get("reload_period", c.reload_period, 0.0, 3600.0);
+  r.get("diagnostics_period", c.diagnostics_period, 0.0, 3600.0);
   c.runner = readSkillRunnerConfig(r);
   if (!c.skill_dir.empty())
     c.skills = YAML::Node(YAML::NodeType::Undefined);  // a directory replaces the file's list

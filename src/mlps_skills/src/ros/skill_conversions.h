@@ -23,6 +23,7 @@ struct SkillServerConfig {
   std::vector<std::string> skill_order;  // ... in this order (default: sorted by name)
   std::string config_dir;                // base of relative artifact paths
   double reload_period = 1.0;            // s between artifact checks (0: only on ~reload)
+  double diagnostics_period = 1.0;       // s between /diagnostics messages (0: only at call ends)
   SkillRunnerConfig runner;
 };
 // Keys: the above plus the SkillRunnerConfig keys at top level. skill_dir, when set, replaces

@@ -50,6 +50,9 @@ SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::Skil
       &obs_queue_);
   so.transport_hints = ros::TransportHints().tcpNoDelay();
   obs_sub_ = nh_.subscribe(so);
+  diag_ = std::make_unique<SkillDiagnostics>(nh_, pnh_.getNamespace(), lib_.names(),
+                                             cfg_.diagnostics_period,
+                                             [this] { return simConnected(); });
   reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");
   list_srv_ = pnh_.advertiseService("list_skills", &SkillServer::onList, this);
   reload_srv_ = pnh_.advertiseService("reload", &SkillServer::onReload, this);
@@ -93,6 +96,7 @@ SkillServer::~SkillServer() { shutdown("skill_server shutting down"); }
 
 void SkillServer::shutdown(const std::string& why) {
   std::optional<GoalHandle> queued;
+  std::string queued_skill;
   bool had_goal = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -101,13 +105,17 @@ void SkillServer::shutdown(const std::string& why) {
     stop_why_ = why;
     preempt_ = true;  // wakes the active goal's waits
     had_goal = active_ || pending_;
-    if (pending_) queued = pending_->gh;
+    if (pending_) {
+      queued = pending_->gh;
+      queued_skill = pending_->counted;
+    }
     pending_.reset();
   }
   if (queued) {
     const auto r =
         resultMsg(mlps_msgs::ExecuteSkillResult::ABORTED, why + " before the goal started");
     queued->setAborted(r, r.message);
+    diag_->record(queued_skill, SkillOutcome::Aborted, 0.0, 0, r.message);
   }
   wakeWorker();
   if (worker_.joinable()) worker_.join();  // the active goal ends ABORTED (execute, interrupt)
@@ -176,6 +184,18 @@ bool SkillServer::interrupt(SkillRun& run, RunStatus* st) {
   return stop_ || preempt_;
 }
 
+std::string SkillServer::countedSkill(const std::string& server,
+                                      const mlps_msgs::ExecuteSkillGoal& goal, int k) const {
+  if (!server.empty()) return server;
+  const std::vector<std::string> names = lib_.names();
+  for (const auto& n : names)
+    if (n == goal.skill) return n;
+  if (k >= 0 && k < static_cast<int>(names.size())) return names[k];
+  if (goal.skill.empty() && goal.k >= 0 && goal.k < static_cast<int>(names.size()))
+    return names[goal.k];
+  return "execute";
+}
+
 bool SkillServer::simConnected() const {
   return obs_sub_.getNumPublishers() > 0 && cmd_pub_.getNumSubscribers() > 0;
 }
@@ -183,14 +203,18 @@ bool SkillServer::simConnected() const {
 void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
   const auto goal = gh.getGoal();
   CheckedGoal checked;
+  std::string counted;
   {
     std::lock_guard<std::mutex> lock(lib_mutex_);
     checked = checkGoal(lib_, ros_conv::goalFromMsg(*goal), cfg_.runner, server);
+    counted = countedSkill(server, *goal, checked.k);
   }
   if (!checked.ok) {
-    ROS_WARN("skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
-             server.empty() ? "execute" : server.c_str(), checked.message.c_str());
+    // Throttled: a client retrying a bad goal in a loop must not flood /rosout.
+    ROS_WARN_THROTTLE(1.0, "skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
+                      server.empty() ? "execute" : server.c_str(), checked.message.c_str());
     gh.setRejected(ros_conv::rejectedResult(checked.message), checked.message);
+    diag_->record(counted, SkillOutcome::Rejected, 0.0, 0, checked.message);
     return;
   }
   std::string stopping;
@@ -200,18 +224,19 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
   }
   if (!stopping.empty()) {
     gh.setRejected(resultMsg(mlps_msgs::ExecuteSkillResult::REJECTED, stopping), stopping);
+    diag_->record(counted, SkillOutcome::Rejected, 0.0, 0, stopping);
     return;
   }
   gh.setAccepted(checked.clipped ? checked.message : "");
-  std::optional<GoalHandle> superseded;
+  std::optional<Pending> superseded;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_) {  // shutdown() began after the check above: it would not see this goal
       stopping = stop_why_ + " before the goal started";
     } else {
-      if (pending_) superseded = pending_->gh;
-      pending_ =
-          Pending{gh, checked, goalSender(gh.getGoalID().id), actionName(server) + "/result"};
+      superseded = std::move(pending_);
+      pending_ = Pending{gh, checked, goalSender(gh.getGoalID().id), actionName(server) + "/result",
+                         counted};
       if (active_) {  // one robot: the newest goal wins (see README, "Preemption")
         preempt_ = true;
         preempt_why_ = "preempted by a new goal on " + actionName(server);
@@ -220,35 +245,36 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
   }
   if (!stopping.empty()) {
     gh.setAborted(resultMsg(mlps_msgs::ExecuteSkillResult::ABORTED, stopping), stopping);
+    diag_->record(counted, SkillOutcome::Aborted, 0.0, 0, stopping);
     return;
   }
   if (superseded) {
-    mlps_msgs::ExecuteSkillResult r;
-    r.outcome = mlps_msgs::ExecuteSkillResult::PREEMPTED;
-    r.message = "superseded by a newer goal before it started";
-    superseded->setCanceled(r, r.message);
+    const auto r = resultMsg(mlps_msgs::ExecuteSkillResult::PREEMPTED,
+                             "superseded by a newer goal before it started");
+    superseded->gh.setCanceled(r, r.message);
+    diag_->record(superseded->counted, SkillOutcome::Preempted, 0.0, 0, r.message);
   }
   wakeWorker();
 }
 
 void SkillServer::onCancel(GoalHandle gh) {
-  std::optional<GoalHandle> recalled;
+  std::optional<Pending> recalled;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (active_ && *active_ == gh) {
       preempt_ = true;
       preempt_why_ = "canceled by the client";
     } else if (pending_ && pending_->gh == gh) {
-      recalled = pending_->gh;
+      recalled = std::move(pending_);
       pending_.reset();
     }
   }
   wakeWorker();
   if (recalled) {
-    mlps_msgs::ExecuteSkillResult r;
-    r.outcome = mlps_msgs::ExecuteSkillResult::PREEMPTED;
-    r.message = "canceled before it started";
-    recalled->setCanceled(r, r.message);
+    const auto r =
+        resultMsg(mlps_msgs::ExecuteSkillResult::PREEMPTED, "canceled before it started");
+    recalled->gh.setCanceled(r, r.message);
+    diag_->record(recalled->counted, SkillOutcome::Preempted, 0.0, 0, r.message);
   }
 }
 
@@ -331,6 +357,7 @@ void SkillServer::execute(Pending p) {
   const std::string where = cfg_.action_ns + "/" + skill.info().name;
   const bool lockstep = cfg_.runner.mode == "lockstep";
   SkillRun run(skill, p.goal, cfg_.runner.feedback_every);
+  const auto started = Clock::now();
   auto finish = [&](const RunStatus& st, const Obs* last) {
     if (!lockstep && last)
       sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
@@ -343,6 +370,9 @@ void SkillServer::execute(Pending p) {
       gh.setCanceled(result, st.message);
     else
       gh.setAborted(result, st.message);
+    diag_->record(p.counted, st.outcome,
+                  std::chrono::duration<double>(Clock::now() - started).count(), run.steps(),
+                  st.message);
   };
 
   Obs::ConstPtr obs = waitForSim(cfg_.runner.sim_wait);

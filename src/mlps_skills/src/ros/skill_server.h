@@ -35,6 +35,7 @@
 #include "mlps_sim/ros/inprocess_sim.h"
 #include "mlps_skills/runtime/skill_runner.h"
 #include "skill_conversions.h"
+#include "skill_diagnostics.h"
 
 namespace mlps_skills {
 
@@ -63,6 +64,7 @@ class SkillServer {
     CheckedGoal goal;
     std::string client;        // the sending node (from the goal id), "" if unknown
     std::string result_topic;  // the result topic of the server that took the goal
+    std::string counted;       // the skill its outcome counts under (/diagnostics)
   };
 
   std::string actionName(const std::string& server) const;  // "" = <action_ns>/execute
@@ -98,6 +100,10 @@ class SkillServer {
   mlps_msgs::Observation::ConstPtr waitForObservation(
       double timeout, const std::function<bool(const mlps_msgs::Observation&)>& accept);
   bool simConnected() const;
+  // The skill a goal on `server` is counted under in /diagnostics: the server's skill, else the
+  // skill the goal names (by name or k), else "execute". Caller holds lib_mutex_.
+  std::string countedSkill(const std::string& server, const mlps_msgs::ExecuteSkillGoal& goal,
+                           int k) const;
   void sendCommand(const std::vector<double>& action);
 
   ros::NodeHandle nh_, pnh_;
@@ -133,6 +139,7 @@ class SkillServer {
   // step then runs on the worker thread, without a thread hand-over (inprocess_sim.h).
   std::shared_ptr<mlps_sim::InProcessSim> inprocess_sim_;
   ros::Subscriber obs_sub_;
+  std::unique_ptr<SkillDiagnostics> diag_;  // /diagnostics: one status per skill
   ros::ServiceClient reset_client_;
   ros::ServiceServer list_srv_, reload_srv_;
   ros::WallTimer reload_timer_;
