@@ -10,6 +10,7 @@ import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from mlps_msgs.srv import ResetEnv
+from rosgraph_msgs.msg import Log
 from mlps_skills.client import Outcome, SkillClient
 
 STARTUP = 120.0  # s: nodes start slowly on a loaded machine
@@ -24,6 +25,8 @@ class SkillServerDiagnosticsTest(unittest.TestCase):
         cls.statuses = {}  # name -> (the latest DiagnosticStatus, wall time it arrived)
         cls.messages = 0
         rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics, queue_size=None)
+        cls.logs = []  # (wall time, rosgraph_msgs/Log) of /skill_server on /rosout
+        cls.log_sub = rospy.Subscriber("/rosout", Log, cls.on_log, queue_size=None)
         cls.skills = SkillClient(connect_timeout=STARTUP)
         rospy.wait_for_service("/sim/reset", STARTUP)
         cls.reset = rospy.ServiceProxy("/sim/reset", ResetEnv)
@@ -35,6 +38,13 @@ class SkillServerDiagnosticsTest(unittest.TestCase):
             for s in msg.status:
                 cls.statuses[s.name] = (s, time.monotonic())
             cls.cond.notify_all()
+
+    @classmethod
+    def on_log(cls, msg):
+        if msg.name == "/skill_server":
+            with cls.cond:
+                cls.logs.append((time.monotonic(), msg))
+                cls.cond.notify_all()
 
     @classmethod
     def wait_status(cls, name, pred, timeout=WAIT):
@@ -90,6 +100,36 @@ class SkillServerDiagnosticsTest(unittest.TestCase):
         s = self.wait_status("skill_server: go", lambda s, v: v["rejected"] == "1")
         self.assertIsNotNone(s, "the rejected goal on /skills/execute was not counted under go")
         self.assertEqual(values(s)["last outcome"], "REJECTED")
+
+    def test_calls_in_a_loop_do_not_flood_rosout(self):
+        # 20 short calls (5 steps: TIMED_OUT or SUCCEEDED) and 20 bad goals, as fast as a client
+        # can send them: skill_server logs calls at DEBUG and throttles the rejection warning to
+        # one a second, so /rosout sees at most about one line per second of the loop.
+        # Connected to skill_server's /rosout once a warning of a bad goal comes through.
+        probe = self.skills.call("door", z=[0.1, 0.2], timeout=30.0)
+        self.assertIs(probe.outcome, Outcome.REJECTED, probe)
+        with self.cond:
+            self.assertTrue(self.cond.wait_for(lambda: any(
+                "goal rejected" in m.msg for (_, m) in self.logs), WAIT), "no /rosout link")
+        self.assertTrue(self.reset().success)
+        start = time.monotonic()
+        for _ in range(20):
+            r = self.skills.call("door", z=[0.4], max_steps=5, timeout=30.0)
+            self.assertIn(r.outcome, (Outcome.SUCCEEDED, Outcome.TIMED_OUT, Outcome.FAILED), r)
+            bad = self.skills.call("door", z=[0.1, 0.2], timeout=30.0)
+            self.assertIs(bad.outcome, Outcome.REJECTED, bad)
+        end = time.monotonic()
+        s = self.wait_status("skill_server: door",
+                             lambda s, v: v["last outcome"] == "REJECTED" and
+                             int(v["rejected"]) >= 20)
+        self.assertIsNotNone(s, "the rejections were not all counted")
+        time.sleep(1.0)  # lines still in flight (a margin for the count, not a wait on state)
+        with self.cond:  # what was logged during the loop (arrival within 0.5 s of its end)
+            lines = [m.msg for (w, m) in self.logs if start <= w <= end + 0.5]
+        # Throttled to 1/s: one line per started second of the window, plus one at its edge.
+        self.assertLessEqual(len(lines), int(end + 0.5 - start) + 2,
+                             "%d /rosout lines from skill_server in %.1f s of 40 calls: %s" % (
+                                 len(lines), end - start, lines[:5]))
 
     def test_the_status_is_republished_between_calls(self):
         with self.cond:

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "mlps_sim/ros/conversions.h"
+#include "mlps_sim/ros/log_throttle.h"
 #include "mlps_sim/ros/node_params.h"
 
 namespace mlps_sim {
@@ -153,7 +154,7 @@ void SimNode::step(const std::vector<double>& action) {
     r = env_->step(action);
   } catch (const std::exception& e) {
     // Validated before; anything here is a core bug, reported but not fatal for the graph.
-    ROS_ERROR("sim_node: step failed: %s", e.what());
+    MLPS_ERROR_THROTTLE_WALL(1.0, "sim_node: step failed: %s", e.what());
     return;
   }
   tick();
@@ -177,15 +178,18 @@ void SimNode::step(const std::vector<double>& action) {
     transition_pub_.publish(boost::make_shared<mlps_msgs::Transition>(std::move(t)));
   }
   if (!r.done) return;
-  ROS_INFO("sim_node: episode %lu ended after %d steps: %s",
-           static_cast<unsigned long>(episodes_ - 1), env_->episodeStep(), r.reason.c_str());
-  if (r.reason == "unstable") ROS_WARN("sim_node: unstable simulation step; the episode ended");
+  // At most one line a second: a collector in lockstep ends several episodes a second.
+  MLPS_INFO_THROTTLE_WALL(1.0, "sim_node: episode %lu ended after %d steps: %s",
+                          static_cast<unsigned long>(episodes_ - 1), env_->episodeStep(),
+                          r.reason.c_str());
+  if (r.reason == "unstable")
+    MLPS_WARN_THROTTLE_WALL(1.0, "sim_node: unstable simulation step; the episode ended");
   last_reason_ = r.reason;
   waiting_reset_ = true;
   if (cfg_.auto_reset) {
     std::string error;
     if (!startEpisode(task_, cfg_.seed + episodes_, error))
-      ROS_ERROR("sim_node: auto reset failed: %s", error.c_str());
+      MLPS_ERROR_THROTTLE_WALL(1.0, "sim_node: auto reset failed: %s", error.c_str());
   }
 }
 

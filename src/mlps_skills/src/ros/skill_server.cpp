@@ -7,6 +7,7 @@
 
 #include "goal_sender.h"
 #include "mlps_sim/ros/conversions.h"
+#include "mlps_sim/ros/log_throttle.h"
 #include "mlps_sim/ros/node_params.h"
 #include "mlps_skills/runtime/learned_skill.h"
 
@@ -211,8 +212,8 @@ void SkillServer::onGoal(const std::string& server, GoalHandle gh) {
   }
   if (!checked.ok) {
     // Throttled: a client retrying a bad goal in a loop must not flood /rosout.
-    ROS_WARN_THROTTLE(1.0, "skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
-                      server.empty() ? "execute" : server.c_str(), checked.message.c_str());
+    MLPS_WARN_THROTTLE_WALL(1.0, "skill_server: %s/%s: goal rejected: %s", cfg_.action_ns.c_str(),
+                            server.empty() ? "execute" : server.c_str(), checked.message.c_str());
     gh.setRejected(ros_conv::rejectedResult(checked.message), checked.message);
     diag_->record(counted, SkillOutcome::Rejected, 0.0, 0, checked.message);
     return;
@@ -362,8 +363,14 @@ void SkillServer::execute(Pending p) {
     if (!lockstep && last)
       sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
     const auto result = ros_conv::toResultMsg(st, run.steps(), run.totalReturn(), last);
-    ROS_INFO("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
-             st.message.c_str(), run.totalReturn());
+    // One line per call would flood /rosout (an HPS agent or the soak makes tens of calls a
+    // second): the counts and the last call are on /diagnostics; ABORTED (sim_node lost) warns.
+    if (st.outcome == SkillOutcome::Aborted)
+      MLPS_WARN_THROTTLE_WALL(1.0, "skill_server: %s: %s: %s (return %.3f)", where.c_str(),
+                              toString(st.outcome), st.message.c_str(), run.totalReturn());
+    else
+      ROS_DEBUG("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
+                st.message.c_str(), run.totalReturn());
     if (st.outcome == SkillOutcome::Succeeded)
       gh.setSucceeded(result, st.message);
     else if (st.outcome == SkillOutcome::Preempted)
