@@ -30,6 +30,7 @@
   <node name="$(arg name)" pkg="mlps_sim" type="sim_node" output="$(arg output)"
         required="$(arg required)" respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="rosparam_file" value="$(arg config)"/>
     <param if="$(eval config_dir != '')" name="config_dir" value="$(arg config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
     <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>

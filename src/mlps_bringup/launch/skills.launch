@@ -38,6 +38,7 @@
   </include>
   <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="rosparam_file" value="$(arg config)"/>
     <param name="sim" value="/$(arg sim)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="config_dir" value="$(find mlps_bringup)/config/skills_server"/>

@@ -51,6 +51,7 @@
   <node name="$(arg sim)" pkg="nodelet" type="nodelet" args="load mlps_sim/SimNodelet $(arg manager)"
         output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg sim_config)"/>
+    <param name="rosparam_file" value="$(arg sim_config)"/>
     <param name="config_dir" value="$(arg sim_config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
     <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
@@ -61,6 +62,7 @@
   <node name="skill_server" pkg="nodelet" type="nodelet"
         args="load mlps_skills/SkillServerNodelet $(arg manager)" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="rosparam_file" value="$(arg config)"/>
     <param name="sim" value="/$(arg sim)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="config_dir" value="$(find mlps_bringup)/config/skills_server"/>

@@ -66,6 +66,7 @@
   <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" respawn="true"
         respawn_delay="1.0">
     <rosparam command="load" file="$(arg sim_config)"/>
+    <param name="rosparam_file" value="$(arg sim_config)"/>
     <param name="config_dir" value="$(arg sim_config_dir)"/>
     <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
     <param if="$(eval robot_config != '')" name="robot/config_file" value="$(arg robot_config)"/>
@@ -77,6 +78,7 @@
 
   <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg skill_config)"/>
+    <param name="rosparam_file" value="$(arg skill_config)"/>
     <param name="sim" value="/sim"/>
     <param name="action_ns" value="/skills"/>
     <param if="$(arg lockstep)" name="mode" value="lockstep"/>
