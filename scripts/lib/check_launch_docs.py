@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Launch-doc check of `make test`: every settable <arg> of the packages' src/*/launch/*.launch
-(one with default=, or a required one with neither default= nor value=) must carry a doc= so that
+"""Launch-doc check of `make test`: every settable <arg> of the packages' src/*/launch/*.launch and
+of the rostest files src/*/test/*.test (one with default=, or a required one with neither default= nor value=) must carry a doc= so that
 `roslaunch --ros-args FILE` lists it. The <arg value=...> constants and the <arg>s passed to an
 <include> are not settable and are left out. Prints one line with the count of args without a
 doc (each one named above it) and fails when there is any; an unparsable launch file fails too.
@@ -37,7 +37,7 @@ def main():
     ap.add_argument("--junit")
     args = ap.parse_args()
     root = pathlib.Path(args.root)
-    files = sorted(root.glob("src/*/launch/*.launch"))
+    files = sorted(root.glob("src/*/launch/*.launch")) + sorted(root.glob("src/*/test/*.test"))
     total, missing, broken = 0, [], []
     for f in files:
         rel = f.relative_to(root)
@@ -54,7 +54,7 @@ def main():
         print(f"  {msg}")
     ok = not missing and not broken and total > 0
     line = (f"launch docs: {len(missing)} of {total} settable launch args without doc= "
-            f"({len(files)} files in src/*/launch/)")
+            f"({len(files)} files in src/*/launch/ and src/*/test/)")
     if broken:
         line += f", {len(broken)} not parsable"
     print(line)
