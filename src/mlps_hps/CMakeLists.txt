@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(catkin REQUIRED COMPONENTS roscpp mlps_sim mlps_skills mlps_msgs actionlib actionlib_msgs
+  diagnostic_msgs
   visualization_msgs std_srvs)
 find_package(Torch REQUIRED)  # Debian libtorch-dev 1.13, CPU only
 find_package(Eigen3 REQUIRED)

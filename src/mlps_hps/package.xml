@@ -17,4 +17,5 @@
   <depend>actionlib_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>diagnostic_msgs</depend>
 </package>

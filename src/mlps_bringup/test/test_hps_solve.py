@@ -19,6 +19,7 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
+from diagnostic_msgs.msg import DiagnosticArray
 from roslib.packages import find_node
 from visualization_msgs.msg import MarkerArray
 
@@ -116,6 +117,7 @@ class HpsSolveTest(unittest.TestCase):
         cls.decisions = Inbox("/hps_node/decision", HpsDecision)
         cls.transitions = Inbox("/hps_node/transition", HpsTransition)
         cls.markers = Inbox("/hps_node/markers", MarkerArray)
+        cls.diagnostics = Inbox("/diagnostics", DiagnosticArray)
         cls.solve = connect_solve()
         rospy.wait_for_service("/sim/pause", timeout=60)
         cls.pause = rospy.ServiceProxy("/sim/pause", Pause)
@@ -175,6 +177,20 @@ class HpsSolveTest(unittest.TestCase):
         mk = self.markers.wait(lambda a: any(m.ns == "hps_label" and m.id == 1 and ds[1].skill in m.text
                                              for m in a.markers), 30, start=n_mk)
         self.assertIsNotNone(mk, "no decision marker for the second step")
+        # /diagnostics: hps_node's status counts the solve, skill_server's the skills it called.
+        def status(array, name):
+            return next(({kv.key: kv.value for kv in st.values}
+                         for st in array.status if st.name == name), None)
+        solved = self.diagnostics.wait(
+            lambda a: (status(a, "hps_node: solve") or {}).get("last reason") == "success", 30)
+        self.assertIsNotNone(solved, "no hps_node status with the solve on /diagnostics")
+        v = status(solved, "hps_node: solve")
+        self.assertEqual(v["last outcome"], "solved", v)
+        self.assertEqual(v["last decisions"], "2", v)
+        self.assertGreaterEqual(int(v["solved"]), 1, v)
+        called = self.diagnostics.wait(
+            lambda a: int((status(a, "skill_server: " + ds[1].skill) or {}).get("calls", 0)) > 0, 30)
+        self.assertIsNotNone(called, "skill_server's status does not count the solve's calls")
 
     def test_b_aborted_calls_count_as_their_step_and_do_not_hang(self):
         # Paused (lockstep) sim_node steps no command: every call ends ABORTED on the skill

@@ -25,6 +25,7 @@ HpsNodeConfig readHpsNodeConfig(const mlps_sim::ConfigReader& r) {
   r.get("server_timeout", c.server_timeout, 0.1, 3600.0);
   r.get("skill_timeout", c.skill_timeout, 0.01, 86400.0);
   r.get("cancel_timeout", c.cancel_timeout, 0.01, 3600.0);
+  r.get("diagnostics_period", c.diagnostics_period, 0.0, 3600.0);
   r.get("subtask_entries", c.subtask_entries);
   r.get("record", c.record);
   r.get("solve_on_start", c.solve_on_start);

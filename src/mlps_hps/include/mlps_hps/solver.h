@@ -24,13 +24,14 @@ struct HpsNodeConfig {
   std::string sim = "/sim";           // sim_node's namespace (observation, reset)
   std::string action_ns = "/skills";  // skill action servers: <action_ns>/<name>
   std::string list_skills = "/skill_server/list_skills";  // mlps_msgs/ListSkills service
-  int max_decisions = 10;         // high-level horizon of one solve (a goal may lower it)
-  bool explore = false;           // default of a solve: greedy (false) or sampled
-  std::uint64_t seed = 0;         // the agent's sampling generator (explore only)
-  double startup_timeout = 60.0;  // s to wait for the first observation and ListSkills
-  double server_timeout = 10.0;   // s to wait for a skill action server to connect
-  double skill_timeout = 60.0;    // s per call before it counts as NO_RESULT (canceled)
-  double cancel_timeout = 5.0;    // s to wait for the result of a canceled call
+  int max_decisions = 10;           // high-level horizon of one solve (a goal may lower it)
+  bool explore = false;             // default of a solve: greedy (false) or sampled
+  std::uint64_t seed = 0;           // the agent's sampling generator (explore only)
+  double startup_timeout = 60.0;    // s to wait for the first observation and ListSkills
+  double server_timeout = 10.0;     // s to wait for a skill action server to connect
+  double skill_timeout = 60.0;      // s per call before it counts as NO_RESULT (canceled)
+  double cancel_timeout = 5.0;      // s to wait for the result of a canceled call
+  double diagnostics_period = 1.0;  // s between /diagnostics messages (0: only at solve ends)
   // Observation entries whose change ends a call, as the TPAMDP ends a skill at its subtask's
   // end (those absent from the layout are ignored).
   std::vector<std::string> subtask_entries{"barriers", "subtask"};

@@ -1,6 +1,7 @@
 #include "hps_node.h"
 #include "mlps_sim/common/threads.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <mlps_msgs/HpsDecision.h>
 #include <mlps_msgs/HpsTransition.h>
 #include <mlps_msgs/ListSkills.h>
@@ -15,6 +16,7 @@
 #include "mlps_sim/ros/conversions.h"
 #include "mlps_sim/ros/graceful_shutdown.h"
 #include "mlps_sim/ros/node_params.h"
+#include "mlps_skills/ros/diagnostics.h"
 
 namespace mlps_hps {
 
@@ -73,6 +75,28 @@ HpsNode::HpsNode(ros::NodeHandle nh, ros::NodeHandle pnh, HpsNodeConfig cfg)
   decision_pub_ = pnh_.advertise<mlps_msgs::HpsDecision>("decision", 100);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 10);
   if (cfg_.record) transition_pub_ = pnh_.advertise<mlps_msgs::HpsTransition>("transition", 1000);
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  if (cfg_.diagnostics_period > 0)
+    diag_timer_ = nh_.createWallTimer(ros::WallDuration(cfg_.diagnostics_period),
+                                      [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
+}
+
+void HpsNode::recordSolve(const mlps_msgs::SolveResult& r, double duration_s) {
+  {
+    std::lock_guard<std::mutex> lock(stats_mutex_);
+    solve_stats_.record(r.success, r.reason, r.total_return, static_cast<int>(r.steps), duration_s);
+  }
+  publishDiagnostics();
+}
+
+void HpsNode::publishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  const std::string node = pnh_.getNamespace();
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  a.status.push_back(mlps_skills::ros_conv::toDiagnosticStatus(
+      solve_stats_.status(), mlps_skills::ros_conv::diagnosticName(node, "solve"), node));
+  diag_pub_.publish(a);
 }
 
 void HpsNode::onObservation(const Obs::ConstPtr& m) {
@@ -331,11 +355,16 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal,
                                       const std::function<bool()>& preempted) {
   std::lock_guard<std::mutex> solving(solve_mutex_);
   applyStagedPolicy();
+  const auto started = Clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(Clock::now() - started).count();
+  };
   mlps_msgs::SolveResult out;
   auto fail = [&](const std::string& why) {
     out.reason = "error";
     out.message = why;
     ROS_ERROR("hps_node: solve: %s", why.c_str());
+    recordSolve(out, seconds());
     return out;
   };
   Obs obs;
@@ -412,6 +441,7 @@ mlps_msgs::SolveResult HpsNode::solve(const mlps_msgs::SolveGoal& goal,
     out.message = (ep.success() ? "solved" : "not solved") + std::string(" (") + ep.reason() + ")";
   ROS_INFO("hps_node: solve: %s, return %.1f in %u decisions (%u low-level steps)",
            out.message.c_str(), out.total_return, out.steps, out.low_level_steps);
+  recordSolve(out, seconds());
   return out;
 }
 

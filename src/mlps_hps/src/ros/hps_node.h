@@ -25,6 +25,7 @@
 #include <mutex>
 #include <string>
 
+#include "mlps_hps/solve_stats.h"
 #include "mlps_hps/solver.h"
 
 namespace mlps_hps {
@@ -90,6 +91,13 @@ class HpsNode {
   ros::Publisher decision_pub_, marker_pub_, transition_pub_;
   std::unique_ptr<SolveServer> solve_server_;
   ros::ServiceServer reload_srv_;
+  // /diagnostics: one status "<node>: solve" (solve_stats.h), on a wall timer and per solve.
+  void recordSolve(const mlps_msgs::SolveResult& r, double duration_s);
+  void publishDiagnostics();
+  std::mutex stats_mutex_;
+  SolveStats solve_stats_;
+  ros::Publisher diag_pub_;
+  ros::WallTimer diag_timer_;
 };
 
 }  // namespace mlps_hps

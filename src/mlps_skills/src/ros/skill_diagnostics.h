@@ -14,17 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "mlps_skills/ros/diagnostics.h"
 #include "mlps_skills/runtime/call_stats.h"
 
 namespace mlps_skills {
-namespace ros_conv {
-
-// Level, message and key/values as a DiagnosticStatus named `name`.
-diagnostic_msgs::DiagnosticStatus toDiagnosticStatus(const CallStatus& s, const std::string& name,
-                                                     const std::string& hardware_id);
-
-}  // namespace ros_conv
-
 class SkillDiagnostics {
  public:
   // `node`: the private namespace of the server (its node or nodelet name); `skills`: the
