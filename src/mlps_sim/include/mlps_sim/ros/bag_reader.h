@@ -59,12 +59,16 @@ BagRead readBagMessages(const std::string& file, const std::string& topic,
                         const std::function<void(const Msg&)>& on_msg) {
   const std::string type = ros::message_traits::DataType<Msg>::value();
   BagRead r;
-  std::unique_ptr<rosbag::Bag> bag;
+  // Opened after construction, not by the constructor: a bag that fails to open half-way has
+  // allocated its connection records, which only the destructor frees (a throwing constructor
+  // runs none: LeakSanitizer caught it).
+  auto bag = std::make_unique<rosbag::Bag>();
   std::string open_error;
   try {
-    bag = std::make_unique<rosbag::Bag>(file, rosbag::bagmode::Read);
+    bag->open(file, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
     open_error = e.what();
+    bag.reset();
   }
   if (bag) {
     std::unique_ptr<rosbag::View> view;
