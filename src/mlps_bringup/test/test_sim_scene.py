@@ -109,7 +109,9 @@ class SimSceneTest(unittest.TestCase):
         # point_goal.yaml's task (door_x 4).
         door = [m for m in prims.markers if m.ns == "door"]
         self.assertTrue(door and abs(door[0].pose.position.x - 4.0) < 1e-9, "no door at x = 4")
-        for p in prims.markers[1:]:
+        # The robot's marker is left out: ~markers draws it where the robot is when that message
+        # goes out, later than the scene's (the sphere is checked against tf above).
+        for p in [m for m in prims.markers[1:] if m.ns != "robot"]:
             self.assertTrue(any(abs(m.pose.position.x - p.pose.position.x) +
                                 abs(m.pose.position.y - p.pose.position.y) +
                                 abs(m.pose.position.z - p.pose.position.z) < 1e-6 for m in shapes),
