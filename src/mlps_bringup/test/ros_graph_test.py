@@ -4,6 +4,7 @@ tearDownClass), waits for a real topic connection, skill servers and their clien
 skill artifacts, and bags recorded by `rosbag record --limit`. Every wait is on a condition with
 a generous wall-clock timeout."""
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -28,6 +29,17 @@ def exe(pkg, name):
     found = roslib.packages.find_node(pkg, name)
     assert found, "%s/%s not built" % (pkg, name)
     return found[0]
+
+
+def truncated_transitions(log, cut, size):
+    """The number of transitions a trainer node's log says it trains on from the cut bag `cut`
+    of `size` bytes (its truncation warning), or None without that warning."""
+    m = re.search(r"bag %s is truncated: rosbag cannot open it \(.*\), read \d+ messages "
+                  r"from \d+ of %d bytes \(end of file inside .*\); training on its (\d+) "
+                  r"transitions" % (re.escape(cut), size), log)
+    if m:
+        print(m.group(0))  # in the test's output (the numbers of docs/ros_training_loop.md)
+    return int(m.group(1)) if m else None
 
 
 def cut_file(src, dest, fraction):

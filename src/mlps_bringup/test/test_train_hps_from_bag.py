@@ -19,7 +19,7 @@ from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import HpsTransition, SolveGoal
 from std_srvs.srv import Trigger
 
-from ros_graph_test import STARTUP, GraphProcs, cut_file, exe
+from ros_graph_test import STARTUP, GraphProcs, cut_file, exe, truncated_transitions
 from test_hps_solve import decisions_and_solve, solve_once
 
 COUNT = 48  # recorded transitions (decisions): a dozen exploring solves of <= 4 decisions
@@ -107,12 +107,8 @@ class TrainHpsFromBagTest(GraphProcs, unittest.TestCase):
         size = cut_file(full, cut, 0.7)
         code, log = self.train("hps_trainer_cut", [cut], os.path.join(self.tmp, "from_cut"))
         self.assertEqual(code, 0, log)
-        m = re.search(r"bag %s is truncated: rosbag cannot open it \(.*\), read \d+ messages "
-                      r"from \d+ of %d bytes \(end of file inside .*\); training on its (\d+) "
-                      r"transitions" % (re.escape(cut), size), log)
-        self.assertIsNotNone(m, log)
-        print(m.group(0))  # in the test's output (the numbers of docs/ros_training_loop.md)
-        n = int(m.group(1))
+        n = truncated_transitions(log, cut, size)
+        self.assertIsNotNone(n, log)
         self.assertGreater(n, COUNT // 4)
         self.assertLess(n, COUNT)
         self.assertIn("done after %d transitions" % n, log)

@@ -18,7 +18,7 @@ from mlps_msgs.msg import ExecuteSkillGoal, Transition
 from mlps_msgs.srv import ListSkills, ResetEnv
 from std_srvs.srv import Trigger
 
-from ros_graph_test import STARTUP, GraphProcs, cut_file, exe
+from ros_graph_test import STARTUP, GraphProcs, cut_file, exe, truncated_transitions
 
 TASKS, HORIZON, ROUNDS = 4, 60, 2  # the collector's pass: 4 tasks x one 60-step episode, twice
 COUNT = TASKS * HORIZON * ROUNDS
@@ -105,12 +105,8 @@ class TrainSkillFromBagTest(GraphProcs, unittest.TestCase):
         out = os.path.join(self.tmp, "from_cut")
         code, log = self.train("trainer_cut", [cut], out)
         self.assertEqual(code, 0, log)
-        m = re.search(r"bag %s is truncated: rosbag cannot open it \(.*\), read \d+ messages "
-                      r"from \d+ of %d bytes \(end of file inside .*\); training on its (\d+) "
-                      r"transitions" % (re.escape(cut), size), log)
-        self.assertIsNotNone(m, log)
-        print(m.group(0))  # in the test's output (the numbers of docs/ros_training_loop.md)
-        n = int(m.group(1))
+        n = truncated_transitions(log, cut, size)
+        self.assertIsNotNone(n, log)
         self.assertGreater(n, COUNT // 2)
         self.assertLess(n, COUNT)
         self.assertIn("read %d transitions" % n, log)
