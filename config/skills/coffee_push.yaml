@@ -46,3 +46,12 @@ profiles:
     replay_capacity: 50000
     meta_test: {tasks: 10, every: 10}
     bounds: {repeats: 2}
+  # Not the paper's: 4 scripted solutions per training task in the RL replay (mlps.demonstrations
+  # in config/skills/point_goal.yaml), over the fast profile: `--profile fast+demos`. Why:
+  # docs/experiments/coffee_skills.md (the dense reward's loitering optimum).
+  demos:
+    demonstrations:
+      episodes: 4
+      action_noise: 0.05        # more makes the grasped mug slip out (test Demonstrations.*)
+      task_params: [0, 1]
+      controller: {name: coffee_push_demo, kind: scripted, controller: coffee_push, center: [0, 0], half_range: [1, 1], carry_lift: 0.03}

@@ -96,6 +96,15 @@ mlps:
   bounds:
     percent: 95           # t of the t% central range of the collected z, in [90, 100)
     repeats: 3            # meta-tests over all training tasks to collect z
+  # Not the paper's (off by default): scripted episodes seeded into each training task's RL
+  # replay before training, for a reward whose local optimum exploration does not leave at the
+  # budget (the coffee skills: docs/experiments/coffee_skills.md). The encoder, the smoothness
+  # loss and the meta-tests never see them; mlps_train writes demonstrations.txt.
+  demonstrations:
+    episodes: 0           # per training task (0: none)
+    action_noise: 0.2     # std of the Gaussian added to each scripted action ([-1, 1] units)
+    task_params: []       # the controller's z: these entries of the task's hidden parameters
+    # controller: {name: demo, kind: scripted, controller: coffee_push, center: [0, 0], half_range: [1, 1]}
 
 profiles:
   # Sized for two shared cores: trains in minutes, same algorithm.

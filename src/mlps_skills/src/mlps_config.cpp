@@ -109,6 +109,7 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
   b.get("percent", c.bounds.percent, 90.0, 99.999);
   b.get("repeats", c.bounds.repeats, 1, 1000);
   b.rejectUnknownKeys();
+  c.demonstrations = readDemonstrationConfig(r.child("demonstrations"));
   r.rejectUnknownKeys();
   c.sac.hidden = c.hidden;
   c.sac.lr = c.lr;
@@ -140,6 +141,18 @@ MlpsConfig readMlpsConfig(const ConfigReader& r) {
 
 namespace {
 
+std::vector<std::string> splitProfiles(const std::string& s) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start < s.size()) {
+    const size_t plus = s.find('+', start);
+    const size_t end = plus == std::string::npos ? s.size() : plus;
+    out.push_back(s.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
 SkillTrainConfig readSkillTrainConfigNode(const ConfigReader& top, const std::string& profile,
                                           const std::string& base_dir) {
   SkillTrainConfig c;
@@ -157,14 +170,16 @@ SkillTrainConfig readSkillTrainConfigNode(const ConfigReader& top, const std::st
   if (c.profile == "none") c.profile.clear();
   ConfigReader profiles = top.child("profiles");
   YAML::Node mlps = top.child("mlps").node();
-  if (!c.profile.empty()) {
-    if (!profiles.has(c.profile)) {
+  // "a+b" applies profile a, then b over it.
+  for (const std::string& name : splitProfiles(c.profile)) {
+    if (!profiles.has(name)) {
       std::vector<std::string> names;
       for (const auto& kv : profiles.node()) names.push_back(kv.first.as<std::string>());
-      throw ConfigError("unknown profile '" + c.profile + "'; profiles in this config: " +
-                        (names.empty() ? std::string("none") : mlps_sim::joinStrings(names)));
+      throw ConfigError("unknown profile '" + name + "'; profiles in this config: " +
+                        (names.empty() ? std::string("none") : mlps_sim::joinStrings(names)) +
+                        " (several: a+b)");
     }
-    mlps = mlps_sim::mergeConfig(mlps, profiles.node()[c.profile]);  // as a base and overlay
+    mlps = mlps_sim::mergeConfig(mlps, profiles.node()[name]);  // as a base and overlay
   }
   for (const auto& kv : profiles.node()) profiles.child(kv.first.as<std::string>());
   top.rejectUnknownKeys();

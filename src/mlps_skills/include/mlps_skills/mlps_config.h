@@ -6,7 +6,7 @@
 //   mlps: {...}              hyperparameters (MlpsConfig below; every key is documented in
 //                            config/skills/point_goal.yaml)
 //   profiles: {fast: {...}}  named partial overrides of `mlps`; `profile: fast` (or the CLI's
-//                            --profile) applies one
+//                            --profile) applies one, `fast+demos` two in that order
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mlps_sim/config_reader.h"
+#include "mlps_skills/learning/demonstrations.h"
 #include "mlps_skills/learning/sac.h"
 
 namespace mlps_skills {
@@ -90,6 +91,7 @@ struct MlpsConfig {
   std::uint64_t seed = 0;
   MetaTestConfig meta_test;
   BoundsConfig bounds;
+  DemonstrationConfig demonstrations;  // not the paper's: scripted episodes in the RL replay
 };
 
 struct SkillTrainConfig {

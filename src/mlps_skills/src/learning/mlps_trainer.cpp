@@ -82,6 +82,7 @@ MlpsTrainer::MlpsTrainer(const SkillTrainConfig& cfg)
                     m.latent_dim > 0 ? enc_cap : 1);
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw_idx_);
+  if (m.demonstrations.episodes > 0) demonstrator_ = makeDemonstrator(m.demonstrations, *env_);
   refreshPolicy();
 }
 
@@ -103,6 +104,7 @@ void MlpsTrainer::initialize() {
     train_tasks_ = sampleTasks(m.train_tasks, rng_());
   }
   for (int t = 0; t < m.train_tasks; ++t) collect(t, m.initial_steps, true, true);
+  if (m.demonstrations.episodes > 0) seedDemonstrations();
   fitNormalizers();
   refreshPolicy();
 }
@@ -225,18 +227,41 @@ void MlpsTrainer::collect(int task, int steps, bool prior, bool to_encoder) {
     // time the exploring policy needs to get there.
     Episode e = rollout(*env_, train_tasks_[task], rng_(), *policy_, z, false, rng_,
                         env_->horizon(), policy_idx_);
-    for (int t = 0; t < e.steps; ++t) {
-      const size_t o = static_cast<size_t>(t) * obs_dim_;
-      replay_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,
-                  e.reward[t], e.next_obs.data() + o, e.terminal[t] > 0.5f, to_encoder && latent);
-    }
-    replay_.endTrajectory(task, e.success);
+    store(task, e, to_encoder && latent, e.success);
     done += e.steps;
     env_steps_ += e.steps;
     acc_return_ += e.ret;
     acc_success_ += e.success ? 1.0 : 0.0;
     ++acc_episodes_;
   }
+}
+
+void MlpsTrainer::store(int task, const Episode& e, bool to_encoder, bool success) {
+  for (int t = 0; t < e.steps; ++t) {
+    const size_t o = static_cast<size_t>(t) * obs_dim_;
+    replay_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,
+                e.reward[t], e.next_obs.data() + o, e.terminal[t] > 0.5f, to_encoder);
+  }
+  replay_.endTrajectory(task, success);
+}
+
+void MlpsTrainer::seedDemonstrations() {
+  const DemonstrationConfig& d = cfg_.mlps.demonstrations;
+  double ret = 0, solved = 0;
+  long steps = 0;
+  for (int task = 0; task < cfg_.mlps.train_tasks; ++task)
+    for (int i = 0; i < d.episodes; ++i) {
+      Episode e = demonstrate(*env_, train_tasks_[task], rng_(), *demonstrator_, d,
+                              cfg_.mlps.action_scale, rng_, policy_idx_);
+      // RL buffer only, and not a success record: the smoothness loss compares the policy's own
+      // successful trajectories, as in the paper.
+      store(task, e, false, false);
+      ret += e.ret;
+      solved += e.success ? 1 : 0;
+      steps += e.steps;
+    }
+  const int n = cfg_.mlps.train_tasks * d.episodes;
+  demo_summary_ = {n, steps, solved / n, ret / n};
 }
 
 MlpsTrainer::StepOut MlpsTrainer::trainStep() {

@@ -176,6 +176,17 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   } else {
     trainer.initialize();
     std::ofstream(csv, std::ios::trunc) << kCsvHeader << "\n";
+    const DemonstrationSummary& d = trainer.demonstrations();
+    if (d.episodes > 0) {
+      // Kept in the run dir: a resumed run does not replay them, and the budget counts them.
+      std::ofstream(opt.out_dir + "/demonstrations.txt")
+          << "episodes " << d.episodes << "\nenv_steps " << d.env_steps << "\nsuccess " << d.success
+          << "\nmean_return " << d.mean_return << "\n";
+      std::fprintf(stderr,
+                   "mlps_train: %d scripted demonstrations in the RL replay (%ld env steps, "
+                   "success %.2f, mean return %.1f)\n",
+                   d.episodes, d.env_steps, d.success, d.mean_return);
+    }
   }
   {
     YAML::Emitter e;

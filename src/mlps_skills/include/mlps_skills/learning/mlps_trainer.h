@@ -25,6 +25,7 @@
 #include "mlps_skills/learning/rollout.h"
 #include "mlps_skills/learning/sac.h"
 #include "mlps_skills/mlps_config.h"
+#include "mlps_skills/runtime/skill.h"
 
 namespace mlps_skills {
 
@@ -37,6 +38,13 @@ struct IterationMetrics {
   bool dtw_active = false;
   double z_norm = 0, z_var = 0;  // mean ||mu|| and mean posterior variance of the meta-batch
   double seconds = 0;            // wall time of this iteration
+};
+
+// What seedDemonstrations put into the replay (mlps.demonstrations; zero when none).
+struct DemonstrationSummary {
+  int episodes = 0;
+  long env_steps = 0;  // not counted in envSteps(): the policy's own collection
+  double success = 0, mean_return = 0;
 };
 
 class MlpsTrainer {
@@ -52,6 +60,7 @@ class MlpsTrainer {
   int iteration() const { return iteration_; }
   long envSteps() const { return env_steps_; }
   long trainSteps() const { return train_steps_; }
+  const DemonstrationSummary& demonstrations() const { return demo_summary_; }
 
   // PEARL-style adaptation on each task: context from `context_episodes` episodes (the first
   // with z from the prior), then the evaluated episode with the posterior mean.
@@ -96,6 +105,10 @@ class MlpsTrainer {
     bool dtw_active = false;
   };
   void collect(int task, int steps, bool prior, bool to_encoder);
+  // One episode into the task's RL buffer (and its encoder buffer when to_encoder); `success`
+  // marks it as a successful trajectory for the smoothness loss.
+  void store(int task, const Episode& e, bool to_encoder, bool success);
+  void seedDemonstrations();
   void refreshPolicy();
   // actor.* with the env-side action scale: what the collection policy and the artifact load.
   WeightFile actorWeights() const;
@@ -126,6 +139,8 @@ class MlpsTrainer {
   // Per-iteration accumulators.
   double acc_return_ = 0, acc_success_ = 0;
   int acc_episodes_ = 0;
+  std::unique_ptr<Skill> demonstrator_;  // mlps.demonstrations' controller, built on construction
+  DemonstrationSummary demo_summary_;
 };
 
 }  // namespace mlps_skills

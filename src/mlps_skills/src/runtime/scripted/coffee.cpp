@@ -39,6 +39,7 @@ std::unique_ptr<Skill> CoffeeSkill::create(CoffeeMove move, const SkillInfo& inf
   c.home = mlps_sim::readVec3(r, "home", c.home);
   r.get("carry_speed", c.carry_speed, 0.01, 1.0);
   r.get("press_speed", c.press_speed, 0.01, 1.0);
+  r.get("carry_lift", c.carry_lift, 0.0, 0.1);
   r.rejectUnknownKeys();
   return std::make_unique<CoffeeSkill>(info, move, c);
 }
@@ -61,9 +62,10 @@ std::vector<CoffeeSkill::Phase> CoffeeSkill::plan(const Eigen::Vector2d& t) cons
   };
   const auto stay = [](const V&, const V&, const V& s) -> V { return s; };
   // Moves the grasped mug's x, y to the goal (closed loop: the mug may slip in the grip).
-  const auto carryTo = [t](const V& h, const V& m, const V&) -> V {
+  const double lift = cfg_.carry_lift;
+  const auto carryTo = [t, lift](const V& h, const V& m, const V&) -> V {
     V g = h + V(t.x(), t.y(), kMugCentre) - m;
-    g.z() = kMugCentre;
+    g.z() = kMugCentre + lift;
     return g;
   };
   switch (move_) {

@@ -24,13 +24,16 @@ struct CoffeeSkillConfig {
   Eigen::Vector3d home{0.0, 0.4, 0.2};  // `return` goes here (the scene's hand_home)
   double carry_speed = 0.3;             // action saturation with the mug in the hand
   double press_speed = 0.1;
+  // Push / pull: hold the grasped mug this high above the table while carrying it (the table's
+  // friction makes a dragged mug slip out of the grip on long carries).
+  double carry_lift = 0.0;
 };
 
 class CoffeeSkill : public Skill {
  public:
   CoffeeSkill(SkillInfo info, CoffeeMove move, CoffeeSkillConfig cfg);
   // Reads center, half_range (push, pull, button), button_height, home, carry_speed,
-  // press_speed; the defaults cover the coffee families' ranges.
+  // press_speed, carry_lift; the defaults cover the coffee families' ranges.
   static std::unique_ptr<Skill> create(CoffeeMove move, const SkillInfo& info,
                                        const mlps_sim::ConfigReader& entry);
   const SkillInfo& info() const override { return info_; }
