@@ -1,6 +1,8 @@
 // mlps.demonstrations: scripted episodes seeded into the RL replay (learning/demonstrations.h).
 #include <gtest/gtest.h>
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <string>
 
 #include "mlps_skills/learning/demonstrations.h"
@@ -111,6 +113,50 @@ TEST(Demonstrations, SeededBesideThePolicysOwnCollection) {
   EXPECT_EQ(a.demonstrations().episodes, 2);
   EXPECT_EQ(a.demonstrations().env_steps, 2 * a.horizon());  // run to the horizon
   EXPECT_EQ(b.demonstrations().episodes, 0);
+}
+
+// The cloning term pulls the actor's mean action to the demonstrated one; without it the same
+// updates leave it where SAC puts it.
+TEST(Demonstrations, BehaviourCloningPullsTheMeanActionToTheDemonstration) {
+  auto meanError = [](double weight) {
+    torch::manual_seed(0);
+    SacConfig cfg;
+    cfg.hidden = {32, 32};
+    Sac sac(3, 2, 0, cfg);
+    SacBatch b;
+    b.obs = torch::randn({64, 3});
+    b.action = torch::rand({64, 2}) * 2 - 1;
+    b.reward = torch::zeros({64, 1});
+    b.next_obs = torch::randn({64, 3});
+    b.terminal = torch::zeros({64, 1});
+    BehaviourCloning bc;
+    bc.obs = torch::randn({64, 3});
+    bc.action = torch::full({64, 2}, 0.8f);
+    bc.weight = weight;
+    bc.q_filter = false;  // Q is flat here: the filter would keep about half the rows
+    SacStats st;
+    for (int i = 0; i < 200; ++i) st = sac.update(b, {}, {}, nullptr, weight > 0 ? &bc : nullptr);
+    torch::NoGradGuard ng;
+    at::Generator gen = at::detail::createCPUGenerator(0);
+    const torch::Tensor a = sac.actor->forward(bc.obs, torch::Tensor(), true, gen).action;
+    return (a - bc.action).abs().mean().item<double>();
+  };
+  const double without = meanError(0.0), with = meanError(10.0);
+  // Measured: 0.14 with cloning, 0.79 without (the mean action stays near 0).
+  EXPECT_LT(with, 0.2) << "cloned mean action still " << with << " from the demonstrations";
+  EXPECT_GT(without, 3 * with) << "without cloning " << without << ", with " << with;
+}
+
+TEST(Demonstrations, BehaviourCloningNeedsOneThreadAndDemonstrations) {
+  SacConfig cfg;
+  cfg.hidden = {8};
+  cfg.threads = 2;
+  Sac sac(3, 2, 0, cfg);
+  SacBatch b{torch::zeros({4, 3}), torch::zeros({4, 2}), torch::zeros({4, 1}), torch::zeros({4, 3}),
+             torch::zeros({4, 1})};
+  BehaviourCloning bc{torch::zeros({4, 3}), torch::zeros({4, 2}), torch::Tensor(), 1.0, true};
+  EXPECT_THROW(sac.update(b, {}, {}, nullptr, &bc), std::invalid_argument);
+  EXPECT_NE(failureOf("{bc_weight: 1}").find("bc_weight"), std::string::npos);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@ DemonstrationConfig readDemonstrationConfig(const mlps_sim::ConfigReader& r) {
   DemonstrationConfig c;
   r.get("episodes", c.episodes, 0, 100000);
   r.get("action_noise", c.action_noise, 0.0, 10.0);
+  r.get("bc_weight", c.bc_weight, 0.0, 1e6);
+  r.get("q_filter", c.q_filter);
   std::vector<double> idx;
   r.get("task_params", idx);
   for (double v : idx) {
@@ -25,6 +27,8 @@ DemonstrationConfig readDemonstrationConfig(const mlps_sim::ConfigReader& r) {
     c.controller = YAML::Clone(entry.node());
   }
   r.rejectUnknownKeys();
+  if (c.bc_weight > 0 && c.episodes == 0)
+    r.fail("bc_weight", std::to_string(c.bc_weight), "needs episodes > 0 to clone");
   if (c.episodes > 0 && !c.controller.IsMap())
     r.fail("controller", "(missing)",
            "demonstrations need a scripted skill entry {name, kind: scripted, controller, ...}");

@@ -104,7 +104,7 @@ void MlpsTrainer::initialize() {
     train_tasks_ = sampleTasks(m.train_tasks, rng_());
   }
   for (int t = 0; t < m.train_tasks; ++t) collect(t, m.initial_steps, true, true);
-  if (m.demonstrations.episodes > 0) seedDemonstrations();
+  if (m.demonstrations.episodes > 0) makeDemonstrations(true);
   fitNormalizers();
   refreshPolicy();
 }
@@ -245,23 +245,48 @@ void MlpsTrainer::store(int task, const Episode& e, bool to_encoder, bool succes
   replay_.endTrajectory(task, success);
 }
 
-void MlpsTrainer::seedDemonstrations() {
-  const DemonstrationConfig& d = cfg_.mlps.demonstrations;
+void MlpsTrainer::makeDemonstrations(bool to_rl) {
+  const MlpsConfig& m = cfg_.mlps;
+  const DemonstrationConfig& d = m.demonstrations;
+  const int horizon = env_->horizon();
+  demo_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_,
+                          static_cast<int64_t>(d.episodes) * horizon, 1);
+  std::mt19937_64 rng(m.seed ^ 0x64656d6fULL);  // "demo": independent of the trainer's rng_
   double ret = 0, solved = 0;
   long steps = 0;
-  for (int task = 0; task < cfg_.mlps.train_tasks; ++task)
+  for (int task = 0; task < m.train_tasks; ++task)
     for (int i = 0; i < d.episodes; ++i) {
-      Episode e = demonstrate(*env_, train_tasks_[task], rng_(), *demonstrator_, d,
-                              cfg_.mlps.action_scale, rng_, policy_idx_);
+      Episode e = demonstrate(*env_, train_tasks_[task], rng(), *demonstrator_, d, m.action_scale,
+                              rng, policy_idx_);
+      for (int t = 0; t < e.steps; ++t) {
+        const size_t o = static_cast<size_t>(t) * obs_dim_;
+        demo_.add(task, e.obs.data() + o, e.action.data() + static_cast<size_t>(t) * act_dim_,
+                  e.reward[t], e.next_obs.data() + o, e.terminal[t] > 0.5f, false);
+      }
+      demo_.endTrajectory(task, e.success);
       // RL buffer only, and not a success record: the smoothness loss compares the policy's own
       // successful trajectories, as in the paper.
-      store(task, e, false, false);
+      if (to_rl) store(task, e, false, false);
       ret += e.ret;
       solved += e.success ? 1 : 0;
       steps += e.steps;
     }
-  const int n = cfg_.mlps.train_tasks * d.episodes;
+  const int n = m.train_tasks * d.episodes;
   demo_summary_ = {n, steps, solved / n, ret / n};
+}
+
+BehaviourCloning MlpsTrainer::cloningBatch(const std::vector<int>& tasks, const torch::Tensor& z) {
+  const MlpsConfig& m = cfg_.mlps;
+  const int c = static_cast<int>(tasks.size()), n = m.batch_size;
+  TransitionBatch db;
+  demo_.sample(tasks, n, MultiTaskReplay::Buffer::kRl, rng_, db);
+  BehaviourCloning bc;
+  bc.obs = rows(db.obs, c * n, obs_dim_).clone();
+  bc.action = rows(db.action, c * n, act_dim_).clone();
+  bc.z = z;  // the RL batch's z: the same tasks, the same number of rows per task
+  bc.weight = m.demonstrations.bc_weight;
+  bc.q_filter = m.demonstrations.q_filter;
+  return bc;
 }
 
 MlpsTrainer::StepOut MlpsTrainer::trainStep() {
@@ -277,8 +302,11 @@ MlpsTrainer::StepOut MlpsTrainer::trainStep() {
   b.reward = rows(rb.reward, c * n, 1);
   b.next_obs = rows(rb.next_obs, c * n, obs_dim_);
   b.terminal = rows(rb.done, c * n, 1);
+  const bool clone = m.demonstrations.bc_weight > 0;
   if (m.latent_dim == 0) {
-    out.sac = sac_->update(b, {}, {}, nullptr);
+    BehaviourCloning bc;
+    if (clone) bc = cloningBatch(tasks, torch::Tensor());
+    out.sac = sac_->update(b, {}, {}, nullptr, clone ? &bc : nullptr);
     return out;
   }
 
@@ -349,7 +377,9 @@ MlpsTrainer::StepOut MlpsTrainer::trainStep() {
     out.smooth = sm.item<double>();
   }
   torch::Tensor zrep = z1.unsqueeze(1).expand({c, n, m.latent_dim}).reshape({c * n, m.latent_dim});
-  out.sac = sac_->update(b, zrep, loss, encoder_opt_.get());
+  BehaviourCloning bc;
+  if (clone) bc = cloningBatch(tasks, zrep);
+  out.sac = sac_->update(b, zrep, loss, encoder_opt_.get(), clone ? &bc : nullptr);
   softUpdate(*target_encoder_, *encoder_, m.encoder_tau);
   out.z_norm = post.mu.detach().norm(2, 1).mean().item<double>();
   out.z_var = post.var.detach().mean().item<double>();
@@ -386,6 +416,8 @@ IterationMetrics MlpsTrainer::iterate() {
     im.sac.log_pi += o.sac.log_pi;
     im.sac.q_mean += o.sac.q_mean;
     im.sac.encoder_loss += o.sac.encoder_loss;
+    im.sac.bc_loss += o.sac.bc_loss;
+    im.sac.bc_kept += o.sac.bc_kept;
     im.kl += o.kl;
     im.nce += o.nce;
     im.smooth += o.smooth;
@@ -397,7 +429,8 @@ IterationMetrics MlpsTrainer::iterate() {
   if (m.train_steps > 0) {
     const double k = 1.0 / m.train_steps;
     for (double* v : {&im.sac.q_loss, &im.sac.v_loss, &im.sac.policy_loss, &im.sac.log_pi,
-                      &im.sac.q_mean, &im.sac.encoder_loss, &im.kl, &im.nce, &im.z_norm, &im.z_var})
+                      &im.sac.q_mean, &im.sac.encoder_loss, &im.sac.bc_loss, &im.sac.bc_kept,
+                      &im.kl, &im.nce, &im.z_norm, &im.z_var})
       *v *= k;
     im.smooth = active ? im.smooth / active : 0.0;
   }

@@ -164,6 +164,8 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
     throw std::runtime_error("checkpoint has " + std::to_string(train_tasks_.size()) +
                              " training tasks, config says " +
                              std::to_string(cfg_.mlps.train_tasks));
+  // Not in the checkpoint: rebuilt from the training tasks, the same as at initialize().
+  if (cfg_.mlps.demonstrations.episodes > 0) makeDemonstrations(false);
 
   torch::serialize::InputArchive ar;
   ar.load_from((dir / "nets.pt").string());

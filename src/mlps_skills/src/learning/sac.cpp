@@ -4,6 +4,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -48,8 +49,11 @@ std::vector<std::pair<std::string, torch::optim::Optimizer*>> Sac::optimizers() 
 }
 
 SacStats Sac::update(const SacBatch& b, const torch::Tensor& z, const torch::Tensor& encoder_loss,
-                     torch::optim::Optimizer* encoder_opt) {
-  if (pair_) return updateTwoThreads(b, z, encoder_loss, encoder_opt);
+                     torch::optim::Optimizer* encoder_opt, const BehaviourCloning* bc) {
+  if (pair_) {
+    if (bc) throw std::invalid_argument("Sac::update: behaviour cloning needs threads 1");
+    return updateTwoThreads(b, z, encoder_loss, encoder_opt);
+  }
   SacStats st;
   const bool has_z = z.defined() && z.size(-1) > 0;
   torch::Tensor zd = has_z ? z.detach() : torch::Tensor();
@@ -83,6 +87,7 @@ SacStats Sac::update(const SacBatch& b, const torch::Tensor& z, const torch::Ten
   softUpdate(*v_target, *v, cfg_.tau);
 
   torch::Tensor policy_loss = sac_detail::policyLoss(cfg_, pi, q_new);
+  if (bc) policy_loss = policy_loss + cloningLoss(*bc, q_new, st);
   actor_opt_->zero_grad();
   policy_loss.backward();
   actor_opt_->step();
@@ -96,6 +101,28 @@ SacStats Sac::update(const SacBatch& b, const torch::Tensor& z, const torch::Ten
   st.q_mean = q1_pred.mean().item<double>();
   if (encoder_loss.defined()) st.encoder_loss = encoder_loss.item<double>();
   return st;
+}
+
+torch::Tensor Sac::cloningLoss(const BehaviourCloning& bc, const torch::Tensor& q_new,
+                               SacStats& st) {
+  const bool has_z = bc.z.defined() && bc.z.size(-1) > 0;
+  const torch::Tensor zd = has_z ? bc.z.detach() : torch::Tensor();
+  const torch::Tensor mean_action = actor->forward(bc.obs, zd, true, gen_).action;
+  torch::Tensor keep = torch::ones({bc.obs.size(0), 1});
+  if (bc.q_filter) {
+    torch::NoGradGuard ng;
+    auto q = [&](const torch::Tensor& a) {
+      return torch::min(q1->forward(bc.obs, a, zd), q2->forward(bc.obs, a, zd));
+    };
+    keep = (q(bc.action) > q(mean_action.detach())).to(torch::kFloat);
+  }
+  const torch::Tensor err = (mean_action - bc.action).pow(2).sum(-1, true);
+  const torch::Tensor loss = (keep * err).mean();
+  st.bc_loss = loss.item<double>();
+  st.bc_kept = keep.mean().item<double>();
+  // TD3+BC's scale: the cloning term keeps its weight as the critic's values grow (at least 1,
+  // so that it does not vanish while Q is still near 0 and the entropy term rules the loss).
+  return bc.weight * std::max(1.0, q_new.abs().mean().item<double>()) * loss;
 }
 
 }  // namespace mlps_skills

@@ -30,7 +30,7 @@ namespace {
 const char* kCsvHeader =
     "iteration,env_steps,train_steps,collect_return,collect_success,q_loss,v_loss,policy_loss,"
     "log_pi,q_mean,encoder_loss,kl,nce,smooth,dtw_active,z_norm,z_var,meta_return,meta_success,"
-    "seconds";
+    "seconds,bc_loss,bc_kept";
 
 // Keeps the header and the first `rows` data rows (a resumed run rewrites the rest).
 void truncateCsv(const std::string& path, long rows) {
@@ -236,7 +236,7 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
       << im.sac.policy_loss << "," << im.sac.log_pi << "," << im.sac.q_mean << ","
       << im.sac.encoder_loss << "," << im.kl << "," << im.nce << "," << im.smooth << ","
       << (im.dtw_active ? 1 : 0) << "," << im.z_norm << "," << im.z_var << "," << meta_ret << ","
-      << meta_succ << "," << im.seconds << "\n";
+      << meta_succ << "," << im.seconds << "," << im.sac.bc_loss << "," << im.sac.bc_kept << "\n";
     f.close();
     ++rows;
     if ((m.checkpoint_every > 0 && im.iteration % m.checkpoint_every == 0) || last)

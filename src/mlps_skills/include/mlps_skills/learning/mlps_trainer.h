@@ -108,7 +108,10 @@ class MlpsTrainer {
   // One episode into the task's RL buffer (and its encoder buffer when to_encoder); `success`
   // marks it as a successful trajectory for the smoothness loss.
   void store(int task, const Episode& e, bool to_encoder, bool success);
-  void seedDemonstrations();
+  // The demonstrations of every training task into demo_ (their own rng, so a resumed run
+  // rebuilds the same ones); with to_rl also into the RL buffers (once, at initialize()).
+  void makeDemonstrations(bool to_rl);
+  BehaviourCloning cloningBatch(const std::vector<int>& tasks, const torch::Tensor& z);
   void refreshPolicy();
   // actor.* with the env-side action scale: what the collection policy and the artifact load.
   WeightFile actorWeights() const;
@@ -141,6 +144,7 @@ class MlpsTrainer {
   int acc_episodes_ = 0;
   std::unique_ptr<Skill> demonstrator_;  // mlps.demonstrations' controller, built on construction
   DemonstrationSummary demo_summary_;
+  MultiTaskReplay demo_;  // the demonstrations alone (RL buffers), for behaviour cloning
 };
 
 }  // namespace mlps_skills

@@ -37,6 +37,15 @@ struct SacBatch {
 
 struct SacStats {
   double q_loss = 0, v_loss = 0, policy_loss = 0, log_pi = 0, q_mean = 0, encoder_loss = 0;
+  double bc_loss = 0, bc_kept = 0;  // behaviour cloning: loss, share of rows the Q filter kept
+};
+
+// A behaviour-cloning term for the actor (mlps.demonstrations.bc_weight): demonstration rows and
+// their z (detached), weight * mean|Q| * the squared error of the mean action, Q-filtered.
+struct BehaviourCloning {
+  torch::Tensor obs, action, z;
+  double weight = 0;
+  bool q_filter = true;
 };
 
 class Sac {
@@ -46,8 +55,9 @@ class Sac {
   // One gradient step of every network. z: [N, z_dim] with its graph to the encoder (undefined
   // or zero-width when z_dim = 0); encoder_loss: the encoder's own terms (KL, InfoNCE,
   // smoothness), may be undefined; encoder_opt steps the encoder after the Q backward pass.
+  // bc: an optional behaviour-cloning term (threads 1 only).
   SacStats update(const SacBatch& b, const torch::Tensor& z, const torch::Tensor& encoder_loss,
-                  torch::optim::Optimizer* encoder_opt);
+                  torch::optim::Optimizer* encoder_opt, const BehaviourCloning* bc = nullptr);
 
   void setNormalizer(const torch::Tensor& mean, const torch::Tensor& std);
 
@@ -67,6 +77,8 @@ class Sac {
   SacStats updateTwoThreads(const SacBatch& b, const torch::Tensor& z,
                             const torch::Tensor& encoder_loss,
                             torch::optim::Optimizer* encoder_opt);
+
+  torch::Tensor cloningLoss(const BehaviourCloning& bc, const torch::Tensor& q_new, SacStats& st);
 
   SacConfig cfg_;
   std::unique_ptr<torch::optim::Adam> actor_opt_, q_opt_, v_opt_;
