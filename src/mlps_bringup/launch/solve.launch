@@ -54,6 +54,8 @@
        doc="hps_trainer_node's out_dir: it writes &lt;train_out&gt;/artifact"/>
   <arg name="artifact_every" default="50"
        doc="transitions between two artifact writes of hps_trainer_node"/>
+  <arg name="max_transitions" default="0"
+       doc="hps_trainer_node writes its artifact and exits after this many; 0: never"/>
   <!-- graph -->
   <arg name="lockstep" default="true"
        doc="true: sim_node and skill_server in lockstep; false: sim_node steps in real time"/>
@@ -113,6 +115,7 @@
     <rosparam param="topics">[/hps_node/transition]</rosparam>
     <param name="out_dir" value="$(arg train_out)"/>
     <param name="artifact_every" value="$(arg artifact_every)"/>
+    <param name="max_transitions" value="$(arg max_transitions)"/>
   </node>
 
   <!-- Debian's rviz binary does not link the loopback bind() interposer: preload it, so that its
