@@ -38,9 +38,11 @@ bool waitResult(Client& c, double wall_s) {
   return false;
 }
 
+std::vector<double> z;  // zeros of the skill's z dim
+
 bool call(Client& c, int steps) {
   mlps_msgs::ExecuteSkillGoal g;
-  g.z = {0.0, 0.0};
+  g.z = z;
   g.max_steps = static_cast<std::uint32_t>(steps);
   c.sendGoal(g);
   if (!waitResult(c, 60.0)) return false;
@@ -75,6 +77,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  mlps_skills::LearnedSkill skill({"", artifact, 0, true, 0});
+  z.assign(skill.info().z_dim, 0.0);
   Client c(server, false);
   for (const auto t0 = Clock::now(); !c.waitForServer(ros::Duration(0.1));) {
     if (seconds(t0) > 60) {
@@ -85,19 +89,19 @@ int main(int argc, char** argv) {
   const int steps = 300, reps = 21;
   for (int i = 0; i < 3; ++i)
     if (!call(c, steps)) {
-      std::fprintf(stderr, "skills_ros_client: warm-up call failed\n");
+      std::fprintf(
+          stderr, "skills_ros_client: warm-up call failed (not TIMED_OUT after %d steps)\n", steps);
       return 1;
     }
   auto cfg = mlps_sim::loadSimConfigFile(config);
   cfg.family_config["horizon"] = 1000000;
   auto env = mlps_sim::makeSimEnv(cfg);
   env->reset(mlps_sim::initialTaskParams(cfg, env->family()), cfg.seed);
-  mlps_skills::LearnedSkill skill({"", artifact, 0, true, 0});
   skill.bind(env->layout());
   mlps_skills::CheckedGoal g;
   g.ok = true;
   g.k = 0;
-  g.z = {0.0, 0.0};
+  g.z = z;
   g.max_steps = steps;
   mlps_skills::runInProcess(*env, skill, g);  // warm-up
   // Interleaved, so that both sides see the same load (the machine is shared); medians (and the

@@ -7,6 +7,14 @@
      `make demo` runs, all shipped: the point robot on the paper's obstacle course 10b-3c (coin
      barriers gather-one-coin), the shipped MLPS skills (artifacts/point/) and the HPS policy
      trained over them (artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90).
+     The graph: by default (colocate:=true) sim and skill_server are nodelets in one nodelet
+     manager (skills_manager, launch/skills_inprocess.launch): skill_server steps the sim by a
+     function call, so a skill call costs about what its steps cost in-process, and hps_node (its
+     own process) pays one ROS round trip per skill call. Their names, parameters, topics and
+     services are those of the separate nodes; colocate:=false runs sim_node and skill_server as
+     two processes instead (a lockstep ROS round trip per step). A crash of the manager's process
+     ends the launch (skill_server is in it); the sim alone is loaded again if its loader exits
+     (the call then ends ABORTED). With colocate:=false a crashed sim_node is respawned alone.
      Example:
        roslaunch mlps_bringup solve.launch solve_on_start:=true
        roslaunch mlps_bringup solve.launch artifact:=runs/hps/artifact headless:=false -->
@@ -55,6 +63,10 @@
   <arg name="artifact_every" default="50"
        doc="transitions between two artifact writes of hps_trainer_node"/>
   <!-- graph -->
+  <arg name="colocate" default="true"
+       doc="true: sim and skill_server as nodelets of one manager, sim stepped by calls; false: two processes"/>
+  <arg name="clock_period" default="1.0"
+       doc="sim s between /clock messages (0: every step); colocated calls publish observations with it"/>
   <arg name="lockstep" default="true"
        doc="true: sim_node and skill_server in lockstep; false: sim_node steps in real time"/>
   <arg name="headless" default="true" doc="true: no rviz; false: start rviz"/>
@@ -65,32 +77,53 @@
   <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
 
   <param name="/use_sim_time" value="true"/>
-  <!-- Respawned when it crashes; skill_server and hps_node stay up (the skill call that was
-       running ends ABORTED). -->
-  <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" respawn="true"
-        respawn_delay="1.0">
-    <rosparam command="load" file="$(arg sim_config)"/>
-    <param name="rosparam_file" value="$(arg sim_config)"/>
-    <param name="config_dir" value="$(arg sim_config_dir)"/>
-    <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
-    <param if="$(eval robot_config != '')" name="robot/config_file" value="$(arg robot_config)"/>
-    <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
-    <param if="$(eval family_config != '')" name="family/config_file" value="$(arg family_config)"/>
-    <param if="$(arg lockstep)" name="mode" value="lockstep"/>
-    <param unless="$(arg lockstep)" name="mode" value="realtime"/>
-  </node>
+  <!-- colocate: one nodelet manager; the sim is loaded again if its loader exits. -->
+  <include if="$(arg colocate)" file="$(dirname)/skills_inprocess.launch">
+    <arg name="config" value="$(arg skill_config)"/>
+    <arg name="skill_dir" value="$(arg skill_dir)"/>
+    <arg name="skill_order" value="$(arg skill_order)"/>
+    <arg name="sim_config" value="$(arg sim_config)"/>
+    <arg name="sim_config_dir" value="$(arg sim_config_dir)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="robot_config" value="$(arg robot_config)"/>
+    <arg name="family" value="$(arg family)"/>
+    <arg name="family_config" value="$(arg family_config)"/>
+    <arg name="mode" value="$(eval 'lockstep' if lockstep else 'realtime')"/>
+    <arg name="sim" value="sim"/>
+    <arg name="action_ns" value="/skills"/>
+    <arg name="clock_period" value="$(arg clock_period)"/>
+    <arg name="sim_respawn" value="true"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <!-- colocate:=false: two processes. sim_node is respawned when it crashes; skill_server and
+       hps_node stay up (the skill call that was running ends ABORTED). -->
+  <group unless="$(arg colocate)">
+    <node name="sim" pkg="mlps_sim" type="sim_node" output="$(arg output)" respawn="true"
+          respawn_delay="1.0">
+      <param name="clock_period" value="$(arg clock_period)"/>
+      <rosparam command="load" file="$(arg sim_config)"/>
+      <param name="rosparam_file" value="$(arg sim_config)"/>
+      <param name="config_dir" value="$(arg sim_config_dir)"/>
+      <param if="$(eval robot != '')" name="robot/name" value="$(arg robot)"/>
+      <param if="$(eval robot_config != '')" name="robot/config_file" value="$(arg robot_config)"/>
+      <param if="$(eval family != '')" name="family/name" value="$(arg family)"/>
+      <param if="$(eval family_config != '')" name="family/config_file" value="$(arg family_config)"/>
+      <param if="$(arg lockstep)" name="mode" value="lockstep"/>
+      <param unless="$(arg lockstep)" name="mode" value="realtime"/>
+    </node>
 
-  <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
-    <rosparam command="load" file="$(arg skill_config)"/>
-    <param name="rosparam_file" value="$(arg skill_config)"/>
-    <param name="sim" value="/sim"/>
-    <param name="action_ns" value="/skills"/>
-    <param if="$(arg lockstep)" name="mode" value="lockstep"/>
-    <param unless="$(arg lockstep)" name="mode" value="realtime"/>
-    <param name="config_dir" value="$(find mlps_bringup)/config/skills_server"/>
-    <param if="$(eval skill_dir != '')" name="skill_dir" value="$(arg skill_dir)"/>
-    <rosparam if="$(eval skill_order != '')" param="skill_order" subst_value="true">$(arg skill_order)</rosparam>
-  </node>
+    <node name="skill_server" pkg="mlps_skills" type="skill_server" output="$(arg output)" required="true">
+      <rosparam command="load" file="$(arg skill_config)"/>
+      <param name="rosparam_file" value="$(arg skill_config)"/>
+      <param name="sim" value="/sim"/>
+      <param name="action_ns" value="/skills"/>
+      <param if="$(arg lockstep)" name="mode" value="lockstep"/>
+      <param unless="$(arg lockstep)" name="mode" value="realtime"/>
+      <param name="config_dir" value="$(find mlps_bringup)/config/skills_server"/>
+      <param if="$(eval skill_dir != '')" name="skill_dir" value="$(arg skill_dir)"/>
+      <rosparam if="$(eval skill_order != '')" param="skill_order" subst_value="true">$(arg skill_order)</rosparam>
+    </node>
+  </group>
 
   <node name="hps_node" pkg="mlps_hps" type="hps_node" output="$(arg output)" required="$(arg solve_on_start)">
     <param name="artifact" value="$(arg artifact)"/>

@@ -57,21 +57,22 @@ mlps_msgs::Observation toObservationMsg(const std::vector<double>& obs, const Ob
   return m;
 }
 
+std::string actionError(const std::vector<double>& action, int action_dim) {
+  if (static_cast<int>(action.size()) != action_dim)
+    return "command has length " + std::to_string(action.size()) + "; expected length " +
+           std::to_string(action_dim) + " (the robot's action dim)";
+  for (size_t i = 0; i < action.size(); ++i) {
+    if (!std::isfinite(action[i]))
+      return "command data[" + std::to_string(i) + "] is " + std::to_string(action[i]) +
+             "; every value must be finite (expected length " + std::to_string(action_dim) + ")";
+  }
+  return "";
+}
+
 std::optional<std::vector<double>> commandToAction(const mlps_msgs::Command& cmd, int action_dim,
                                                    std::string& error) {
-  if (static_cast<int>(cmd.data.size()) != action_dim) {
-    error = "command has length " + std::to_string(cmd.data.size()) + "; expected length " +
-            std::to_string(action_dim) + " (the robot's action dim)";
-    return std::nullopt;
-  }
-  for (size_t i = 0; i < cmd.data.size(); ++i) {
-    if (!std::isfinite(cmd.data[i])) {
-      error = "command data[" + std::to_string(i) + "] is " + std::to_string(cmd.data[i]) +
-              "; every value must be finite (expected length " + std::to_string(action_dim) + ")";
-      return std::nullopt;
-    }
-  }
-  error.clear();
+  error = actionError(cmd.data, action_dim);
+  if (!error.empty()) return std::nullopt;
   return cmd.data;
 }
 

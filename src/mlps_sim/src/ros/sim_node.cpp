@@ -20,7 +20,7 @@ SimConfig SimNode::loadConfig(const ros::NodeHandle& pnh) {
   // kClockPeriod is the node's own (constructor), not part of the simulator's config.
   return ros_conv::loadNodeConfig(pnh, "sim_node",
                                   [](const ConfigReader& r) { return readSimConfig(r); },
-                                  {kClockPeriod, kSceneRate, kPathWidth});
+                                  {kClockPeriod, kSceneRate, kPathWidth, kColocatedRate});
 }
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
@@ -33,12 +33,20 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
                       ": must be >= 0 (sim seconds between /clock messages; 0 = every tick)");
   pnh_.param(kSceneRate, scene_rate_, 10.0);
   pnh_.param(kPathWidth, path_width_, 0.0);
-  for (const auto& [key, value] : {std::pair{kSceneRate, scene_rate_}, {kPathWidth, path_width_}}) {
+  double colocated_rate = 20.0;
+  pnh_.param(kColocatedRate, colocated_rate, colocated_rate);
+  for (const auto& [key, value] : {std::pair{kSceneRate, scene_rate_},
+                                   {kPathWidth, path_width_},
+                                   {kColocatedRate, colocated_rate}}) {
     if (!std::isfinite(value) || value < 0 || value > 1000)
       throw ConfigError("sim_node parameter " + pnh_.resolveName(key) + " = " +
                         std::to_string(value) + ": must be in [0, 1000] (0 = " +
-                        (key == kSceneRate ? "only at resets" : "automatic") + ")");
+                        (key == kSceneRate   ? "only at resets"
+                         : key == kPathWidth ? "automatic"
+                                             : "every clock_period") +
+                        ")");
   }
+  colocated_period_ = colocated_rate > 0 ? 1.0 / colocated_rate : 0.0;
   held_.assign(env_->actionDim(), 0.0);
   // The observation, markers and /clock are latched so that a late peer gets the current state
   // (and, in lockstep, a valid sim time while the simulator waits for a command) at once.
@@ -99,20 +107,29 @@ bool SimNode::throttle(ros::WallTime& last) const {
   return true;
 }
 
-ros::Time SimNode::tick() {
+bool SimNode::tick(bool peer) {
   ++ticks_;
   // Before the first reset the control dt is not known yet; the model is compiled by then.
   stamp_ = ros_conv::simTime(ticks_, env_->controlDt());
   // Every reset is published, so other nodes' clocks never lag by a whole episode.
-  const bool due = clock_period_ <= 0 || last_clock_.isZero() || env_->episodeStep() == 0 ||
-                   (stamp_ - last_clock_).toSec() >= clock_period_ - 1e-9;
-  if (cfg_.publish_clock && due) {
-    last_clock_ = stamp_;
-    auto c = boost::make_shared<rosgraph_msgs::Clock>();
-    c->clock = stamp_;
-    clock_pub_.publish(c);
+  const bool reset = env_->episodeStep() == 0;
+  bool due = clock_period_ <= 0 || last_clock_.isZero() || reset ||
+             (stamp_ - last_clock_).toSec() >= clock_period_ - 1e-9;
+  if (due && peer && colocated_period_ > 0 && !reset) {
+    const ros::WallTime now = ros::WallTime::now();
+    due = last_colocated_.isZero() || (now - last_colocated_).toSec() >= colocated_period_;
+    if (due) last_colocated_ = now;
   }
-  return stamp_;
+  if (due) publishClock();
+  return due;
+}
+
+void SimNode::publishClock() {
+  last_clock_ = stamp_;
+  if (!cfg_.publish_clock) return;
+  auto c = boost::make_shared<rosgraph_msgs::Clock>();
+  c->clock = stamp_;
+  clock_pub_.publish(c);
 }
 
 bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::string& error) {
@@ -127,6 +144,7 @@ bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::st
   ++episodes_;
   waiting_reset_ = false;
   last_reason_.clear();
+  stepped_ = false;
   // A reset is a tick too: sim time moves forward (never back), and tf never sees two poses
   // with one stamp.
   tick();
@@ -140,6 +158,7 @@ bool SimNode::startEpisode(const TaskParams& params, std::uint64_t seed, std::st
 }
 
 void SimNode::publishState(const StepResult* result) {
+  unpublished_ = false;
   ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), result};
   // Published by shared pointer (here and below): a peer in the same process (the nodelets)
   // gets this very message, no serialization.
@@ -220,21 +239,64 @@ void SimNode::onSceneTimer(const ros::WallTimerEvent&) {
   if (path_changed_) publishPath();
 }
 
-void SimNode::step(const std::vector<double>& action) {
+void SimNode::fillState(ColocatedState* out) const {
+  out->episode = episodes_ - 1;
+  out->step = static_cast<std::uint32_t>(env_->episodeStep());
+  out->obs = env_->observation();
+  out->after_reset = !stepped_;
+  out->result = stepped_ ? last_result_ : StepResult{};
+  out->stamp_ns = static_cast<std::int64_t>(stamp_.toNSec());
+}
+
+void SimNode::peerState(ColocatedState* out, ObsLayout* layout, std::string* frame_id) const {
+  fillState(out);
+  *layout = env_->layout();
+  *frame_id = cfg_.world_frame;
+}
+
+ColocatedSim::Step SimNode::peerStep(const std::vector<double>& action, ColocatedState* out,
+                                     std::string* why) {
+  *why = ros_conv::actionError(action, env_->actionDim());
+  if (why->empty() && !peerLockstep()) *why = "realtime mode: it steps on its own timer";
+  if (why->empty() && paused_) *why = "paused (call ~pause with pause: false)";
+  if (why->empty() && waiting_reset_)
+    *why = "the episode ended (" + last_reason_ + "); call ~reset";
+  if (why->empty() && !step(action, out)) *why = "the step failed (see sim_node's log)";
+  return why->empty() ? ColocatedSim::Step::Stepped : ColocatedSim::Step::Refused;
+}
+
+void SimNode::peerPublish() {
+  if (!unpublished_ || !stepped_) return;
+  if (last_clock_ != stamp_) publishClock();
+  publishState(&last_result_);
+}
+
+bool SimNode::step(const std::vector<double>& action, ColocatedState* peer) {
+  // No subscriber (a bag recorder counts as one): nothing to build, it would go nowhere.
+  const bool transition = cfg_.publish_transitions && transition_pub_.getNumSubscribers() > 0;
   std::vector<double> obs;
-  if (cfg_.publish_transitions) obs = env_->observation();
+  if (transition) obs = env_->observation();
   StepResult r;
   try {
     r = env_->step(action);
   } catch (const std::exception& e) {
     // Validated before; anything here is a core bug, reported but not fatal for the graph.
     MLPS_ERROR_THROTTLE_WALL(1.0, "sim_node: step failed: %s", e.what());
-    return;
+    return false;
   }
-  tick();
-  publishState(&r);
+  const bool due = tick(peer != nullptr);
+  last_result_ = r;
+  stepped_ = true;
+  // A peer's steps go out with /clock (kColocatedRate): in lockstep one message per step to
+  // every other node would cost more than the step. Every episode end goes out.
+  if (peer && r.done && !due) publishClock();
+  if (!peer || due || r.done)
+    publishState(&r);
+  else
+    unpublished_ = true;
   recordPath(false);
-  if (cfg_.publish_transitions) {
+  if (peer) fillState(peer);
+  if (transition) {
     mlps_msgs::Transition t;
     t.header.stamp = stamp_;
     t.header.frame_id = cfg_.world_frame;
@@ -252,7 +314,7 @@ void SimNode::step(const std::vector<double>& action) {
     t.reason = r.reason;
     transition_pub_.publish(boost::make_shared<mlps_msgs::Transition>(std::move(t)));
   }
-  if (!r.done) return;
+  if (!r.done) return true;
   // At most one line a second: a collector in lockstep ends several episodes a second.
   MLPS_INFO_THROTTLE_WALL(1.0, "sim_node: episode %lu ended after %d steps: %s",
                           static_cast<unsigned long>(episodes_ - 1), env_->episodeStep(),
@@ -266,6 +328,7 @@ void SimNode::step(const std::vector<double>& action) {
     if (!startEpisode(task_, cfg_.seed + episodes_, error))
       MLPS_ERROR_THROTTLE_WALL(1.0, "sim_node: auto reset failed: %s", error.c_str());
   }
+  return true;
 }
 
 void SimNode::onCommand(const mlps_msgs::Command::ConstPtr& msg) {

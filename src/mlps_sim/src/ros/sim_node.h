@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mlps_sim/colocated_sim.h"
 #include "mlps_sim/env.h"
 #include "mlps_sim/model_geoms.h"
 #include "mlps_sim/sim_config.h"
@@ -35,9 +36,25 @@ class SimNode {
   // 0: a fifth of the bounding radius of the model's first moving geom).
   static constexpr const char* kSceneRate = "scene_rate";
   static constexpr const char* kPathWidth = "path_width";
+  // ~colocated_publish_rate: while a co-located peer steps the sim (colocated_sim.h), the wall-
+  // clock Hz at which /clock, the observation and tf go out at most (default 20; 0: every
+  // clock_period), besides every episode start and end and the end of each of the peer's calls.
+  // In lockstep a peer steps far faster than real time: per sim second, every other node on sim
+  // time would wake (actionlib's status timers publish at each /clock).
+  static constexpr const char* kColocatedRate = "colocated_publish_rate";
 
   // Starts the first episode and publishes its observation. Throws on a bad config.
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg);
+
+  // A peer in this process that steps the sim by a call (mlps_sim/colocated_sim.h, through the
+  // nodelet); the caller makes sure that no other callback of this node runs meanwhile. A peer's
+  // steps publish the observation and tf only with /clock (every tick with ~clock_period 0) and
+  // at episode ends; peerPublish() sends the latest state when the peer's call ends.
+  bool peerLockstep() const { return cfg_.mode == SimMode::Lockstep; }
+  void peerState(ColocatedState* out, ObsLayout* layout, std::string* frame_id) const;
+  ColocatedSim::Step peerStep(const std::vector<double>& action, ColocatedState* out,
+                              std::string* why);
+  void peerPublish();
 
  private:
   void onCommand(const mlps_msgs::Command::ConstPtr& msg);
@@ -50,8 +67,13 @@ class SimNode {
   // Validates the parameters, starts an episode and publishes it; false with `error` on failure
   // (the running episode is then left untouched).
   bool startEpisode(const TaskParams& params, std::uint64_t seed, std::string& error);
-  void step(const std::vector<double>& action);
-  ros::Time tick();  // advances sim time by one control step and publishes /clock
+  // One step; `peer`: a co-located peer's step (filled with the resulting state).
+  bool step(const std::vector<double>& action, ColocatedState* peer = nullptr);
+  // Advances sim time by one control step and publishes /clock if due; returns whether it was
+  // due (every tick with ~clock_period 0; a peer's step also at most at ~colocated_publish_rate).
+  bool tick(bool peer = false);
+  void publishClock();
+  void fillState(ColocatedState* out) const;
   void publishState(const StepResult* result);
   void publishMarkers();
   // rviz: the model's geoms on ~scene (all after a reset or to a new subscriber, the moving ones
@@ -73,11 +95,16 @@ class SimNode {
   double dt_ = 0.0;
   ros::Time stamp_;
   double clock_period_ = 0.0;
-  ros::Time last_clock_;  // of the last /clock message
+  ros::Time last_clock_;            // of the last /clock message (or due tick, without /clock)
+  double colocated_period_ = 0.05;  // wall s, 1 / ~colocated_publish_rate (0: no limit)
+  ros::WallTime last_colocated_;    // of the last publication of a peer's step
   bool paused_ = false;
   bool waiting_reset_ = false;  // the episode ended; commands are rejected until ~reset
   std::vector<double> held_;    // realtime: the last valid command
   std::string last_reason_;
+  StepResult last_result_;    // of the last step of this episode ...
+  bool stepped_ = false;      // ... if there was one
+  bool unpublished_ = false;  // a peer's step whose observation is not published yet
   // One throttle per kind of complaint, so a NaN is reported even right after a wrong length.
   ros::WallTime last_length_error_, last_value_error_, last_warn_;
 

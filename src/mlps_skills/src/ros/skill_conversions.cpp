@@ -1,5 +1,6 @@
 #include "skill_conversions.h"
 
+#include "mlps_sim/ros/conversions.h"
 #include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
@@ -21,6 +22,7 @@ SkillServerConfig readSkillServerConfig(const mlps_sim::ConfigReader& in) {
   r.get("config_dir", c.config_dir);
   r.get("reload_period", c.reload_period, 0.0, 3600.0);
   r.get("diagnostics_period", c.diagnostics_period, 0.0, 3600.0);
+  r.get("colocate", c.colocate);
   c.runner = readSkillRunnerConfig(r);
   if (!c.skill_dir.empty())
     c.skills = YAML::Node(YAML::NodeType::Undefined);  // a directory replaces the file's list
@@ -69,6 +71,26 @@ ObservedStep observedStep(const mlps_msgs::Observation& o) {
   s.subtask_done = o.subtask_done;
   s.reason = o.reason;
   return s;
+}
+
+ObservedStep observedStep(const mlps_sim::ColocatedState& s) {
+  ObservedStep o;
+  o.obs = s.obs;
+  o.reward = s.result.reward;
+  o.done = s.result.done;
+  o.success = s.result.success;
+  o.subtask_done = s.result.subtask_done;
+  o.reason = s.result.reason;
+  return o;
+}
+
+mlps_msgs::Observation toObservationMsg(const mlps_sim::ColocatedState& s,
+                                        const mlps_sim::ObsLayout& layout,
+                                        const std::string& frame_id) {
+  const mlps_sim::ros_conv::ObsInfo info{s.episode, s.step, s.after_reset ? nullptr : &s.result};
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<std::uint64_t>(s.stamp_ns));
+  return mlps_sim::ros_conv::toObservationMsg(s.obs, layout, info, stamp, frame_id);
 }
 
 namespace {

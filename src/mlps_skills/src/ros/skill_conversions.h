@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mlps_sim/colocated_sim.h"
 #include "mlps_sim/config_reader.h"
 #include "mlps_skills/runtime/skill_runner.h"
 
@@ -24,6 +25,7 @@ struct SkillServerConfig {
   std::string config_dir;                // base of relative artifact paths
   double reload_period = 1.0;            // s between artifact checks (0: only on ~reload)
   double diagnostics_period = 1.0;       // s between /diagnostics messages (0: only at call ends)
+  bool colocate = true;  // lockstep: step a sim_node nodelet of this process by calls, if any
   SkillRunnerConfig runner;
 };
 // Keys: the above plus the SkillRunnerConfig keys at top level. skill_dir, when set, replaces
@@ -35,6 +37,11 @@ SkillLibrary makeLibrary(const SkillServerConfig& cfg);
 GoalRequest goalFromMsg(const mlps_msgs::ExecuteSkillGoal& g);
 mlps_msgs::SkillInfo toSkillInfoMsg(const SkillInfo& info, int k);
 ObservedStep observedStep(const mlps_msgs::Observation& o);
+ObservedStep observedStep(const mlps_sim::ColocatedState& s);
+// The Observation message a co-located sim would have published for `s`.
+mlps_msgs::Observation toObservationMsg(const mlps_sim::ColocatedState& s,
+                                        const mlps_sim::ObsLayout& layout,
+                                        const std::string& frame_id);
 mlps_msgs::ExecuteSkillResult toResultMsg(const RunStatus& st, int steps, double total_return,
                                           const mlps_msgs::Observation* final_obs);
 mlps_msgs::ExecuteSkillResult rejectedResult(const std::string& message);

@@ -21,10 +21,11 @@ namespace mlps_skills {
 class SkillDiagnostics {
  public:
   // `node`: the private namespace of the server (its node or nodelet name); `skills`: the
-  // statuses published from the start; `sim_connected` is asked at each publication.
+  // statuses published from the start; `sim_connected` and `sim_link` (how a goal steps the sim
+  // now: "co-located" or "topics", the value "sim link") are asked at each publication.
   SkillDiagnostics(ros::NodeHandle nh, const std::string& node,
                    const std::vector<std::string>& skills, double period,
-                   std::function<bool()> sim_connected);
+                   std::function<bool()> sim_connected, std::function<std::string()> sim_link);
 
   // A call of `skill` ended; publishes at once. Thread-safe.
   void record(const std::string& skill, SkillOutcome outcome, double duration_s, int steps,
@@ -34,6 +35,7 @@ class SkillDiagnostics {
  private:
   std::string node_;
   std::function<bool()> sim_connected_;
+  std::function<std::string()> sim_link_;
   std::mutex mutex_;
   std::map<std::string, SkillCallStats> stats_;
   std::vector<std::string> order_;  // publication order: the skills, then others as they come

@@ -51,9 +51,11 @@ SkillServer::SkillServer(ros::NodeHandle nh, ros::NodeHandle pnh, ros_conv::Skil
       &obs_queue_);
   so.transport_hints = ros::TransportHints().tcpNoDelay();
   obs_sub_ = nh_.subscribe(so);
-  diag_ = std::make_unique<SkillDiagnostics>(nh_, pnh_.getNamespace(), lib_.names(),
-                                             cfg_.diagnostics_period,
-                                             [this] { return simConnected(); });
+  sim_ns_ = nh_.resolveName(cfg_.sim);
+  diag_ = std::make_unique<SkillDiagnostics>(
+      nh_, pnh_.getNamespace(), lib_.names(), cfg_.diagnostics_period,
+      [this] { return simConnected(); },
+      [this] { return std::string(findColocated() ? "co-located" : "topics"); });
   reset_client_ = nh_.serviceClient<mlps_msgs::ResetEnv>(cfg_.sim + "/reset");
   list_srv_ = pnh_.advertiseService("list_skills", &SkillServer::onList, this);
   reload_srv_ = pnh_.advertiseService("reload", &SkillServer::onReload, this);
@@ -306,9 +308,19 @@ void SkillServer::workerLoop() {
       if (applyStaged(&report)) ROS_INFO("skill_server: %s", report.c_str());
       obs_queue_.callAvailable();  // whatever arrived meanwhile
       inbox_.clear();
-      inprocess_sim_ = mlps_sim::InProcessSim::find(cmd_pub_.getTopic());
-      execute(std::move(p));
-      inprocess_sim_.reset();
+      const std::shared_ptr<mlps_sim::ColocatedSim> colocated = findColocated();
+      if (last_colocated_ != (colocated ? 1 : 0))
+        ROS_INFO("skill_server: stepping %s %s", cfg_.sim.c_str(),
+                 colocated ? "by function calls (co-located: a sim_node nodelet in this process)"
+                           : "through its topics");
+      last_colocated_ = colocated ? 1 : 0;
+      if (colocated) {
+        executeColocated(std::move(p), colocated);
+      } else {
+        inprocess_sim_ = mlps_sim::InProcessSim::find(cmd_pub_.getTopic());
+        execute(std::move(p));
+        inprocess_sim_.reset();
+      }
     }
     active_client_.clear();
     std::lock_guard<std::mutex> lock(mutex_);
@@ -352,34 +364,45 @@ void SkillServer::sendCommand(const std::vector<double>& action) {
     cmd_pub_.publish(c);
 }
 
+std::shared_ptr<mlps_sim::ColocatedSim> SkillServer::findColocated() const {
+  if (!cfg_.colocate || cfg_.runner.mode != "lockstep") return nullptr;
+  auto sim = mlps_sim::findColocatedSim(sim_ns_);
+  return sim && sim->lockstep() ? sim : nullptr;
+}
+
+void SkillServer::finishGoal(Pending& p, const SkillRun& run, const RunStatus& st, const Obs* last,
+                             Clock::time_point started) {
+  if (cfg_.runner.mode != "lockstep" && last)
+    sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
+  const auto result = ros_conv::toResultMsg(st, run.steps(), run.totalReturn(), last);
+  const std::string where = cfg_.action_ns + "/" + lib_.info(run.k()).name;
+  // One line per call would flood /rosout (an HPS agent or the soak makes tens of calls a
+  // second): the counts and the last call are on /diagnostics; ABORTED (sim_node lost) warns.
+  if (st.outcome == SkillOutcome::Aborted)
+    MLPS_WARN_THROTTLE_WALL(1.0, "skill_server: %s: %s: %s (return %.3f)", where.c_str(),
+                            toString(st.outcome), st.message.c_str(), run.totalReturn());
+  else
+    ROS_DEBUG("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
+              st.message.c_str(), run.totalReturn());
+  if (st.outcome == SkillOutcome::Succeeded)
+    p.gh.setSucceeded(result, st.message);
+  else if (st.outcome == SkillOutcome::Preempted)
+    p.gh.setCanceled(result, st.message);
+  else
+    p.gh.setAborted(result, st.message);
+  diag_->record(p.counted, st.outcome,
+                std::chrono::duration<double>(Clock::now() - started).count(), run.steps(),
+                st.message);
+}
+
 void SkillServer::execute(Pending p) {
   GoalHandle& gh = p.gh;
   Skill& skill = lib_.at(p.goal.k);
-  const std::string where = cfg_.action_ns + "/" + skill.info().name;
   const bool lockstep = cfg_.runner.mode == "lockstep";
   SkillRun run(skill, p.goal, cfg_.runner.feedback_every);
   const auto started = Clock::now();
   auto finish = [&](const RunStatus& st, const Obs* last) {
-    if (!lockstep && last)
-      sendCommand(std::vector<double>(run.action().size(), 0.0));  // hold still
-    const auto result = ros_conv::toResultMsg(st, run.steps(), run.totalReturn(), last);
-    // One line per call would flood /rosout (an HPS agent or the soak makes tens of calls a
-    // second): the counts and the last call are on /diagnostics; ABORTED (sim_node lost) warns.
-    if (st.outcome == SkillOutcome::Aborted)
-      MLPS_WARN_THROTTLE_WALL(1.0, "skill_server: %s: %s: %s (return %.3f)", where.c_str(),
-                              toString(st.outcome), st.message.c_str(), run.totalReturn());
-    else
-      ROS_DEBUG("skill_server: %s: %s: %s (return %.3f)", where.c_str(), toString(st.outcome),
-                st.message.c_str(), run.totalReturn());
-    if (st.outcome == SkillOutcome::Succeeded)
-      gh.setSucceeded(result, st.message);
-    else if (st.outcome == SkillOutcome::Preempted)
-      gh.setCanceled(result, st.message);
-    else
-      gh.setAborted(result, st.message);
-    diag_->record(p.counted, st.outcome,
-                  std::chrono::duration<double>(Clock::now() - started).count(), run.steps(),
-                  st.message);
+    finishGoal(p, run, st, last, started);
   };
 
   Obs::ConstPtr obs = waitForSim(cfg_.runner.sim_wait);
@@ -402,10 +425,8 @@ void SkillServer::execute(Pending p) {
   }
   if (obs->done && cfg_.runner.reset_if_done) {
     mlps_msgs::ResetEnv srv;
-    if (!reset_client_.call(srv) || !srv.response.success)
-      return finish(run.abort("the episode had ended and " + cfg_.sim +
-                              "/reset failed: " + srv.response.message),
-                    obs.get());
+    const std::string failed = resetSim(&srv);
+    if (!failed.empty()) return finish(run.abort(failed), obs.get());
     obs = boost::make_shared<Obs>(srv.response.observation);
     inbox_.clear();  // older than the reset's observation (its own copy may still come: skipped
                      // below)
@@ -474,6 +495,79 @@ void SkillServer::execute(Pending p) {
     }
   }
   finish(st, obs.get());
+}
+
+std::string SkillServer::resetSim(mlps_msgs::ResetEnv* srv) {
+  if (reset_client_.call(*srv) && srv->response.success) return "";
+  return "the episode had ended and " + cfg_.sim + "/reset failed: " + srv->response.message;
+}
+
+void SkillServer::executeColocated(Pending p, const std::weak_ptr<mlps_sim::ColocatedSim>& sim) {
+  SkillRun run(lib_.at(p.goal.k), p.goal, cfg_.runner.feedback_every);
+  const auto started = Clock::now();
+  mlps_sim::ColocatedState s;
+  mlps_sim::ObsLayout layout;
+  std::string frame, why;
+  bool have_state = false;
+  auto gone = [&] {
+    return run.abort("sim_node " + cfg_.sim + " went away (its nodelet was unloaded) during the " +
+                     "goal, after " + std::to_string(run.steps()) + " steps");
+  };
+  auto finish = [&](const RunStatus& st) {
+    if (auto link = sim.lock()) link->publish();  // where the call left the robot, for all
+    const Obs last = ros_conv::toObservationMsg(s, layout, frame);
+    finishGoal(p, run, st, have_state ? &last : nullptr, started);
+  };
+  auto link = sim.lock();
+  if (!link || !(have_state = link->state(&s, &layout, &frame))) return finish(gone());
+  if (s.result.done && cfg_.runner.reset_if_done) {
+    mlps_msgs::ResetEnv srv;
+    const std::string failed = resetSim(&srv);  // sim_node's own thread answers it
+    if (!failed.empty()) return finish(run.abort(failed));
+    if (!(have_state = link->state(&s, &layout, &frame))) return finish(gone());
+  }
+  try {
+    binding_.ensure(lib_, layout);
+  } catch (const std::exception& e) {
+    binding_.invalidate();
+    return finish(run.abort(std::string("the skills cannot read this observation: ") + e.what()));
+  }
+  link.reset();  // held per step only: an unload must not wait for the goal
+  RunStatus st = run.start(s.obs, s.result.done, s.result.reason);
+  mlps_msgs::ExecuteSkillFeedback fb;
+  while (!st.finished) {
+    obs_queue_.callAvailable();  // connection events (a client that went away); no wait
+    inbox_.clear();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (interrupt(run, &st)) break;
+    }
+    const std::uint64_t episode = s.episode;
+    const std::uint32_t step = s.step;
+    link = sim.lock();
+    const auto r = link ? link->step(run.action(), &s, &why) : mlps_sim::ColocatedSim::Step::Gone;
+    link.reset();
+    if (r == mlps_sim::ColocatedSim::Step::Gone) {
+      st = gone();
+    } else if (r == mlps_sim::ColocatedSim::Step::Refused) {
+      st = run.abort("sim_node " + cfg_.sim + " refused the command: " + why);
+    } else if (s.episode != episode || s.step != step + 1) {
+      // Someone reset it between two of our steps (its ~reset runs between them).
+      st = run.abort(
+          "sim_node started a new episode (or restarted) during the goal: expected episode " +
+          std::to_string(episode) + " step " + std::to_string(step + 1) + ", got episode " +
+          std::to_string(s.episode) + " step " + std::to_string(s.step));
+    } else {
+      st = run.observe(ros_conv::observedStep(s));
+      if (!st.finished && run.feedbackDue()) {
+        fb.step = static_cast<std::uint32_t>(run.steps());
+        fb.return_so_far = run.totalReturn();
+        fb.observation = ros_conv::toObservationMsg(s, layout, frame);
+        p.gh.publishFeedback(fb);
+      }
+    }
+  }
+  finish(st);
 }
 
 bool SkillServer::applyStaged(std::string* report) {

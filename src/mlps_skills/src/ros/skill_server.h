@@ -8,16 +8,22 @@
 // only the worker thread services. So the worker sees every observation in arrival order with
 // no hand-over between threads (the lockstep round trip is latency-bound), and a sim_node that
 // went away is forgotten before any later observation is looked at. Goals and cancels wake the
-// worker by posting to that queue. With sim_node as a nodelet in the same process
-// (src/mlps_bringup/launch/skills_inprocess.launch) the worker also runs the step that its command
-// causes, right after publishing it (mlps_sim/ros/inprocess_sim.h): a lockstep step then has no
-// thread hand-over.
+// worker by posting to that queue.
+//
+// Co-located sim: with sim_node as a nodelet in the same process (solve.launch,
+// skills_inprocess.launch) a lockstep goal steps it by a function call (mlps_sim/colocated_sim.h,
+// ~colocate: true), not by a command and an observation per step; sim_node publishes its topics
+// as usual (observations with /clock) and the call ends ABORTED if the sim nodelet is unloaded
+// under it. Otherwise (another process, realtime, ~colocate: false) the topics; with the sim in
+// this process the worker then still runs the step its command causes right after publishing it
+// (mlps_sim/ros/inprocess_sim.h): no thread hand-over.
 #pragma once
 
 #include <actionlib/server/action_server.h>
 #include <mlps_msgs/ExecuteSkillAction.h>
 #include <mlps_msgs/ListSkills.h>
 #include <mlps_msgs/Observation.h>
+#include <mlps_msgs/ResetEnv.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -32,6 +38,7 @@
 #include <thread>
 #include <vector>
 
+#include "mlps_sim/colocated_sim.h"
 #include "mlps_sim/ros/inprocess_sim.h"
 #include "mlps_skills/runtime/skill_runner.h"
 #include "skill_conversions.h"
@@ -82,7 +89,17 @@ class SkillServer {
   void onReloadTimer(const ros::WallTimerEvent&);
 
   void workerLoop();
-  void execute(Pending p);
+  void execute(Pending p);  // through sim_node's topics
+  // Through function calls of a sim_node nodelet in this process (held weakly: it may go).
+  void executeColocated(Pending p, const std::weak_ptr<mlps_sim::ColocatedSim>& sim);
+  // Calls <sim>/reset; "" on success, else the goal's abort message.
+  std::string resetSim(mlps_msgs::ResetEnv* srv);
+  // The co-located lockstep sim_node, if any (and ~colocate).
+  std::shared_ptr<mlps_sim::ColocatedSim> findColocated() const;
+  // Ends the goal with `st`: the result (final observation `last`, may be null), /diagnostics.
+  void finishGoal(Pending& p, const SkillRun& run, const RunStatus& st,
+                  const mlps_msgs::Observation* last,
+                  std::chrono::steady_clock::time_point started);
   // Applies staged artifacts; true if any. Caller holds run_mutex_.
   bool applyStaged(std::string* report);
   // Checks (force: stages unconditionally) the learned skills' artifacts; returns messages.
@@ -140,6 +157,8 @@ class SkillServer {
   std::shared_ptr<mlps_sim::InProcessSim> inprocess_sim_;
   ros::Subscriber obs_sub_;
   std::unique_ptr<SkillDiagnostics> diag_;  // /diagnostics: one status per skill
+  std::string sim_ns_;                      // cfg_.sim resolved: the co-located sim's key
+  int last_colocated_ = -1;                 // worker: the last goal's path (logged on change)
   ros::ServiceClient reset_client_;
   ros::ServiceServer list_srv_, reload_srv_;
   ros::WallTimer reload_timer_;

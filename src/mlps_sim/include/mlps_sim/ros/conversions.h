@@ -36,6 +36,9 @@ mlps_msgs::Observation toObservationMsg(const std::vector<double>& obs, const Ob
                                         const ObsInfo& info, const ros::Time& stamp,
                                         const std::string& frame_id);
 
+// Why `action` is not a valid command ("" if it is): a wrong length (naming the expected one) or
+// the first NaN/Inf (naming its index).
+std::string actionError(const std::vector<double>& action, int action_dim);
 // The command's action, or nullopt with `error` naming the expected length (wrong length) or
 // the offending index (NaN/Inf).
 std::optional<std::vector<double>> commandToAction(const mlps_msgs::Command& cmd, int action_dim,
