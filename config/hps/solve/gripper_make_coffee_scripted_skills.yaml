@@ -12,7 +12,8 @@ skills:
   - {name: reach, kind: scripted, controller: coffee_reach, duration: 500}
   - {name: pull, kind: scripted, controller: coffee_pull, duration: 500}
 mode: lockstep
-feedback_every: 10
+feedback_every: 50        # steps between feedback messages: each costs a wake-up of every client (in lockstep
+                          # 10 steps take well under a ms; src/mlps_skills/README.md, "Cost of a call")
 clip_z: true
 sim_wait: 10.0            # generous: a loaded 2-core machine
 step_timeout: 5.0

@@ -11,7 +11,8 @@ skills:
   - {name: gather, kind: learned, artifact: ../../artifacts/point/gather, duration: 250}
   - {name: box, kind: learned, artifact: ../../artifacts/point/box, duration: 300}
 mode: lockstep
-feedback_every: 10
+feedback_every: 50        # steps between feedback messages: each costs a wake-up of every client (in lockstep
+                          # 10 steps take well under a ms; src/mlps_skills/README.md, "Cost of a call")
 clip_z: true
 sim_wait: 10.0            # generous: a loaded 2-core machine
 step_timeout: 5.0

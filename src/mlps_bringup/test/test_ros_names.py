@@ -13,7 +13,7 @@ import rostest
 
 STARTUP = 150.0
 SEGMENT = re.compile(r"^[a-z][a-z0-9_]*$")
-NODES = ("/sim", "/skill_server", "/hps_node")
+NODES = ("/skills_manager", "/sim", "/skill_server", "/hps_node")  # the manager: solve.launch colocate
 # ROS's own: roslaunch's bookkeeping, the master's and the shared sim-time switch.
 GLOBAL_PARAMS = ("/use_sim_time", "/run_id", "/rosdistro", "/rosversion")
 ROS_OWN = ("/rosout", "/rosout_agg", "/clock", "/tf", "/diagnostics")

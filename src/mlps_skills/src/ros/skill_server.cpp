@@ -502,6 +502,23 @@ std::string SkillServer::resetSim(mlps_msgs::ResetEnv* srv) {
   return "the episode had ended and " + cfg_.sim + "/reset failed: " + srv->response.message;
 }
 
+mlps_sim::ColocatedSim::Step SkillServer::stepColocated(
+    const std::weak_ptr<mlps_sim::ColocatedSim>& sim, const std::vector<double>& action,
+    mlps_sim::ColocatedState* s, std::string* why) {
+  // As over the topics, where sim_node drops a command it refuses (paused, say) and the goal
+  // waits step_timeout for an observation: a refused step is retried until then (a pause may
+  // end), and a cancel still ends the goal meanwhile.
+  const auto deadline = after(cfg_.runner.step_timeout);
+  while (true) {
+    auto link = sim.lock();  // held for the step only: an unload must not wait for the goal
+    const auto r = link ? link->step(action, s, why) : mlps_sim::ColocatedSim::Step::Gone;
+    if (r != mlps_sim::ColocatedSim::Step::Refused || Clock::now() >= deadline || preempted())
+      return r;
+    link.reset();
+    obs_queue_.callAvailable(ros::WallDuration(0.01));  // connection events, wake-ups
+  }
+}
+
 void SkillServer::executeColocated(Pending p, const std::weak_ptr<mlps_sim::ColocatedSim>& sim) {
   SkillRun run(lib_.at(p.goal.k), p.goal, cfg_.runner.feedback_every);
   const auto started = Clock::now();
@@ -544,13 +561,13 @@ void SkillServer::executeColocated(Pending p, const std::weak_ptr<mlps_sim::Colo
     }
     const std::uint64_t episode = s.episode;
     const std::uint32_t step = s.step;
-    link = sim.lock();
-    const auto r = link ? link->step(run.action(), &s, &why) : mlps_sim::ColocatedSim::Step::Gone;
-    link.reset();
+    const auto r = stepColocated(sim, run.action(), &s, &why);
     if (r == mlps_sim::ColocatedSim::Step::Gone) {
       st = gone();
     } else if (r == mlps_sim::ColocatedSim::Step::Refused) {
-      st = run.abort("sim_node " + cfg_.sim + " refused the command: " + why);
+      if (preempted()) continue;  // ends PREEMPTED above
+      st = run.abort("sim_node " + cfg_.sim + " refused the command for " +
+                     std::to_string(cfg_.runner.step_timeout) + " s (step_timeout): " + why);
     } else if (s.episode != episode || s.step != step + 1) {
       // Someone reset it between two of our steps (its ~reset runs between them).
       st = run.abort(

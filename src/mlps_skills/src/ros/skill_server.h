@@ -94,6 +94,10 @@ class SkillServer {
   void executeColocated(Pending p, const std::weak_ptr<mlps_sim::ColocatedSim>& sim);
   // Calls <sim>/reset; "" on success, else the goal's abort message.
   std::string resetSim(mlps_msgs::ResetEnv* srv);
+  // One step of the co-located sim; a refused one is retried for step_timeout.
+  mlps_sim::ColocatedSim::Step stepColocated(const std::weak_ptr<mlps_sim::ColocatedSim>& sim,
+                                             const std::vector<double>& action,
+                                             mlps_sim::ColocatedState* s, std::string* why);
   // The co-located lockstep sim_node, if any (and ~colocate).
   std::shared_ptr<mlps_sim::ColocatedSim> findColocated() const;
   // Ends the goal with `st`: the result (final observation `last`, may be null), /diagnostics.
