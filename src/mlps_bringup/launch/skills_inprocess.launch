@@ -5,9 +5,10 @@
      (mlps_sim/colocated_sim.h) and steps it by a function call, with no message per step
      (/diagnostics "sim link: co-located"; ~colocate:=false on skill_server: the topics). sim_node
      still publishes its topics: /clock every clock_period s of sim time (0: every step), the
-     observation and tf with it, at every episode end and where each call ends. A 300-step call
-     then costs about as much as the same steps in-process (bench/skills_ros.sh, numbers in
-     src/mlps_skills/README.md). Peers in other processes (clients, hps_node, rosbag, rviz)
+     observation and tf with it, at most 20 times a wall second, at every episode end and where
+     each call ends. A 300-step call of solve.launch then takes 1.8-3.7x the same steps
+     in-process on the loaded 2-core machine, against 16-43x as two processes
+     (bench/skills_ros.sh, numbers in src/mlps_skills/README.md). Peers in other processes (clients, hps_node, rosbag, rviz)
      connect over TCP as before; a collector or a second skill_server elsewhere drives the same
      sim over its command topic.
      /clock: in lockstep every /clock message wakes every node on sim time (clients and rosout

@@ -9,8 +9,9 @@
      trained over them (artifacts/hps/point_course_10b3c_one_coin_learned_epsgreedy_h20_g90).
      The graph: by default (colocate:=true) sim and skill_server are nodelets in one nodelet
      manager (skills_manager, launch/skills_inprocess.launch): skill_server steps the sim by a
-     function call, so a skill call costs about what its steps cost in-process, and hps_node (its
-     own process) pays one ROS round trip per skill call. Their names, parameters, topics and
+     function call (no message per step; a 300-step call takes about twice its steps in-process
+     on the loaded 2-core machine), and hps_node (its own process) pays one ROS round trip per
+     skill call. Their names, parameters, topics and
      services are those of the separate nodes; colocate:=false runs sim_node and skill_server as
      two processes instead (a lockstep ROS round trip per step). A crash of the manager's process
      ends the launch (skill_server is in it); the sim alone is loaded again if its loader exits
