@@ -18,7 +18,7 @@
 # TESTS=all runs every test instead (`catkin build --catkin-make-args run_tests`, `colcon test`:
 # the rostests too). catkin_make and catkin_make_isolated ignore TESTS (`make test` runs
 # catkin_make's tests).
-# Not part of `make test`: each tool builds the whole workspace again, 15-40 min of one core on
+# Not part of `make test`: each tool builds the whole workspace again, more than an hour on
 # the loaded 2-core machine even with ccache (docs/install.md), the demo ~15 s, the gtests ~3 min.
 # Prints one line per tool and closes with `build tools: N passed, M failed`; exits non-zero when
 # any failed. KEEP=1 keeps the workspaces; WORKDIR=DIR builds in DIR/TOOL instead of a fresh
@@ -82,12 +82,17 @@ run_tests() {  # run_tests TOOL: the tests through the tool's own command, then 
   esac
 }
 
-# tests_summary LOG: "N tests, E errors, F failures, S skipped" from the tool's summary line;
-# fails when the line is missing, nothing ran, or any test errored or failed.
+# tests_summary LOG BUILD_DIR: the tool's summary line ("N tests, E errors, F failures, S
+# skipped"; catkin_test_results counts each gtest case twice, colcon test-result adds one per
+# ctest test) and the gtest cases in BUILD_DIR's gtest-*.xml; fails when the line is missing,
+# nothing ran, or any test errored or failed.
 tests_summary() {
-  local line
+  local line files cases
   line=$(grep -E '^Summary: [0-9]+ tests' "$1" | tail -n 1) || return 1
-  echo "${line#Summary: }"
+  files=$(find "$2" -name 'gtest-*.xml' -path '*test_results*' | sort -u)
+  cases=$(xargs -r grep -ho '<testsuites tests="[0-9]*"' <<< "$files" | grep -o '[0-9]*' |
+          awk '{n += $1} END {print n + 0}')
+  echo "${line#Summary: } ($cases gtest cases in $(grep -c . <<< "$files") gtest binaries)"
   awk '{exit !($2 > 0 && $4 == 0 && $6 == 0)}' <<< "${line//,/}"
 }
 
@@ -127,7 +132,7 @@ for tool in "${tools[@]}"; do
     start=$(date +%s)
     (cd "$ws" && renice -n 5 "$BASHPID" > /dev/null && run_tests "$tool") > "$tmp/$tool.test.log" 2>&1
     rc=$?
-    summary=$(tests_summary "$tmp/$tool.test.log")
+    summary=$(tests_summary "$tmp/$tool.test.log" "$ws/build")
     src=$?
     result+="; tests (TESTS=$tests) in $(($(date +%s) - start)) s: ${summary:-no summary}"
     if [ $rc -ne 0 ] || [ $src -ne 0 ]; then
