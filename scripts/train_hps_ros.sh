@@ -10,19 +10,26 @@
 # episode and no update: <OUT>/init). Not the same as in-process: hps_node explores with its
 # policy from the start (hps_train acts uniformly for train.start_steps) and acts with a policy up
 # to ARTIFACT_EVERY transitions old.
-# Usage: [EXPERIMENT=config/hps/point_2b/learned.yaml] [STEPS=3000] [ARTIFACT_EVERY=50]
+# Usage: [EXPERIMENT=config/hps/point_2b/learned.yaml] [SEED=S] [STEPS=3000] [ARTIFACT_EVERY=50]
 #        [INPROCESS=0] scripts/train_hps_ros.sh OUT_DIR
+#   SEED: the experiment's seed for every part (an overlay OUT_DIR/experiment.yaml); default its own
 #   OUT_DIR/artifact           the policy (trainer's last write, at STEPS transitions)
 #   OUT_DIR/eval20.txt, eval100_seed777.txt   hps_eval of it: 20 episodes, 100 of seed 777
 #   OUT_DIR/inprocess/         hps_train of the same experiment, seed and steps, and its evals
 #   OUT_DIR/wall.txt           wall s of each; OUT_DIR/launch.log, ros_log/, driver.log
 set -euo pipefail
-[ $# -eq 1 ] || { sed -n '2,20p' "$0" >&2; exit 2; }
+[ $# -eq 1 ] || { sed -n '2,21p' "$0" >&2; exit 2; }
 cd "$(dirname "$0")/.."
 source scripts/lib/compute_env.sh
 OUT=$(realpath -m "$1")
 EXPERIMENT=$(realpath "${EXPERIMENT:-config/hps/point_2b/learned.yaml}")
 STEPS=${STEPS:-3000} EVERY=${ARTIFACT_EVERY:-50}
+if [ -n "${SEED:-}" ]; then  # the trainer node reads a file: an overlay that sets the seed
+  mkdir -p "$OUT"
+  printf 'base: %s\nseed: %s\n' "$EXPERIMENT" "$SEED" > "$OUT/experiment.yaml"
+  COURSE_DIR=$(basename "$(dirname "$EXPERIMENT")")
+  EXPERIMENT=$OUT/experiment.yaml
+fi
 [ -f devel/setup.bash ] || { echo "build first (make build): devel/setup.bash missing" >&2; exit 1; }
 set +u; source devel/setup.bash; set -u  # ROS's setup scripts read unset variables
 BIN=devel/lib/mlps_hps
@@ -35,7 +42,7 @@ evaluate() {  # ARTIFACT_DIR PREFIX
     > "$2eval100_seed777.txt"
 }
 # The sim and skill configs of the experiment's course (only the 2-barrier one so far).
-case "$(basename "$(dirname "$EXPERIMENT")")" in
+case "${COURSE_DIR:-$(basename "$(dirname "$EXPERIMENT")")}" in
   point_2b) SIM=config/hps/solve/point_course_2b_sim.yaml MAXD=4 ;;
   *) echo "train_hps_ros: no sim config for $EXPERIMENT (known: config/hps/point_2b/*)" >&2; exit 2 ;;
 esac
