@@ -32,6 +32,7 @@ const std::map<std::string, std::string> kExperimentOf = {
     {"point_course_15b4c_one_coin_learned_epsgreedy_h30_g90_idle5_box500_fkl_one_coin_gentle",
      "point_15b4c_one_coin_gentle/base.yaml"},
     {"point_course_2b_learned", "point_2b/learned.yaml"},
+    {"point_course_2b_learned_ros", "point_2b/learned.yaml"},  // through the ROS path
 };
 
 std::vector<fs::path> shippedArtifacts() {
@@ -45,7 +46,7 @@ std::vector<fs::path> shippedArtifacts() {
 TEST(ShippedHpsArtifacts, MatchTheirExperimentAndSolveTheirCourse) {
   torch::set_num_threads(1);
   const std::vector<fs::path> dirs = shippedArtifacts();
-  ASSERT_GE(dirs.size(), 6u);
+  ASSERT_GE(dirs.size(), 7u);
   for (const fs::path& dir : dirs) {
     const std::string name = dir.filename().string();
     SCOPED_TRACE(name);
