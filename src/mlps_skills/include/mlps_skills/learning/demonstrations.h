@@ -29,8 +29,8 @@ struct DemonstrationConfig {
   std::vector<int> task_params;
   YAML::Node controller;  // a scripted skill entry: {name, kind: scripted, controller, ...}
   // Behaviour cloning on the demonstrations (Nair et al. 2018, with TD3+BC's scale): the actor
-  // loss gains bc_weight * max(1, mean|Q|) * ||mean action - demo action||^2 over a demonstration batch
-  // per task, only where Q(s, a_demo) > Q(s, mean action) when q_filter (Nair's Q filter: the
+  // loss gains bc_weight * max(1, mean|Q|) * ||mean action - demo action||^2 over a demonstration
+  // batch per task, only where Q(s, a_demo) > Q(s, mean action) when q_filter (Nair's Q filter: the
   // clone gives way where the policy already does better). 0: the demonstrations only seed the
   // replay.
   double bc_weight = 0.0;
