@@ -60,7 +60,7 @@ Episode demonstrate(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std:
   std::vector<double> z;
   for (int i : c.task_params) z.push_back(params.at(i));
   demonstrator.begin(z);
-  std::vector<float> cur;
+  std::vector<float> cur, next;
   selectObservation(env.observation(), obs_select, cur);
   e.obs_dim = static_cast<int>(cur.size());
   e.act_dim = env.actionDim();
@@ -75,13 +75,9 @@ Episode demonstrate(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std:
       act[i] = action_scale * a[i];
     }
     mlps_sim::StepResult r = env.step(act);
-    e.obs.insert(e.obs.end(), cur.begin(), cur.end());
-    e.action.insert(e.action.end(), a.begin(), a.end());
-    e.reward.push_back(static_cast<float>(r.reward));
-    selectObservation(env.observation(), obs_select, cur);
-    e.next_obs.insert(e.next_obs.end(), cur.begin(), cur.end());
-    e.terminal.push_back(r.done && !r.truncated ? 1.0f : 0.0f);
-    recordStep(e, r);
+    selectObservation(env.observation(), obs_select, next);
+    recordTransition(e, cur, a.data(), r, next);
+    cur.swap(next);
     if (r.done) break;
   }
   if (e.reason.empty()) e.reason = "cut";

@@ -20,7 +20,7 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
   const std::vector<double>& o0 = env.reset(params, seed);
   e.obs_dim =
       obs_select.empty() ? static_cast<int>(o0.size()) : static_cast<int>(obs_select.size());
-  std::vector<float> cur;
+  std::vector<float> cur, next;
   selectObservation(o0, obs_select, cur);
   e.act_dim = env.actionDim();
   const int limit = std::min(max_steps, env.horizon());
@@ -33,18 +33,23 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
     const Eigen::VectorXf& a = policy.act(ov, zv, deterministic, rng);
     for (int i = 0; i < e.act_dim; ++i) act[i] = policy.actionScale() * a[i];
     mlps_sim::StepResult r = env.step(act);
-    const std::vector<double>& o = env.observation();
-    e.obs.insert(e.obs.end(), cur.begin(), cur.end());
-    e.action.insert(e.action.end(), a.data(), a.data() + e.act_dim);
-    e.reward.push_back(static_cast<float>(r.reward));
-    selectObservation(o, obs_select, cur);
-    e.next_obs.insert(e.next_obs.end(), cur.begin(), cur.end());
-    e.terminal.push_back(r.done && !r.truncated ? 1.0f : 0.0f);
-    recordStep(e, r);
+    selectObservation(env.observation(), obs_select, next);
+    recordTransition(e, cur, a.data(), r, next);
+    cur.swap(next);
     if (r.done) break;
   }
   if (e.reason.empty()) e.reason = "cut";
   return e;
+}
+
+void recordTransition(Episode& e, const std::vector<float>& obs, const float* action,
+                      const mlps_sim::StepResult& r, const std::vector<float>& next_obs) {
+  e.obs.insert(e.obs.end(), obs.begin(), obs.end());
+  e.action.insert(e.action.end(), action, action + e.act_dim);
+  e.reward.push_back(static_cast<float>(r.reward));
+  e.next_obs.insert(e.next_obs.end(), next_obs.begin(), next_obs.end());
+  e.terminal.push_back(r.done && !r.truncated ? 1.0f : 0.0f);
+  recordStep(e, r);
 }
 
 void recordStep(Episode& e, const mlps_sim::StepResult& r) {

@@ -34,6 +34,9 @@ Episode rollout(mlps_sim::Env& env, const mlps_sim::TaskParams& params, std::uin
 
 // Books one step's outcome into e (return, success at any step and at the last step, end).
 void recordStep(Episode& e, const mlps_sim::StepResult& r);
+// Appends the transition (obs, action, r, next_obs) to e's rows and books r (recordStep).
+void recordTransition(Episode& e, const std::vector<float>& obs, const float* action,
+                      const mlps_sim::StepResult& r, const std::vector<float>& next_obs);
 
 // out = o[idx] as floats (idx empty: all of o).
 void selectObservation(const std::vector<double>& o, const std::vector<int>& idx,
