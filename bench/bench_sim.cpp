@@ -127,9 +127,15 @@ double run(const BenchCase& c) {
 
 }  // namespace
 
-int main() {
+// bench_sim [LABEL...]: only the named cases (for a profiler); the ratios need all of them.
+int main(int argc, char** argv) {
+  const std::vector<std::string> only(argv + 1, argv + argc);
   std::map<std::string, double> step_time;
-  for (const auto& c : kCases) step_time[c.label] = run(c);
+  for (const auto& c : kCases) {
+    if (only.empty() || std::find(only.begin(), only.end(), c.label) != only.end())
+      step_time[c.label] = run(c);
+  }
+  if (!only.empty()) return 0;
   // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
   std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
               step_time["ant_course"] / step_time["ant_plane"]);

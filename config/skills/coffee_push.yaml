@@ -25,6 +25,10 @@ mlps:
   latent_dim: 4
   encoder_dims: [hand]    # gripper xyz
   dtw_dims: [hand]
+  # Not the paper's: the input normalisers floor each std at 2 cm instead of 1 m, the
+  # table-top scale (coffee_skills.md, "Input scaling"); the coffee runs so far passed it
+  # as --set obs_std_floor=0.02.
+  obs_std_floor: 0.02
 
 profiles:
   # A two-core budget (named as such, not the paper's): smaller networks, 20 training tasks,

@@ -23,15 +23,22 @@ namespace fs = std::filesystem;
 namespace mlps_skills {
 namespace {
 
-std::vector<fs::path> shippedArtifacts() {
+// The robots whose skills ship (artifacts/<robot>/), and the prefix of their training configs in
+// config/skills/ (<prefix><skill name>.yaml).
+const std::vector<std::pair<std::string, std::string>> kShippedRobots = {{"point", "point_"},
+                                                                         {"gripper", "coffee_"}};
+
+std::vector<fs::path> shippedArtifacts(const std::string& robot) {
   std::vector<fs::path> out;
-  const fs::path dir = test::kRepoRoot / "artifacts" / "point";
+  const fs::path dir = test::kRepoRoot / "artifacts" / robot;
   if (!fs::is_directory(dir)) return out;
   for (const auto& e : fs::directory_iterator(dir))
     if (fs::exists(e.path() / "skill.yaml")) out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }
+
+std::vector<fs::path> shippedArtifacts() { return shippedArtifacts("point"); }
 
 TEST(ShippedArtifacts, EveryPointSkillOfThePaperIsShipped) {
   std::vector<std::string> names;
@@ -56,62 +63,68 @@ TEST(ShippedArtifacts, TheWholeDirectoryIsRefusedNamingFoldersAndTheReadmeOrderS
 }
 
 TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
-  for (const fs::path& dir : shippedArtifacts()) {
-    SCOPED_TRACE(dir.string());
-    const Artifact a = loadArtifact(dir.string());
-    const fs::path cfg_file =
-        test::kRepoRoot / "config" / "skills" / ("point_" + a.meta.name + ".yaml");
-    ASSERT_TRUE(fs::exists(cfg_file)) << cfg_file;
-    const SkillTrainConfig cfg = readSkillTrainConfig(cfg_file.string(), "fast");
-    EXPECT_EQ(a.meta.robot, cfg.robot);
-    EXPECT_EQ(a.meta.family, cfg.family);
-    EXPECT_EQ(a.meta.z_dim, cfg.mlps.latent_dim);
-    EXPECT_EQ(a.meta.kind, cfg.mlps.latent_dim > 0 ? "parameterized" : "discrete");
-    if (!cfg.mlps.policy_dims.empty()) {
-      EXPECT_EQ(a.meta.policy_inputs, cfg.mlps.policy_dims);
-    }
-    // The course's HPS calls these skills at every barrier: none may read the course-wide
-    // entries, whose values grow along a course and are never seen in single-family training.
-    for (const char* course_wide : {"y_course", "barriers"}) {
-      EXPECT_EQ(std::count(a.meta.policy_inputs.begin(), a.meta.policy_inputs.end(), course_wide),
-                0)
-          << course_wide;
-    }
-    if (cfg.mlps.latent_dim > 0) {
-      EXPECT_EQ(a.meta.encoder_inputs, cfg.mlps.encoder_dims);
-      // OPML artifacts are the same config without the smoothness loss.
-      const bool opml = dir.filename().string().find("_opml") != std::string::npos;
-      ASSERT_TRUE(a.meta.hyperparameters["beta"]) << "beta not recorded";
-      EXPECT_EQ(a.meta.hyperparameters["beta"].as<double>() == 0.0, opml || cfg.mlps.beta == 0.0);
-    }
-    // The env-side action scale in the weights is the one the training ran with.
-    const YAML::Node scale = a.meta.hyperparameters["action_scale"];
-    EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(a.weights).actionScale(),
-                    scale ? scale.as<float>() : 1.0f);
-    EXPECT_FALSE(a.meta.provenance.git_commit.empty());
-    EXPECT_EQ(a.meta.provenance.metrics.count("meta_test_success"), 1u);
+  int checked = 0;
+  for (const auto& [robot, prefix] : kShippedRobots) {
+    for (const fs::path& dir : shippedArtifacts(robot)) {
+      SCOPED_TRACE(dir.string());
+      ++checked;
+      const Artifact a = loadArtifact(dir.string());
+      EXPECT_EQ(a.meta.robot, robot);
+      const fs::path cfg_file =
+          test::kRepoRoot / "config" / "skills" / (prefix + a.meta.name + ".yaml");
+      ASSERT_TRUE(fs::exists(cfg_file)) << cfg_file;
+      const SkillTrainConfig cfg = readSkillTrainConfig(cfg_file.string(), "fast");
+      EXPECT_EQ(a.meta.robot, cfg.robot);
+      EXPECT_EQ(a.meta.family, cfg.family);
+      EXPECT_EQ(a.meta.z_dim, cfg.mlps.latent_dim);
+      EXPECT_EQ(a.meta.kind, cfg.mlps.latent_dim > 0 ? "parameterized" : "discrete");
+      if (!cfg.mlps.policy_dims.empty()) {
+        EXPECT_EQ(a.meta.policy_inputs, cfg.mlps.policy_dims);
+      }
+      // The course's HPS calls these skills at every barrier: none may read the course-wide
+      // entries, whose values grow along a course and are never seen in single-family training.
+      for (const char* course_wide : {"y_course", "barriers"}) {
+        EXPECT_EQ(std::count(a.meta.policy_inputs.begin(), a.meta.policy_inputs.end(), course_wide),
+                  0)
+            << course_wide;
+      }
+      if (cfg.mlps.latent_dim > 0) {
+        EXPECT_EQ(a.meta.encoder_inputs, cfg.mlps.encoder_dims);
+        // OPML artifacts are the same config without the smoothness loss.
+        const bool opml = dir.filename().string().find("_opml") != std::string::npos;
+        ASSERT_TRUE(a.meta.hyperparameters["beta"]) << "beta not recorded";
+        EXPECT_EQ(a.meta.hyperparameters["beta"].as<double>() == 0.0, opml || cfg.mlps.beta == 0.0);
+      }
+      // The env-side action scale in the weights is the one the training ran with.
+      const YAML::Node scale = a.meta.hyperparameters["action_scale"];
+      EXPECT_FLOAT_EQ(EigenTanhGaussianPolicy(a.weights).actionScale(),
+                      scale ? scale.as<float>() : 1.0f);
+      EXPECT_FALSE(a.meta.provenance.git_commit.empty());
+      EXPECT_EQ(a.meta.provenance.metrics.count("meta_test_success"), 1u);
 
-    auto env = mlps_sim::makeEnv(cfg.robot, mlps_sim::ConfigReader(cfg.robot_config, "robot"),
-                                 cfg.family, mlps_sim::ConfigReader(cfg.family_config, "family"));
-    mlps_sim::Rng rng(1);
-    const std::vector<double> obs = env->reset(env->family().sample(rng), 1);
-    EXPECT_EQ(a.meta.layout(), env->layout());
-    EXPECT_EQ(a.meta.action_dim, env->actionDim());
+      auto env = mlps_sim::makeEnv(cfg.robot, mlps_sim::ConfigReader(cfg.robot_config, "robot"),
+                                   cfg.family, mlps_sim::ConfigReader(cfg.family_config, "family"));
+      mlps_sim::Rng rng(1);
+      const std::vector<double> obs = env->reset(env->family().sample(rng), 1);
+      EXPECT_EQ(a.meta.layout(), env->layout());
+      EXPECT_EQ(a.meta.action_dim, env->actionDim());
 
-    LearnedSkillConfig lc;
-    lc.artifact = dir.string();
-    LearnedSkill skill(lc);
-    skill.bind(env->layout());
-    std::vector<double> z(static_cast<size_t>(a.meta.z_dim));
-    for (int k = 0; k < a.meta.z_dim; ++k) {
-      z[k] = 0.5 * (a.meta.bounds.lower[k] + a.meta.bounds.upper[k]);
+      LearnedSkillConfig lc;
+      lc.artifact = dir.string();
+      LearnedSkill skill(lc);
+      skill.bind(env->layout());
+      std::vector<double> z(static_cast<size_t>(a.meta.z_dim));
+      for (int k = 0; k < a.meta.z_dim; ++k) {
+        z[k] = 0.5 * (a.meta.bounds.lower[k] + a.meta.bounds.upper[k]);
+      }
+      skill.begin(z);
+      std::vector<double> action;
+      skill.act(obs, action);
+      ASSERT_EQ(static_cast<int>(action.size()), env->actionDim());
+      for (double v : action) EXPECT_TRUE(std::isfinite(v) && std::abs(v) <= 1.0) << v;
     }
-    skill.begin(z);
-    std::vector<double> action;
-    skill.act(obs, action);
-    ASSERT_EQ(static_cast<int>(action.size()), env->actionDim());
-    for (double v : action) EXPECT_TRUE(std::isfinite(v) && std::abs(v) <= 1.0) << v;
   }
+  EXPECT_GE(checked, 12);
 }
 
 // The paper's embedding claim as a check on a shipped skill: the posterior mean that the encoder
@@ -188,6 +201,39 @@ TEST(ShippedArtifacts, BoxGentleCrossesTheGapAtThreeQuartersForce) {
   }
   std::printf("[ box ] shipped box_gentle: %d of %d episodes cross the gap\n", successes, episodes);
   EXPECT_GE(successes, 36) << "box_gentle success below 0.9";
+}
+
+// The coffee skills (artifacts/gripper/, shipped by scripts/ship_skill.py): each records its
+// held-out evaluation (`mlps_eval --tasks 100 --seed 2`, at least 0.9: the target) and
+// its training wall time, and still solves unseen tasks by mlps_eval's protocol here (10 tasks of
+// another seed; at least 8, so one unlucky task does not fail it).
+TEST(ShippedArtifacts, CoffeeSkillsRecordTheirHeldOutEvaluationAndSolveUnseenTasks) {
+  for (const fs::path& dir : shippedArtifacts("gripper")) {
+    SCOPED_TRACE(dir.string());
+    const Artifact a = loadArtifact(dir.string());
+    const auto& metrics = a.meta.provenance.metrics;
+    ASSERT_EQ(metrics.count("heldout_success"), 1u) << "not shipped by scripts/ship_skill.py";
+    EXPECT_GE(metrics.at("heldout_tasks"), 100);
+    EXPECT_GE(metrics.at("heldout_success"), 0.9);
+    EXPECT_GT(metrics.count("wall_seconds") ? metrics.at("wall_seconds") : 0.0, 0.0);
+    EXPECT_EQ(a.meta.provenance.blas_core, "Haswell");
+
+    auto env = makeArtifactEnv(a.meta);
+    MlpsConfig m = artifactMlpsConfig(a.meta);
+    m.meta_test.tasks = 10;
+    EigenTanhGaussianPolicy policy(a.weights);
+    const ArtifactEncoder enc = loadArtifactEncoder(a);
+    const std::uint64_t seed = 12345;  // mlps_eval's default, not the shipping evaluation's 2
+    mlps_sim::Rng rng(seed);
+    std::vector<mlps_sim::TaskParams> tasks;
+    for (int i = 0; i < m.meta_test.tasks; ++i) tasks.push_back(env->family().sample(rng));
+    const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks,
+                                      seed, a.meta.policyIndices());
+    std::printf("[ coffee ] shipped %s: success %.2f on %d unseen tasks (shipped: %.3f on %g)\n",
+                dir.filename().c_str(), r.success_rate, m.meta_test.tasks,
+                metrics.at("heldout_success"), metrics.at("heldout_tasks"));
+    EXPECT_GE(r.success_rate, 0.8);
+  }
 }
 
 }  // namespace

@@ -100,6 +100,24 @@ TEST(TrainRun, KeepsTheBestPeriodicMetaTestAsSkillBestAndAResumeKeepsTheSameOne)
   ASSERT_TRUE(runTraining(cfg, resumed).completed);
   const Artifact again = loadArtifact((root / "resumed" / "skill_best").string());
   EXPECT_EQ(metric(again, "iteration"), metric(best, "iteration"));
+  // The wall time in the provenance spans every session of the run: the final skill's is the sum
+  // of the `seconds` column (column 20), the iterations before the kill included.
+  double csv_seconds = 0;
+  {
+    std::ifstream in(root / "resumed" / "metrics.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string c;
+      for (int i = 0; i < 20; ++i) std::getline(ss, c, ',');
+      csv_seconds += std::stod(c);
+    }
+  }
+  const Artifact final_skill = loadArtifact((root / "resumed" / "skill").string());
+  EXPECT_GT(csv_seconds, 0.0);
+  EXPECT_NEAR(metric(final_skill, "wall_seconds"), csv_seconds, 1e-3 * csv_seconds);
+  EXPECT_GT(metric(again, "wall_seconds"), 0.0);
   for (const auto& name : best.weights.names())
     EXPECT_EQ(again.weights.get(name).data, best.weights.get(name).data) << "tensor " << name;
 

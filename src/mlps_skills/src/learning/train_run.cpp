@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -41,6 +42,29 @@ void truncateCsv(const std::string& path, long rows) {
   std::ofstream out(path, std::ios::trunc);
   if (lines.empty()) lines.push_back(kCsvHeader);
   for (const auto& s : lines) out << s << "\n";
+}
+
+// The run's training wall time so far: the `seconds` column of metrics.csv, which a resumed run
+// keeps for the iterations before the resume, so the sum spans every session of the run.
+double csvWallSeconds(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, cell;
+  if (!std::getline(in, line)) return 0.0;
+  int column = -1;
+  std::istringstream header(line);
+  for (int i = 0; std::getline(header, cell, ','); ++i)
+    if (cell == "seconds") column = i;
+  double total = 0.0;
+  while (column >= 0 && std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int i = 0; std::getline(row, cell, ','); ++i) {
+      if (i == column) {
+        total += std::strtod(cell.c_str(), nullptr);
+        break;
+      }
+    }
+  }
+  return total;
 }
 
 std::string progressText(const IterationMetrics& im, int total, double elapsed, int done_here,
@@ -224,7 +248,8 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
                             {{"meta_test_success", r.success_rate},
                              {"meta_test_return", r.mean_return},
                              {"meta_test_tasks", static_cast<double>(test_tasks.size())},
-                             {"iteration", static_cast<double>(im.iteration)}},
+                             {"iteration", static_cast<double>(im.iteration)},
+                             {"wall_seconds", csvWallSeconds(csv) + im.seconds}},
                             best_dir);
         best = {true, r.success_rate, r.mean_return};
       }
@@ -264,7 +289,8 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   saveTrainerArtifact(trainer, b,
                       {{"meta_test_success", res.meta_test_success},
                        {"meta_test_return", res.meta_test_return},
-                       {"iteration", static_cast<double>(trainer.iteration())}},
+                       {"iteration", static_cast<double>(trainer.iteration())},
+                       {"wall_seconds", csvWallSeconds(csv)}},
                       opt.out_dir + "/skill");
   return res;
 }
