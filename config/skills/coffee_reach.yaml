@@ -34,3 +34,15 @@ profiles:
     initial_steps: 1000
     replay_capacity: 50000
     meta_test: {tasks: 10, every: 10}
+  # Not the paper's: 8 scripted reaches (from above, fingers open) in the RL replay, cloned by
+  # the actor (mlps.demonstrations in point_goal.yaml), over the fast profile:
+  # `--profile fast+demos`. Why: without them the policy settles beside the mug at table height,
+  # 5.5 cm from its centre, where the reward is nearly flat (coffee_skills.md, "Reach and return").
+  demos:
+    demonstrations:
+      episodes: 8
+      action_noise: 0.05
+      task_params: []
+      bc_weight: 0.4
+      q_filter: false
+      controller: {name: reach_demo, kind: scripted, controller: coffee_reach}
