@@ -512,8 +512,11 @@ TEST(MlpsConfig, EveryShippedSkillConfigLoadsAndBuildsItsTrainerUnderEachProfile
     for (const auto& kv : profiles) {
       const std::string profile = kv.first.as<std::string>();
       SCOPED_TRACE(profile);
-      const SkillTrainConfig cfg = readSkillTrainConfig(e.path().string(), profile);
+      SkillTrainConfig cfg = readSkillTrainConfig(e.path().string(), profile);
       EXPECT_EQ(cfg.name, full.name);
+      // Built with a small replay: the profile's own is allocated up front (the Ant pilot's
+      // 100 tasks x 20k transitions took most of this test's time and 0.9 GB).
+      cfg.mlps.replay_capacity = std::min(cfg.mlps.replay_capacity, 2000);
       MlpsTrainer t(cfg);
       EXPECT_GT(t.layout().size(), 0);
     }
