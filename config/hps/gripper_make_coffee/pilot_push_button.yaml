@@ -6,7 +6,7 @@
 # Run:  hps_train --config config/hps/gripper_make_coffee/pilot_push_button.yaml --seed S --out DIR
 base: ../gripper_make_coffee_scripted/base.yaml
 skills:
-  - {name: push, kind: learned, artifact: ../../../docs/results/coffee_push_bc_nofilter_s0/skill_best_iter80, duration: 500}
+  - {name: push, kind: learned, artifact: ../../../artifacts/gripper_pilot/push_bc_iter80, duration: 500}
   - {name: button, kind: learned, artifact: ../../../artifacts/gripper/button, duration: 500}
   - {name: return, kind: scripted, controller: coffee_return, duration: 500}
   - {name: reach, kind: scripted, controller: coffee_reach, duration: 500}
