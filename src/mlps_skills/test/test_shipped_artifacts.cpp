@@ -3,6 +3,7 @@
 // layout and action dim), records its provenance, and acts with finite actions on a real
 // observation. Catches an artifact left stale by a config or layout change.
 #include <gtest/gtest.h>
+#include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -208,6 +209,7 @@ TEST(ShippedArtifacts, BoxGentleCrossesTheGapAtThreeQuartersForce) {
 // its training wall time, and still solves unseen tasks by mlps_eval's protocol here (10 tasks of
 // another seed; at least 8, so one unlucky task does not fail it).
 TEST(ShippedArtifacts, CoffeeSkillsRecordTheirHeldOutEvaluationAndSolveUnseenTasks) {
+  torch::set_num_threads(1);  // as mlps_eval runs: one thread, the same floats on every machine
   for (const fs::path& dir : shippedArtifacts("gripper")) {
     SCOPED_TRACE(dir.string());
     const Artifact a = loadArtifact(dir.string());
