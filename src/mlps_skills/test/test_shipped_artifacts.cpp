@@ -128,6 +128,20 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
   EXPECT_GE(checked, 12);
 }
 
+// mlps_eval's protocol on n unseen tasks of its default seed (12345), from the artifact alone.
+MetaTestResult metaTestOnUnseenTasks(const Artifact& a, int n_tasks) {
+  auto env = makeArtifactEnv(a.meta);
+  const MlpsConfig m = artifactMlpsConfig(a.meta);
+  EigenTanhGaussianPolicy policy(a.weights);
+  const ArtifactEncoder enc = loadArtifactEncoder(a);
+  const std::uint64_t seed = 12345;
+  mlps_sim::Rng rng(seed);
+  std::vector<mlps_sim::TaskParams> tasks;
+  for (int i = 0; i < n_tasks; ++i) tasks.push_back(env->family().sample(rng));
+  return metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks, seed,
+                  a.meta.policyIndices());
+}
+
 // The paper's embedding claim as a check on a shipped skill: the posterior mean that the encoder
 // infers from two context episodes of an unseen task orders the tasks by the hidden parameter
 // (door position, coin position), and the skill then solves the task. mlps_eval's protocol and
@@ -136,16 +150,7 @@ TEST(ShippedArtifacts, MatchTheirConfigsAndTheEnvAndAct) {
 void expectPosteriorOrdersAndSolves(const std::string& dir, int n_tasks, double min_rho,
                                     double min_success) {
   const Artifact a = loadArtifact((test::kRepoRoot / "artifacts" / "point" / dir).string());
-  auto env = makeArtifactEnv(a.meta);
-  const MlpsConfig m = artifactMlpsConfig(a.meta);
-  EigenTanhGaussianPolicy policy(a.weights);
-  const ArtifactEncoder enc = loadArtifactEncoder(a);
-  const std::uint64_t seed = 12345;  // mlps_eval's default
-  mlps_sim::Rng rng(seed);
-  std::vector<mlps_sim::TaskParams> tasks;
-  for (int i = 0; i < n_tasks; ++i) tasks.push_back(env->family().sample(rng));
-  const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks, seed,
-                                    a.meta.policyIndices());
+  const MetaTestResult r = metaTestOnUnseenTasks(a, n_tasks);
   const double rho = test::bestDimSpearman(r);
   std::printf(
       "[ embedding ] shipped %s, %d unseen tasks: best z dim |Spearman(hidden parameter, z)| = "
@@ -220,20 +225,11 @@ TEST(ShippedArtifacts, CoffeeSkillsRecordTheirHeldOutEvaluationAndSolveUnseenTas
     EXPECT_GT(metrics.count("wall_seconds") ? metrics.at("wall_seconds") : 0.0, 0.0);
     EXPECT_EQ(a.meta.provenance.blas_core, "Haswell");
 
-    auto env = makeArtifactEnv(a.meta);
-    MlpsConfig m = artifactMlpsConfig(a.meta);
-    m.meta_test.tasks = 10;
-    EigenTanhGaussianPolicy policy(a.weights);
-    const ArtifactEncoder enc = loadArtifactEncoder(a);
-    const std::uint64_t seed = 12345;  // mlps_eval's default, not the shipping evaluation's 2
-    mlps_sim::Rng rng(seed);
-    std::vector<mlps_sim::TaskParams> tasks;
-    for (int i = 0; i < m.meta_test.tasks; ++i) tasks.push_back(env->family().sample(rng));
-    const MetaTestResult r = metaTest(*env, policy, enc.net.get(), enc.spec, m.meta_test, tasks,
-                                      seed, a.meta.policyIndices());
+    const int n_tasks = 10;
+    const MetaTestResult r = metaTestOnUnseenTasks(a, n_tasks);
     std::printf("[ coffee ] shipped %s: success %.2f on %d unseen tasks (shipped: %.3f on %g)\n",
-                dir.filename().c_str(), r.success_rate, m.meta_test.tasks,
-                metrics.at("heldout_success"), metrics.at("heldout_tasks"));
+                dir.filename().c_str(), r.success_rate, n_tasks, metrics.at("heldout_success"),
+                metrics.at("heldout_tasks"));
     EXPECT_GE(r.success_rate, 0.8);
   }
 }
