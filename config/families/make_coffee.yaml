@@ -11,6 +11,8 @@ horizon: 2500                     # 5 subtasks x 500
 seed: 0
 order: [push, button, return, reach, pull]
 shuffle_order: false
+button_needs_mug: true            # the button counts only with the mug under the spout (within
+                                  # scene.mug_success of the push goal); false: any press counts
 reward: sparse                    # sparse | dense (adds the current subtask's MetaWorld reward)
 per_subtask_reward: 5.0
 final_reward: 100.0

@@ -2,6 +2,8 @@
 // pull), pays each stage once and the final bonus at the end; coffee_smooth chains its targets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "coffee_test_helpers.h"
 #include "mlps_sim/families/make_coffee.h"
 
@@ -98,6 +100,49 @@ TEST(MakeCoffee, ScriptedRunAdvancesSubtasksInOrderAndPaysEachOnce) {
   EXPECT_EQ(labels_seen, (std::vector<int>{0, 1, 2, 3, 4}));  // push, button, return, reach, pull
   EXPECT_DOUBLE_EQ(total, 5 * 5.0 + 100.0);
   EXPECT_DOUBLE_EQ(r.reward, 5.0 + 100.0);
+}
+
+// A push, then the mug dragged 12 cm aside before the press: the button pays only with the mug
+// under the spout (what an HPS policy over learned skills did, docs/experiments/coffee_skills.md),
+// unless button_needs_mug is off.
+TEST(MakeCoffee, TheButtonCountsOnlyWithTheMugUnderTheSpout) {
+  for (const bool needs_mug : {true, false}) {
+    SCOPED_TRACE(needs_mug);
+    auto env = test::coffeeEnv("make_coffee", std::string("{seed: 1, button_needs_mug: ") +
+                                                  (needs_mug ? "true" : "false") + "}");
+    env->resetSampled(0);
+    const auto& s = dynamic_cast<const MakeCoffeeFamily&>(env->family()).setup();
+    const Eigen::Vector3d push(s.push_goal.x(), s.push_goal.y(), 0.035);
+    const Eigen::Vector3d aside = push + Eigen::Vector3d(0, -0.12, 0);  // out in front
+    const Eigen::Vector3d button(s.push_goal.x(), s.push_goal.y(), 0.3);
+    auto hand = [](const Env& e) { return test::obsVec3(e, "hand"); };
+    const double rest_y = test::obsVec3(*env, "button").y();
+    double travel = 0.0;  // of the button tip along +y
+    auto on = [&](const StepResult&) {
+      travel = std::max(travel, test::obsVec3(*env, "button").y() - rest_y);
+    };
+    const StepResult r = test::runWaypoints(
+        *env,
+        {
+            Waypoint{atMug({0, 0, 0}), -1.0},  // push, as the scripted run above
+            Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+            Waypoint{mugTo(push), 1.0, 0.003, 0, 0.3},
+            Waypoint{hand, -1.0, 0.0, 10},  // let go, grasp it afresh, drag it aside
+            Waypoint{atMug({0, 0, 0}), -1.0},
+            Waypoint{atMug({0, 0, 0}), 1.0, 0.0, 10},
+            Waypoint{mugTo(aside), 1.0, 0.003, 0, 0.3},
+            Waypoint{hand, -1.0, 0.0, 10},
+            Waypoint{atMug({0, 0, 0.1}), -1.0},
+            Waypoint{at(push + Eigen::Vector3d(0, -0.12, 0.1)), -1.0},
+            Waypoint{at(button + Eigen::Vector3d(0, -0.05, 0)), 1.0, 0.003},
+            Waypoint{at(button + Eigen::Vector3d(0, 0.05, 0)), 1.0, 0.003, 0, 0.3},
+            Waypoint{at(button + Eigen::Vector3d(0, -0.08, 0)), 1.0},
+        },
+        on);
+    EXPECT_GT((test::obsVec3(*env, "mug") - push).norm(), 0.1);  // the mug stayed aside
+    EXPECT_GE(travel, 0.02);                                     // and the button was pressed
+    EXPECT_EQ(r.subtasks_completed, needs_mug ? 1 : 2);
+  }
 }
 
 TEST(MakeCoffee, ExplicitSceneOverridesTheSeedWithinTheRanges) {

@@ -54,7 +54,8 @@ double PressButton::step(const CoffeeState& s, bool& success) {
   const double closed = std::clamp(1.0 - s.opening, 0.0, 1.0);
   double r = 2.0 * mw::hamacher(closed, near);
   if (to_button <= 0.05) r += 8.0 * pressed;
-  success = s.button_depth >= cfg_.press_threshold;
+  success = s.button_depth >= cfg_.press_threshold &&
+            (!mug_at_ || (s.mug - *mug_at_).norm() <= cfg_.mug_success);
   return r;
 }
 

@@ -44,6 +44,7 @@ std::unique_ptr<TaskFamily> MakeCoffeeFamily::create(const ConfigReader& r) {
   r.get("order", s.order);
   bool shuffle = false;
   r.get("shuffle_order", shuffle);
+  r.get("button_needs_mug", s.button_needs_mug);
   {
     std::vector<std::string> sorted = s.order, want = subtaskLabels();
     std::sort(sorted.begin(), sorted.end());
@@ -121,8 +122,12 @@ std::unique_ptr<Task> MakeCoffeeFamily::makeTask(const TaskParams&) const {
   s.subtask_bonus = per_subtask_;
   s.final_bonus = final_;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;
-  for (const auto& k : setup_.order)
-    sub.push_back(makeCoffeeSubtask(k, k == "pull" ? pull : push, scene_));
+  for (const auto& k : setup_.order) {
+    if (k == "button" && setup_.button_needs_mug)
+      sub.push_back(std::make_unique<PressButton>(scene_, push));
+    else
+      sub.push_back(makeCoffeeSubtask(k, k == "pull" ? pull : push, scene_));
+  }
   return std::make_unique<CoffeeTask>(std::move(s), std::move(sub));
 }
 

@@ -44,17 +44,22 @@ class MugToGoal : public CoffeeSubtask {
 };
 
 // button (MetaWorld coffee-button-v2): 2 hamacher(closed, near_button), + 8 pressed when the
-// hand is within 0.05 of the button tip; success: travel >= press_threshold. (MetaWorld feeds
-// its obs[3], the opening, into "tcp_closed"; we use what the name says, 1 - opening.)
+// hand is within 0.05 of the button tip; success: travel >= press_threshold, and with `mug_at`
+// the mug within mug_success of it too (make_coffee: the mug under the spout, so a press
+// beside an empty spout is no coffee). (MetaWorld feeds its obs[3], the opening, into
+// "tcp_closed"; we use what the name says, 1 - opening.)
 class PressButton : public CoffeeSubtask {
  public:
-  explicit PressButton(const CoffeeSceneConfig& cfg) : cfg_(cfg) {}
+  explicit PressButton(const CoffeeSceneConfig& cfg,
+                       std::optional<Eigen::Vector3d> mug_at = std::nullopt)
+      : cfg_(cfg), mug_at_(std::move(mug_at)) {}
   std::string kind() const override { return "button"; }
   void begin(const CoffeeState& s) override;
   double step(const CoffeeState& s, bool& success) override;
 
  private:
   CoffeeSceneConfig cfg_;
+  std::optional<Eigen::Vector3d> mug_at_;
   Eigen::Vector3d rest_, hand_init_;
 };
 

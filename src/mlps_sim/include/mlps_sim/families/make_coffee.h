@@ -15,6 +15,8 @@ namespace mlps_sim {
 struct MakeCoffeeSetup {
   std::vector<std::string> order;  // subtask kinds
   Eigen::Vector2d mug_start, push_goal, machine, pull_goal;
+  // The button counts only with the mug under the spout (within mug_success of the push goal).
+  bool button_needs_mug = true;
 };
 
 class MakeCoffeeFamily : public CoffeeFamily {
