@@ -10,6 +10,9 @@ end_on_success: false   # run to the horizon (MetaWorld); true ends at success a
 # at its push goal (y [0.70, 0.75]). Test CoffeeRanges.*.
 button_x_range: [-0.1, 0.1]
 button_y_range: [0.58, 0.76]
+# Fraction of episodes that start with the hand holding the mug under the spout (fingers closed
+# on it), where a push leaves it in make-coffee; 0 = always from hand_home (MetaWorld's start).
+hold_mug_fraction: 0.0
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
   mug_radius: 0.03
   mug_half_height: 0.035          # the mug centre (its observed position) rests at this height

@@ -99,6 +99,34 @@ TEST(CoffeeFamilies, PushMugStartsAwayFromTheGoalAndHandAboveIt) {
   }
 }
 
+// hold_mug_fraction: a button or return episode can start where a push leaves the hand, the
+// mug in the closed grip (what a skill chained after a push meets in make-coffee).
+TEST(CoffeeFamilies, HoldMugFractionStartsWithTheMugInTheGrip) {
+  for (const std::string family : {"coffee_button", "return"}) {
+    SCOPED_TRACE(family);
+    auto held = test::coffeeEnv(family, "{hold_mug_fraction: 1.0}");
+    auto home = test::coffeeEnv(family, "{hold_mug_fraction: 0.0}");
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      held->resetSampled(seed);
+      const Eigen::Vector3d mug = test::obsVec3(*held, "mug"), hand = test::obsVec3(*held, "hand");
+      EXPECT_LT((hand.head<2>() - mug.head<2>()).norm(), 0.015);
+      EXPECT_NEAR(mug.z(), 0.035, 0.01);  // standing on the table, not knocked over
+      EXPECT_LT(held->observation()[held->layout().entry("grip").start], 0.9);  // closed on it
+      // Lifting the hand lifts the mug: it is held, not just touched.
+      for (int t = 0; t < 10; ++t) held->step({0.0, 0.0, 0.5, 1.0});
+      EXPECT_GT(test::obsVec3(*held, "mug").z(), mug.z() + 0.01);
+      home->resetSampled(seed);
+      EXPECT_GT((test::obsVec3(*home, "hand") - test::obsVec3(*home, "mug")).norm(), 0.1);
+    }
+  }
+  try {
+    test::coffeeEnv("coffee_button", "{hold_mug_fraction: 1.5}");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("hold_mug_fraction"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CoffeeFamilies, RejectsOutOfRangeParameterNamingItsRange) {
   auto env = test::coffeeEnv("coffee_push");
   try {

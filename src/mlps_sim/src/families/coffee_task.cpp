@@ -156,12 +156,28 @@ void CoffeeTask::reset(World& world, Rng& rng) {
       hand[i] = std::uniform_real_distribution<double>(spec_.hand_low[i], spec_.hand_high[i])(rng);
     }
   }
-  if (const GripperRobot* g = CoffeeBinding::gripper(world.robot))
-    g->place(world.model, world.data, hand);
+  const GripperRobot* g = CoffeeBinding::gripper(world.robot);
+  if (g) g->place(world.model, world.data, hand);
   mj_kinematics(world.model, world.data);
+  if (g && spec_.hold_mug_fraction > 0.0 &&
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < spec_.hold_mug_fraction)
+    graspMug(world, *g);
   current_ = 0;
   completed_ = 0;
   subtasks_[0]->begin(binding_.read(world));
+}
+
+void CoffeeTask::graspMug(World& world, const GripperRobot& g) {
+  // The hand at the mug's centre, then the fingers closed on it for a few control steps
+  // (the push's scripted grasp takes 10), so the episode starts with the mug in the grip.
+  const Eigen::Vector3d at(mug_start_.x(), mug_start_.y(), spec_.scene.mug_half_height);
+  g.place(world.model, world.data, at);
+  const double close[4] = {0.0, 0.0, 0.0, 1.0};
+  for (int t = 0; t < 15; ++t) {
+    g.applyAction(close, world.model, world.data);
+    for (int i = 0; i < g.frameSkip(); ++i) mj_step(world.model, world.data);
+  }
+  mj_kinematics(world.model, world.data);
 }
 
 TaskStep CoffeeTask::afterStep(World& world) {

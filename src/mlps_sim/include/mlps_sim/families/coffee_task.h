@@ -100,6 +100,10 @@ struct CoffeeTaskSpec {
   double min_separation = 0.0;
   HandStart hand_start = HandStart::Home;
   Eigen::Vector3d hand_low = Eigen::Vector3d::Zero(), hand_high = Eigen::Vector3d::Zero();
+  // Fraction of resets that start instead with the hand holding the mug where it stands (fingers
+  // closed on it, as a push or pull leaves it), so a skill chained after those learns to let go.
+  // 0: never (no random draw, resets as before).
+  double hold_mug_fraction = 0.0;
   // Observation entries beyond hand, grip, mug, mug_quat.
   bool observe_goal = false;    // `goal` (3): the current subtask's goal (zeros if none)
   bool observe_button = false;  // `button` (3): the button tip position
@@ -136,6 +140,7 @@ class CoffeeTask : public Task {
   const Eigen::Vector2d& mugStart() const { return mug_start_; }
 
  private:
+  void graspMug(World& world, const GripperRobot& g);  // the hold_mug_fraction start
   CoffeeTaskSpec spec_;
   std::vector<std::unique_ptr<CoffeeSubtask>> subtasks_;
   CoffeeBinding binding_;

@@ -1,0 +1,7 @@
+# coffee_button for chaining after a push (not MetaWorld's start, ours): half of the episodes
+# start with the hand holding the mug under the spout, fingers closed on it, where a push leaves
+# it in make-coffee; the other half from hand_home as coffee_button.yaml. Why: the button trained
+# from hand_home alone presses on 3 of 81 z from there and mostly knocks the mug off the table
+# (docs/experiments/coffee_skills.md, "Why the extra call"). Test CoffeeFamilies.HoldMug*.
+base: coffee_button.yaml
+hold_mug_fraction: 0.5
