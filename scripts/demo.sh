@@ -15,7 +15,10 @@
 # fixture artifact; DEMO=2b_learned the 2-barrier course with the
 # shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned);
 # DEMO=make_coffee_scripted the gripper making coffee (push, button, return, reach, pull; layout 1)
-# over the scripted coffee skills (artifacts/hps/gripper_make_coffee_scripted_layout1).
+# over the scripted coffee skills (artifacts/hps/gripper_make_coffee_scripted_layout1);
+# DEMO=make_coffee_pilot the same over the learned push (a pilot policy) and button with the
+# scripted return, reach and pull, 8 calls, layout 3 (artifacts/hps/gripper_make_coffee_pilot_d8_layout3;
+# docs/experiments/coffee_skills.md).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
@@ -52,7 +55,11 @@ case "${DEMO:-10b3c}" in
                                 "skill_config:=$share/config/hps/solve/gripper_make_coffee_scripted_skills.yaml"
                                 "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout1_sim.yaml" "max_decisions:=5"
                                 "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
-  *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned or make_coffee_scripted, not '$DEMO'" >&2; exit 2 ;;
+  make_coffee_pilot) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_pilot_d8_layout3"
+                             "skill_config:=$share/config/hps/solve/gripper_make_coffee_pilot_skills.yaml"
+                             "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout3_sim.yaml" "max_decisions:=8"
+                             "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
+  *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned, make_coffee_scripted or make_coffee_pilot, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch mlps_bringup solve.launch solve_on_start:=true ${course[*]//$share\//} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.
