@@ -19,23 +19,31 @@ from test_hps_solve import SOLVE_TIMEOUT, decisions_and_solve, solve_once
 SKILLS = ("push", "button", "return", "reach", "pull")  # gripper_make_coffee_scripted_skills.yaml
 
 
+def solve_makes_coffee(test, decisions, solve):
+    """One Solve from a reset; asserts the coffee was made (+5 per subtask, +100 at the end) and
+    returns the result and the decisions it published (shared with the pilot's test)."""
+    n_dec = decisions.count()
+    state, r = solve_once(solve, SolveGoal(reset=True))
+    test.assertEqual(state, GoalStatus.SUCCEEDED, r)
+    test.assertTrue(r.success, r)
+    test.assertEqual(r.reason, "success")
+    test.assertAlmostEqual(r.total_return, 125.0, places=6)
+    last = decisions.wait(lambda d: d.done, 30, start=n_dec)
+    test.assertIsNotNone(last, "no final decision on /hps_node/decision")
+    ds = decisions.since(n_dec)
+    test.assertEqual(len(ds), r.steps, [d.skill for d in ds])
+    test.assertTrue(ds[-1].success, ds[-1])
+    return r, ds
+
+
 class HpsSolveMakeCoffeeTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.decisions, cls.solve = decisions_and_solve("test_hps_solve_make_coffee")
 
     def test_a_makes_coffee_one_subtask_per_call(self):
-        n_dec = self.decisions.count()
-        state, r = solve_once(self.solve, SolveGoal(reset=True))
-        self.assertEqual(state, GoalStatus.SUCCEEDED, r)
-        self.assertTrue(r.success, r)
-        self.assertEqual(r.reason, "success")
-        self.assertAlmostEqual(r.total_return, 125.0, places=6)  # +5 per subtask, +100 at the end
+        r, ds = solve_makes_coffee(self, self.decisions, self.solve)
         self.assertEqual(r.steps, 5)
-        last = self.decisions.wait(lambda d: d.done, 30, start=n_dec)
-        self.assertIsNotNone(last, "no final decision on /hps_node/decision")
-        ds = self.decisions.since(n_dec)
-        self.assertEqual(len(ds), 5, [d.skill for d in ds])
         for i, d in enumerate(ds):
             self.assertEqual(SKILLS[d.k], d.skill)
             self.assertEqual(d.outcome_name, "SUCCEEDED", d)
@@ -44,7 +52,6 @@ class HpsSolveMakeCoffeeTest(unittest.TestCase):
             self.assertEqual(d.done, i == 4)
         # The policy's state counts the calls made (`decisions`, its last entry), as in training.
         self.assertEqual([d.state[-1] for d in ds], [0.0, 1.0, 2.0, 3.0, 4.0])
-        self.assertTrue(ds[-1].success, ds[-1])
 
     def test_b_a_skill_out_of_order_or_with_a_bad_z_ends_clearly(self):
         rospy.wait_for_service("/sim/reset", 60)

@@ -11,10 +11,9 @@ wall-clock timeouts (test_hps_solve.py says why)."""
 import unittest
 
 import rostest
-from actionlib_msgs.msg import GoalStatus
 
-from mlps_msgs.msg import SolveGoal
-from test_hps_solve import decisions_and_solve, solve_once
+from test_hps_solve import decisions_and_solve
+from test_hps_solve_make_coffee import solve_makes_coffee
 
 SKILLS = ("push", "button", "return", "reach", "pull")  # gripper_make_coffee_pilot_skills.yaml
 LEARNED = ("push", "button")
@@ -26,17 +25,8 @@ class HpsSolveMakeCoffeePilotTest(unittest.TestCase):
         cls.decisions, cls.solve = decisions_and_solve("test_hps_solve_make_coffee_pilot")
 
     def test_makes_coffee_with_the_learned_skills(self):
-        n_dec = self.decisions.count()
-        state, r = solve_once(self.solve, SolveGoal(reset=True))
-        self.assertEqual(state, GoalStatus.SUCCEEDED, r)
-        self.assertTrue(r.success, r)
-        self.assertEqual(r.reason, "success")
-        self.assertAlmostEqual(r.total_return, 125.0, places=6)  # +5 per subtask, +100 at the end
+        r, ds = solve_makes_coffee(self, self.decisions, self.solve)
         self.assertLessEqual(r.steps, 8)
-        last = self.decisions.wait(lambda d: d.done, 30, start=n_dec)
-        self.assertIsNotNone(last, "no final decision on /hps_node/decision")
-        ds = self.decisions.since(n_dec)
-        self.assertEqual(len(ds), r.steps, [d.skill for d in ds])
         for d in ds:
             self.assertEqual(SKILLS[d.k], d.skill)
         # Five calls each finish one subtask; the learned push and button do the first two.
@@ -46,7 +36,6 @@ class HpsSolveMakeCoffeePilotTest(unittest.TestCase):
         for d in ds:
             if d.skill in LEARNED:
                 self.assertEqual(len(d.z), 4, d)  # the learned skills' z in R^4
-        self.assertTrue(ds[-1].success, ds[-1])
 
 
 if __name__ == "__main__":
