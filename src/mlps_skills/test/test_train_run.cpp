@@ -1,6 +1,7 @@
 // mlps_train's run loop (runTraining): the best periodic meta-test is kept as the artifact
 // skill_best beside the final skill, and a killed and resumed run keeps the same one; --resume
-// and --out refuse what would lose or clobber work; kills during checkpoint saves never restart.
+// and --out refuse what would lose or clobber work; kills during checkpoint saves never restart;
+// a restart point (the checkpoint without its replay) carries a run to another machine.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -17,6 +18,7 @@
 #include "mlps_sim/common/threads.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/learning/checkpoint_swap.h"
+#include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_skills/learning/train_run.h"
 #include "mlps_skills/mlps_config.h"
 
@@ -179,6 +181,69 @@ TEST(TrainRun, RerunIntoAFinishedRunIsRefusedUnlessOverwrite) {
   opt.overwrite = true;
   EXPECT_TRUE(runTraining(cfg, opt).completed);
   fs::remove_all(out);
+}
+
+long bytesUnder(const fs::path& dir) {
+  long n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) n += static_cast<long>(e.file_size());
+  return n;
+}
+
+// The machine is lost with the run's checkpoint; what was committed is the restart point. A new
+// run from it starts from the very networks and random state of the checkpoint, with every task's
+// replay refilled to its old size by the restored policy, and finishes the run's iterations.
+TEST(TrainRun, ARestartPointCarriesTheRunToAnotherMachine) {
+  torch::set_num_threads(1);
+  const fs::path root = fs::temp_directory_path() / ("mlps_restart_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const SkillTrainConfig cfg = tinyRun();
+  TrainRunOptions first;
+  first.out_dir = (root / "lost").string();
+  first.restart_point = (root / "committed").string();
+  first.progress = false;
+  first.stop_after = 3;
+  ASSERT_FALSE(runTraining(cfg, first).completed);
+  for (const char* f : {"nets.pt", "state.yaml", "metrics.csv", "skill_best/skill.yaml"})
+    EXPECT_TRUE(fs::exists(root / "committed" / f)) << f;
+  EXPECT_FALSE(fs::exists(root / "committed" / "replay.bin"));
+  EXPECT_LT(bytesUnder(root / "committed"), bytesUnder(root / "lost" / "checkpoint"));
+
+  MlpsTrainer from_checkpoint(cfg), from_restart(cfg);
+  from_checkpoint.loadCheckpoint((root / "lost" / "checkpoint").string());
+  EXPECT_EQ(from_restart.loadRestartPoint((root / "committed").string()), 3);
+  EXPECT_EQ(from_restart.iteration(), 3);
+  const WeightFile a = from_checkpoint.exportWeights(), b = from_restart.exportWeights();
+  for (const auto& name : a.names()) EXPECT_EQ(b.get(name).data, a.get(name).data) << name;
+  // The refill is real collection (counted), as much as the replay held (whole episodes).
+  EXPECT_GE(from_restart.refillSteps(), cfg.mlps.train_tasks * cfg.mlps.initial_steps);
+  EXPECT_EQ(from_restart.envSteps(), from_checkpoint.envSteps() + from_restart.refillSteps());
+  const Artifact best_before = loadArtifact((root / "lost" / "skill_best").string());
+  fs::remove_all(root / "lost");
+
+  TrainRunOptions next;
+  next.out_dir = (root / "new_machine").string();
+  next.resume_from = first.restart_point;
+  next.progress = false;
+  ASSERT_TRUE(runTraining(cfg, next).completed);
+  const auto rows = metaTestRows(root / "new_machine" / "metrics.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(rows[i].iteration, i + 1);
+  // The best skill of the first three iterations came along (a later one may have beaten it).
+  const Artifact best_after = loadArtifact((root / "new_machine" / "skill_best").string());
+  EXPECT_GE(metric(best_after, "meta_test_success"), metric(best_before, "meta_test_success"));
+
+  // Refused: a folder that is no restart point (named), and --resume with --resume-from.
+  next.out_dir = (root / "other").string();
+  next.resume_from = (root / "nothing_here").string();
+  const std::string what = thrown([&] { runTraining(cfg, next); });
+  EXPECT_NE(what.find("'" + next.resume_from + "' is not a restart point"), std::string::npos)
+      << what;
+  next.resume_from = first.restart_point;
+  next.resume = true;
+  EXPECT_NE(thrown([&] { runTraining(cfg, next); }).find("exclude each other"), std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "other"));
+  fs::remove_all(root);
 }
 
 // A run killed during a checkpoint save, resumed, and killed during the next save at the same

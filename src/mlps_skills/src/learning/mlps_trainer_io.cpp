@@ -86,8 +86,18 @@ std::string mlpsSettingsDifference(const YAML::Node& checkpoint, const YAML::Nod
 }  // namespace
 
 void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
-  const fs::path tmp = stageCheckpoint(dir);
+  const std::string tmp = stageCheckpoint(dir);
+  writeNetsAndState(tmp, csv_rows);
+  replay_.save((fs::path(tmp) / "replay.bin").string());
+  commitCheckpoint(tmp, dir, checkpointFiles());
+}
 
+void MlpsTrainer::writeRestartFiles(const std::string& staged_dir, long csv_rows) const {
+  writeNetsAndState(staged_dir, csv_rows);
+}
+
+void MlpsTrainer::writeNetsAndState(const std::string& dir_in, long csv_rows) const {
+  const fs::path tmp(dir_in);
   torch::serialize::OutputArchive ar;
   auto put = [&](const std::string& name, const torch::nn::Module& mod) {
     torch::serialize::OutputArchive sub;
@@ -111,7 +121,6 @@ void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
     ar.write("encoder_opt", sub);
   }
   ar.save_to((tmp / "nets.pt").string());
-  replay_.save((tmp / "replay.bin").string());
 
   YAML::Emitter y;
   y.SetDoublePrecision(17);
@@ -124,6 +133,10 @@ void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
   y << YAML::Key << "train_tasks" << YAML::Value << YAML::BeginSeq;
   for (const auto& t : train_tasks_) y << YAML::Flow << t;
   y << YAML::EndSeq;
+  // What a restart point refills (it carries no replay).
+  y << YAML::Key << "replay_sizes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int t = 0; t < replay_.numTasks(); ++t) y << replay_.rl(t).size();
+  y << YAML::EndSeq;
   y << YAML::Key << "mlps" << YAML::Value << cfg_.mlps_node;
   y << YAML::EndMap;
   {
@@ -131,11 +144,15 @@ void MlpsTrainer::saveCheckpoint(const std::string& dir, long csv_rows) const {
     f << y.c_str() << "\n";
     if (!f) throw std::runtime_error("cannot write checkpoint state in " + tmp.string());
   }
-  commitCheckpoint(tmp.string(), dir, checkpointFiles());
 }
 
 const std::vector<std::string>& MlpsTrainer::checkpointFiles() {
   static const std::vector<std::string> files = {"nets.pt", "replay.bin", "state.yaml"};
+  return files;
+}
+
+const std::vector<std::string>& MlpsTrainer::restartFiles() {
+  static const std::vector<std::string> files = {"nets.pt", "state.yaml"};
   return files;
 }
 
@@ -145,6 +162,45 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
     throw std::runtime_error("no complete checkpoint in '" + dir_in + "' (nor '" + dir_in +
                              ".prev'): needs nets.pt, replay.bin and state.yaml");
   const fs::path dir(found.dir);
+  const YAML::Node st = readNetsAndState(dir.string());
+  // Not in the checkpoint: rebuilt from the training tasks, the same as at initialize().
+  if (cfg_.mlps.demonstrations.episodes > 0) makeDemonstrations(false);
+  replay_ = MultiTaskReplay::load((dir / "replay.bin").string());
+  refreshPolicy();
+  return st["csv_rows"].as<long>();
+}
+
+long MlpsTrainer::loadRestartPoint(const std::string& dir) {
+  if (!isCompleteCheckpoint(dir, restartFiles()))
+    throw std::runtime_error("no restart point in '" + dir + "': needs nets.pt and state.yaml");
+  const YAML::Node st = readNetsAndState(dir);
+  refreshPolicy();
+  const MlpsConfig& m = cfg_.mlps;
+  if (m.demonstrations.episodes > 0) makeDemonstrations(true);
+  // Each task's replay is refilled to the size it had, by the restored policy: first the
+  // initial collection's prior episodes (into the encoder buffer too, as at initialize()), then
+  // posterior episodes. These steps count in the budget like any collection.
+  const long env_steps_before = env_steps_;
+  const YAML::Node sizes = st["replay_sizes"];
+  for (int t = 0; t < m.train_tasks; ++t) {
+    const long had = sizes && t < static_cast<int>(sizes.size())
+                         ? sizes[t].as<long>()
+                         : static_cast<long>(m.initial_steps);
+    const long target = std::min<long>(had, m.replay_capacity);
+    replay_.encoder(t).clear();
+    collect(t, m.initial_steps, true, true);
+    const long missing = target - static_cast<long>(replay_.rl(t).size());
+    if (missing > 0 && m.latent_dim > 0)
+      collect(t, static_cast<int>(missing), false, false);
+    else if (missing > 0)
+      collect(t, static_cast<int>(missing), true, false);
+  }
+  refill_steps_ = env_steps_ - env_steps_before;
+  return st["csv_rows"].as<long>();
+}
+
+YAML::Node MlpsTrainer::readNetsAndState(const std::string& dir_in) {
+  const fs::path dir(dir_in);
   YAML::Node st = YAML::LoadFile((dir / "state.yaml").string());
   const std::string difference = mlpsSettingsDifference(st["mlps"], cfg_.mlps_node);
   if (!difference.empty())
@@ -164,8 +220,6 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
     throw std::runtime_error("checkpoint has " + std::to_string(train_tasks_.size()) +
                              " training tasks, config says " +
                              std::to_string(cfg_.mlps.train_tasks));
-  // Not in the checkpoint: rebuilt from the training tasks, the same as at initialize().
-  if (cfg_.mlps.demonstrations.episodes > 0) makeDemonstrations(false);
 
   torch::serialize::InputArchive ar;
   ar.load_from((dir / "nets.pt").string());
@@ -198,9 +252,7 @@ long MlpsTrainer::loadCheckpoint(const std::string& dir_in) {
     ar.read("encoder_opt", sub);
     encoder_opt_->load(sub);
   }
-  replay_ = MultiTaskReplay::load((dir / "replay.bin").string());
-  refreshPolicy();
-  return st["csv_rows"].as<long>();
+  return st;
 }
 
 }  // namespace mlps_skills

@@ -131,6 +131,12 @@ const std::vector<std::string> kRunOutputs = {
 FoundCheckpoint prepareRunDir(const TrainRunOptions& opt, const std::string& ckpt) {
   if (opt.resume && opt.overwrite)
     throw std::invalid_argument("--resume and --overwrite exclude each other");
+  if (opt.resume && !opt.resume_from.empty())
+    throw std::invalid_argument("--resume and --resume-from exclude each other");
+  if (!opt.resume_from.empty() &&
+      !isCompleteCheckpoint(opt.resume_from, MlpsTrainer::restartFiles()))
+    throw std::runtime_error("--resume-from: '" + opt.resume_from +
+                             "' is not a restart point (needs nets.pt and state.yaml)");
   std::vector<std::string> log = cleanStaleTemporaries(opt.out_dir, {"skill", "skill_best"});
   FoundCheckpoint found;
   if (opt.resume) {
@@ -147,6 +153,40 @@ FoundCheckpoint prepareRunDir(const TrainRunOptions& opt, const std::string& ckp
   fs::create_directories(opt.out_dir);  // only now: a refused --out is left as it was
   for (const auto& l : log) std::fprintf(stderr, "mlps_train: %s\n", l.c_str());
   return found;
+}
+
+// The restart point: the trainer's restart files with the metrics so far and the best skill,
+// replaced crash-safely as a checkpoint is.
+void saveRestartPoint(const MlpsTrainer& trainer, const std::string& dir, const std::string& csv,
+                      const std::string& best_dir, long rows) {
+  const std::string tmp = stageCheckpoint(dir);
+  trainer.writeRestartFiles(tmp, rows);
+  fs::copy_file(csv, fs::path(tmp) / "metrics.csv");
+  if (fs::exists(fs::path(best_dir) / "skill.yaml"))
+    fs::copy(best_dir, fs::path(tmp) / "skill_best", fs::copy_options::recursive);
+  commitCheckpoint(tmp, dir, MlpsTrainer::restartFiles());
+}
+
+// A run started from a restart point: the trainer's state, the metrics rows and the best skill.
+long startFromRestartPoint(MlpsTrainer& trainer, const std::string& from, const std::string& csv,
+                           const std::string& best_dir) {
+  const long rows = trainer.loadRestartPoint(from);
+  const fs::path from_csv = fs::path(from) / "metrics.csv";
+  if (fs::exists(from_csv)) {
+    fs::copy_file(from_csv, csv, fs::copy_options::overwrite_existing);
+    truncateCsv(csv, rows);
+  } else {
+    std::ofstream(csv, std::ios::trunc) << kCsvHeader << "\n";
+  }
+  const fs::path from_best = fs::path(from) / "skill_best";
+  if (fs::exists(from_best / "skill.yaml"))
+    fs::copy(from_best, best_dir, fs::copy_options::recursive);
+  std::fprintf(
+      stderr,
+      "mlps_train: started at iteration %d from the restart point '%s' (replay refilled "
+      "with %ld env steps of the restored policy; not bit-identical to the original run)\n",
+      trainer.iteration(), from.c_str(), trainer.refillSteps());
+  return rows;
 }
 
 }  // namespace
@@ -191,8 +231,11 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
   const FoundCheckpoint found = prepareRunDir(opt, ckpt);
   const MlpsConfig& m = cfg.mlps;
   MlpsTrainer trainer(cfg);
+  const std::string best_dir = opt.out_dir + "/skill_best";
   long rows = 0;
-  if (opt.resume) {
+  if (!opt.resume_from.empty()) {
+    rows = startFromRestartPoint(trainer, opt.resume_from, csv, best_dir);
+  } else if (opt.resume) {
     rows = trainer.loadCheckpoint(found.dir);
     truncateCsv(csv, rows);
     std::fprintf(stderr, "mlps_train: resumed at iteration %d from '%s'\n", trainer.iteration(),
@@ -225,7 +268,6 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
                               : trainer.trainTasks();
   // Meta-test success swings by 0.3-0.6 between evaluations late in a run (gather_one_coin), so
   // the best evaluated skill is kept beside the last one, as hps_train keeps artifact_best.
-  const std::string best_dir = opt.out_dir + "/skill_best";
   BestMetaTest best = rows > 0 ? BestMetaTest::read(best_dir) : BestMetaTest{};
   if (rows == 0) fs::remove_all(best_dir);
   TrainRunResult res;
@@ -264,8 +306,11 @@ TrainRunResult runTraining(const SkillTrainConfig& cfg, const TrainRunOptions& o
       << meta_succ << "," << im.seconds << "," << im.sac.bc_loss << "," << im.sac.bc_kept << "\n";
     f.close();
     ++rows;
-    if ((m.checkpoint_every > 0 && im.iteration % m.checkpoint_every == 0) || last)
+    if ((m.checkpoint_every > 0 && im.iteration % m.checkpoint_every == 0) || last) {
       trainer.saveCheckpoint(ckpt, rows);
+      if (!opt.restart_point.empty())
+        saveRestartPoint(trainer, opt.restart_point, csv, best_dir, rows);
+    }
     if (opt.progress) {
       double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       bar.update(m.iterations ? static_cast<double>(im.iteration) / m.iterations : 1.0,

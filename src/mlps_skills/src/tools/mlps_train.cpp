@@ -11,6 +11,9 @@
 // <dir>/skill_best (the policy of the best periodic meta-test; docs/mlps_training.md).
 // --resume continues the run in <dir> (refused if <dir> has no checkpoint); without it a <dir>
 // that holds a run is refused unless --overwrite (which deletes that run first).
+// --restart-point R also writes the checkpoint without its replay, the metrics and skill_best to
+// R at every checkpoint (small enough to commit); --resume-from R starts a new <dir> from it on
+// another machine (the replay refilled by the restored policy).
 #include <torch/torch.h>
 
 #include <cstdio>
@@ -32,10 +35,15 @@ int main(int argc, char** argv) {
   mlps_sim::CommandLine cli(
       "mlps_train",
       "usage: mlps_train --config FILE --out DIR [--profile NAME] [--resume | --overwrite]\n"
+      "                  [--restart-point R] [--resume-from R]\n"
       "                  [--iterations N] [--seed S] [--beta B] [--threads 1|2]\n"
       "                  [--set KEY=VALUE ...] [--quiet]\n"
       "  --resume: continue the run in DIR from its checkpoint (refused if it has none)\n"
       "  --overwrite: DIR holds a run: delete it and start over (without it: refused)\n"
+      "  --restart-point R: at every checkpoint also write R, the checkpoint without the\n"
+      "                     replay plus metrics.csv and skill_best (small enough to commit)\n"
+      "  --resume-from R: start DIR from the restart point R (replay refilled by the\n"
+      "                   restored policy; not bit-identical to the original run)\n"
       "  --beta 0: the OPML baseline (same config without the smoothness loss)\n"
       "  --threads 2: each gradient step on two threads (default 1)\n"
       "  --set KEY=VALUE: override a key of the mlps section after the profile\n"
@@ -45,6 +53,8 @@ int main(int argc, char** argv) {
   cli.text("--profile", &profile);
   cli.flag("--resume", &opt.resume);
   cli.flag("--overwrite", &opt.overwrite);
+  cli.text("--restart-point", &opt.restart_point);
+  cli.text("--resume-from", &opt.resume_from);
   // Shortcuts for --set: they go through the same validated override of the mlps section.
   cli.text("--iterations", &iterations);
   cli.text("--seed", &seed);

@@ -79,6 +79,18 @@ class MlpsTrainer {
   // The files of a complete checkpoint.
   static const std::vector<std::string>& checkpointFiles();
 
+  // A restart point: a checkpoint without its replay (networks, optimizers, normalizers, random
+  // state, counters, training tasks), small enough to commit, for going on from a fresh machine.
+  // writeRestartFiles writes its files into a staged directory (the caller commits it, with
+  // what else it keeps there). loadRestartPoint refills every task's replay to the size it had
+  // by collecting with the restored policy, so the run goes on from the same networks but not
+  // from the same data: it is not bit-identical to an uninterrupted run. Returns csv_rows.
+  void writeRestartFiles(const std::string& staged_dir, long csv_rows) const;
+  long loadRestartPoint(const std::string& dir);
+  static const std::vector<std::string>& restartFiles();
+  // Env steps the last loadRestartPoint collected to refill the replay (counted in envSteps()).
+  long refillSteps() const { return refill_steps_; }
+
   const SkillTrainConfig& config() const { return cfg_; }
   // What the actor, critics and replay see: the env's observation restricted to policy_dims.
   const mlps_sim::ObsLayout& layout() const { return layout_; }
@@ -116,6 +128,9 @@ class MlpsTrainer {
   // actor.* with the env-side action scale: what the collection policy and the artifact load.
   WeightFile actorWeights() const;
   void fitNormalizers();
+  // nets.pt and state.yaml of a checkpoint or restart point, written into / read from dir.
+  void writeNetsAndState(const std::string& dir, long csv_rows) const;
+  YAML::Node readNetsAndState(const std::string& dir);
   torch::Tensor trajectoryContext(const TaskReplay& buf, const TrajectoryRecord& t) const;
   std::vector<float> priorSample(at::Generator& gen) const;
   std::vector<float> posteriorSample(int task);
@@ -138,6 +153,7 @@ class MlpsTrainer {
   std::unique_ptr<EigenTanhGaussianPolicy> policy_;  // collection copy of the actor
   std::mt19937_64 rng_;
   int iteration_ = 0;
+  long refill_steps_ = 0;
   long env_steps_ = 0, train_steps_ = 0;
   // Per-iteration accumulators.
   double acc_return_ = 0, acc_success_ = 0;

@@ -18,6 +18,12 @@ struct TrainRunOptions {
   // deletes it first. Either way temporaries of killed saves are removed first (logged).
   bool resume = false;
   bool overwrite = false;
+  // restart_point: a directory the run also writes at every checkpoint: the checkpoint without
+  // the replay, plus metrics.csv and skill_best (MlpsTrainer::writeRestartFiles), small enough to
+  // commit. resume_from: start a new out_dir from such a restart point (a fresh machine going on
+  // with a run whose checkpoint is lost); excludes resume.
+  std::string restart_point;
+  std::string resume_from;
   bool progress = true;        // progress bar on stderr
   int stop_after = -1;         // stop (as if killed) after this many iterations of this process
   bool write_artifact = true;  // skill and skill_best
