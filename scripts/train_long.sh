@@ -25,6 +25,10 @@ if [ -d "$run/checkpoint" ] || [ -d "$run/checkpoint.prev" ]; then
   start=(--resume)
 elif [ -f "$restart/state.yaml" ]; then
   start=(--resume-from "$restart")
+elif [ -f "$run/metrics.csv" ]; then
+  # Killed before its first checkpoint: nothing to resume, start it again.
+  echo "train_long.sh: $run has no checkpoint yet; starting it again" >>"runs/$name.log"
+  start=(--overwrite)
 else
   start=()
 fi
