@@ -81,7 +81,7 @@ std::string markerSite(const Primitive& p) {
 }
 }  // namespace
 
-std::string primitiveToMjcf(const Primitive& p) {
+std::string primitiveToMjcf(const Primitive& p, bool static_body) {
   if (!p.collides && !p.dynamic) return markerSite(p);
   std::ostringstream os;
   os.precision(10);
@@ -102,9 +102,17 @@ std::string primitiveToMjcf(const Primitive& p) {
     if (p.dynamic) os << " mass=\"" << p.mass << "\"";
     os << "/>";
   };
-  if (p.dynamic) {
+  auto body = [&] {
     os << "<body name=\"" << p.name << "\" pos=\"" << p.pos.x() << " " << p.pos.y() << " "
-       << p.pos.z() << "\"><freejoint name=\"" << p.name << "_free\"/>";
+       << p.pos.z() << "\">";
+  };
+  if (p.dynamic) {
+    body();
+    os << "<freejoint name=\"" << p.name << "_free\"/>";
+    geom(true);
+    os << "</body>";
+  } else if (static_body && p.shape != Shape::Plane) {
+    body();
     geom(true);
     os << "</body>";
   } else {
