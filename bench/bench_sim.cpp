@@ -7,10 +7,9 @@
 //   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
 // and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family):
-// as shipped (collision culling + the floor plane + static bodies), with the static primitives
-// as world-body geoms, also without the floor plane (floor boxes only), and without any of them:
+// as shipped (collision culling + the floor plane), without the floor plane (floor boxes only),
+// and without either:
 //   BENCH sim.ant.course_step_time_over_plane <v> ratio   (target <= 1.3)
-//   BENCH sim.ant.course_world_geoms_step_time_over_plane <v> ratio
 //   BENCH sim.ant.course_box_floor_step_time_over_plane <v> ratio
 //   BENCH sim.ant.course_unculled_step_time_over_plane <v> ratio
 // Not a test: it never fails on a slow figure.
@@ -44,8 +43,7 @@ struct BenchCase {
 constexpr const char* kCourse10b3c =
     "{families: [goal, bridge, gather_one_coin], n_barriers: 10, seed: 0, reward: sparse}";
 
-constexpr const char* kWorldGeoms = "{static_bodies: false}";
-constexpr const char* kBoxFloor = "{floor_plane: false, static_bodies: false}";
+constexpr const char* kBoxFloor = "{floor_plane: false}";
 
 // Extend here (one line per robot or scene).
 const BenchCase kCases[] = {
@@ -54,7 +52,6 @@ const BenchCase kCases[] = {
     {"gripper", "gripper", "coffee_push", "{}"},
     {"ant_plane", "ant", "forward", "{}"},
     {"ant_course", "ant", "course", kCourse10b3c},
-    {"ant_course_world_geoms", "ant", "course", kCourse10b3c, kWorldGeoms},
     {"ant_course_box_floor", "ant", "course", kCourse10b3c, kBoxFloor},
     {"ant_course_unculled", "ant", "course", kCourse10b3c, kBoxFloor, 0.0},
 };
@@ -142,10 +139,8 @@ int main(int argc, char** argv) {
   // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
   std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
               step_time["ant_course"] / step_time["ant_plane"]);
-  // The static primitives as geoms of the world body (robot static_bodies: false), also floor
-  // boxes only (floor_plane: false), and none of the three (collision_culling.h): what each saves.
-  std::printf("BENCH sim.ant.course_world_geoms_step_time_over_plane %.3f ratio\n",
-              step_time["ant_course_world_geoms"] / step_time["ant_plane"]);
+  // Floor boxes only (robot floor_plane: false), and neither the floor plane nor the culling
+  // (collision_culling.h): what each saves.
   std::printf("BENCH sim.ant.course_box_floor_step_time_over_plane %.3f ratio\n",
               step_time["ant_course_box_floor"] / step_time["ant_plane"]);
   std::printf("BENCH sim.ant.course_unculled_step_time_over_plane %.3f ratio\n",

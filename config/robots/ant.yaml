@@ -8,5 +8,3 @@ frame_skip: 5            # control dt 0.05 s
 floor_plane: true        # corridor floors collide as one plane wherever solid under the ant, boxes
                          # near gaps and edges (collision_culling.h): the course at near-plane
                          # speed; false: the floor boxes always (docs/experiments/ant_tier.md)
-static_bodies: true      # each wall / floor box its own static body, which MuJoCo's broadphase can
-                         # drop when far (robot.h, Robot::staticBodies); false: world-body geoms

@@ -13,7 +13,7 @@ std::string buildSceneMjcf(const Robot& robot, const Scene& scene) {
   std::ostringstream os;
   os << "<worldbody>\n"
      << "<light name=\"sun\" directional=\"true\" pos=\"0 0 30\" dir=\"0 0 -1\"/>\n";
-  for (const auto& p : scene.primitives) os << primitiveToMjcf(p, robot.staticBodies()) << "\n";
+  for (const auto& p : scene.primitives) os << primitiveToMjcf(p) << "\n";
   if (robot.floorPlane()) {
     // The floor plane at the floor boxes' top (collision_culling.h), with their friction, in a
     // geom group that renders hidden; the culling switches it on where the floor is solid.

@@ -81,7 +81,7 @@ std::string markerSite(const Primitive& p) {
 }
 }  // namespace
 
-std::string primitiveToMjcf(const Primitive& p, bool static_body) {
+std::string primitiveToMjcf(const Primitive& p) {
   if (!p.collides && !p.dynamic) return markerSite(p);
   std::ostringstream os;
   os.precision(10);
@@ -102,17 +102,9 @@ std::string primitiveToMjcf(const Primitive& p, bool static_body) {
     if (p.dynamic) os << " mass=\"" << p.mass << "\"";
     os << "/>";
   };
-  auto body = [&] {
-    os << "<body name=\"" << p.name << "\" pos=\"" << p.pos.x() << " " << p.pos.y() << " "
-       << p.pos.z() << "\">";
-  };
   if (p.dynamic) {
-    body();
-    os << "<freejoint name=\"" << p.name << "_free\"/>";
-    geom(true);
-    os << "</body>";
-  } else if (static_body && p.shape != Shape::Plane) {
-    body();
+    os << "<body name=\"" << p.name << "\" pos=\"" << p.pos.x() << " " << p.pos.y() << " "
+       << p.pos.z() << "\"><freejoint name=\"" << p.name << "_free\"/>";
     geom(true);
     os << "</body>";
   } else {

@@ -56,14 +56,6 @@ class Robot {
   // solid under the robot (collision_culling.h): much cheaper contacts for a many-legged robot,
   // but not the boxes' physics to the bit.
   virtual bool floorPlane() const { return false; }
-
-  // Whether each static colliding primitive of the scene is its own jointless body (welded to
-  // the world) instead of a geom of the world body. MuJoCo 2.2 pairs every world-body geom with
-  // every moving body in each collision pass, but puts other static bodies through its
-  // sweep-and-prune broadphase, which drops the far ones (and the culled ones, whose geoms
-  // cannot collide). Same geoms and contacts; the contacts come in another order, so the floats
-  // are not those of world-body geoms to the bit.
-  virtual bool staticBodies() const { return false; }
 };
 
 using RobotRegistry = Registry<Robot, const ConfigReader&>;

@@ -51,9 +51,7 @@ struct Scene {
   Primitive& add(Primitive p);
 };
 
-// MJCF text of one primitive (a geom, or a body with a free joint when dynamic). static_body: a
-// static colliding primitive as a jointless body of the same name holding its geom
-// (Robot::staticBodies).
-std::string primitiveToMjcf(const Primitive& p, bool static_body = false);
+// MJCF text of one primitive (a geom, or a body with a free joint when dynamic).
+std::string primitiveToMjcf(const Primitive& p);
 
 }  // namespace mlps_sim

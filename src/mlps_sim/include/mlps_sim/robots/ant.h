@@ -12,8 +12,7 @@ struct AntConfig {
   double healthy_z_min = 0.2;     // torso height (world z; corridor floors are at z = 0)
   double healthy_z_max = 1.0;
   int frame_skip = 5;
-  bool floor_plane = true;    // corridor floors as a plane where solid (Robot::floorPlane)
-  bool static_bodies = true;  // static primitives as their own bodies (Robot::staticBodies)
+  bool floor_plane = true;  // corridor floors as a plane where solid (Robot::floorPlane)
 };
 
 class AntRobot : public Robot {
@@ -38,7 +37,6 @@ class AntRobot : public Robot {
   void proprio(const mjData* data, double* out) const override;
   std::optional<std::string> unhealthy(const mjData* data) const override;
   bool floorPlane() const override { return cfg_.floor_plane; }
-  bool staticBodies() const override { return cfg_.static_bodies; }
 
  private:
   AntConfig cfg_;
