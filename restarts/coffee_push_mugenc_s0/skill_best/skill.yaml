@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - 2.8948305904865266
-    - 2.8172561764717101
-    - -1.0949698865413666
-    - 3.4586611032485961
+    - 2.0906750351190566
+    - 2.2693484842777254
+    - -1.249384132027626
+    - 2.7735868990421295
   upper:
-    - 5.2002561092376709
-    - 5.5316426753997794
-    - 8.2198213815689094
-    - 10.771343517303464
+    - 4.0096039533615109
+    - 4.8093116044998165
+    - 3.2261679649353026
+    - 6.1582911133766167
 observation:
   - name: hand
     size: 3
@@ -96,21 +96,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: d861b23a0ca3e0f82f305ea64d20b2e96985c3d6
+  git_commit: 04e44bda12cd13f20a801480c0b9f295d4998542
   seed: 0
-  steps: 66193
+  steps: 111396
   metrics:
-    bounds_success: 0.67500000000000004
-    iteration: 20
-    meta_test_return: 1082.3164361124482
-    meta_test_success: 0.5
+    bounds_success: 0.69999999999999996
+    iteration: 40
+    meta_test_return: 1563.9192254584552
+    meta_test_success: 0.80000000000000004
     meta_test_tasks: 10
-    train_steps: 20000
-    wall_seconds: 489.18624247499997
+    train_steps: 40000
+    wall_seconds: 1083.9171283750002
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 370af1ddf7f9cb165de3cf20d6f2ee8cc90b252ac8e79359925b7a9727e2eae9
+  sha256: 24a0ca8b133362fdefbca0c0864cef41d879d251f50a94159c243064d0a42541
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
