@@ -7,9 +7,10 @@
 //   BENCH sim.<robot>.raw_steps_per_s <v> steps/s
 //   BENCH sim.<robot>.overhead_ratio <v> ratio      (target <= 1.10)
 // and the Ant's median step time on the 10b-3c course over an open plane (the `forward` family):
-// as shipped (collision culling + the floor plane), without the floor plane (floor boxes only),
-// and without either:
+// as shipped (collision culling + the floor plane + merged static boxes), without merging,
+// without the floor plane either (floor boxes only), and without any of them:
 //   BENCH sim.ant.course_step_time_over_plane <v> ratio   (target <= 1.3)
+//   BENCH sim.ant.course_unmerged_step_time_over_plane <v> ratio
 //   BENCH sim.ant.course_box_floor_step_time_over_plane <v> ratio
 //   BENCH sim.ant.course_unculled_step_time_over_plane <v> ratio
 // Not a test: it never fails on a slow figure.
@@ -43,7 +44,8 @@ struct BenchCase {
 constexpr const char* kCourse10b3c =
     "{families: [goal, bridge, gather_one_coin], n_barriers: 10, seed: 0, reward: sparse}";
 
-constexpr const char* kBoxFloor = "{floor_plane: false}";
+constexpr const char* kUnmerged = "{merge_static_boxes: false}";
+constexpr const char* kBoxFloor = "{floor_plane: false, merge_static_boxes: false}";
 
 // Extend here (one line per robot or scene).
 const BenchCase kCases[] = {
@@ -52,6 +54,7 @@ const BenchCase kCases[] = {
     {"gripper", "gripper", "coffee_push", "{}"},
     {"ant_plane", "ant", "forward", "{}"},
     {"ant_course", "ant", "course", kCourse10b3c},
+    {"ant_course_unmerged", "ant", "course", kCourse10b3c, kUnmerged},
     {"ant_course_box_floor", "ant", "course", kCourse10b3c, kBoxFloor},
     {"ant_course_unculled", "ant", "course", kCourse10b3c, kBoxFloor, 0.0},
 };
@@ -139,8 +142,10 @@ int main(int argc, char** argv) {
   // The Ant's cost of a corridor course against an open plane (issue target <= 1.3).
   std::printf("BENCH sim.ant.course_step_time_over_plane %.3f ratio\n",
               step_time["ant_course"] / step_time["ant_plane"]);
-  // Floor boxes only (robot floor_plane: false), and neither the floor plane nor the culling
-  // (collision_culling.h): what each saves.
+  // Unmerged static boxes (robot merge_static_boxes: false), also floor boxes only (floor_plane:
+  // false), and none of the three (collision_culling.h, merged_boxes.h): what each saves.
+  std::printf("BENCH sim.ant.course_unmerged_step_time_over_plane %.3f ratio\n",
+              step_time["ant_course_unmerged"] / step_time["ant_plane"]);
   std::printf("BENCH sim.ant.course_box_floor_step_time_over_plane %.3f ratio\n",
               step_time["ant_course_box_floor"] / step_time["ant_plane"]);
   std::printf("BENCH sim.ant.course_unculled_step_time_over_plane %.3f ratio\n",

@@ -8,3 +8,5 @@ frame_skip: 5            # control dt 0.05 s
 floor_plane: true        # corridor floors collide as one plane wherever solid under the ant, boxes
                          # near gaps and edges (collision_culling.h): the course at near-plane
                          # speed; false: the floor boxes always (docs/experiments/ant_tier.md)
+merge_static_boxes: true # abutting walls and floor boxes of a course as one box each (merged_boxes.h):
+                         # fewer geoms in MuJoCo's pair loop, the same surfaces; false: as built

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mlps_sim/merged_boxes.h"
+
 namespace mlps_sim {
 
 std::string buildSceneMjcf(const Robot& robot, const Scene& scene) {
@@ -13,11 +15,13 @@ std::string buildSceneMjcf(const Robot& robot, const Scene& scene) {
   std::ostringstream os;
   os << "<worldbody>\n"
      << "<light name=\"sun\" directional=\"true\" pos=\"0 0 30\" dir=\"0 0 -1\"/>\n";
-  for (const auto& p : scene.primitives) os << primitiveToMjcf(p) << "\n";
+  const std::vector<Primitive> primitives =
+      robot.mergeStaticBoxes() ? mergeStaticBoxes(scene.primitives) : scene.primitives;
+  for (const auto& p : primitives) os << primitiveToMjcf(p) << "\n";
   if (robot.floorPlane()) {
     // The floor plane at the floor boxes' top (collision_culling.h), with their friction, in a
     // geom group that renders hidden; the culling switches it on where the floor is solid.
-    for (const auto& p : scene.primitives) {
+    for (const auto& p : primitives) {
       if (p.kind != PrimitiveKind::Floor || p.shape != Shape::Box || !p.collides) continue;
       os << "<geom name=\"" << CollisionCulling::kFloorPlaneGeom
          << "\" type=\"plane\" size=\"0 0 1\" group=\"4\" rgba=\"0 0 0 0\" friction=\""

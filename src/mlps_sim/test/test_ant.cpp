@@ -105,7 +105,8 @@ TEST(AntRobot, ModelMatchesTheGymAnt) {
   EXPECT_DOUBLE_EQ(m->geom_size[3 * torso], 0.25);
   // The scene's floor keeps MuJoCo's default contact filter, so the ant stands on it: the box,
   // or the floor plane standing in for it where the floor is solid (collision_culling.h).
-  const int floor = requireId(m, mjOBJ_GEOM, "b0_floor");
+  // The start pad, with the abutting barrier floor merged into it (merged_boxes.h).
+  const int floor = requireId(m, mjOBJ_GEOM, "start_pad");
   const int plane = requireId(m, mjOBJ_GEOM, CollisionCulling::kFloorPlaneGeom);
   EXPECT_EQ(std::max(m->geom_conaffinity[floor], m->geom_conaffinity[plane]), 1);
 }

@@ -51,7 +51,7 @@ TEST(CollisionCulling, LeavesMostOfTheCourseOutOfTheAntsCollisionTests) {
 }
 
 TEST(CollisionCulling, TheAntWalksTheSameCourseToTheLastBit) {
-  for (const char* robot : {"{}", "{floor_plane: false}"}) {
+  for (const char* robot : {"{}", "{floor_plane: false}", "{merge_static_boxes: false}"}) {
     SCOPED_TRACE(robot);
     auto make = [&] {
       return mlps_sim::makeEnv("ant", ConfigReader::fromString(robot, "robot"), "course",
@@ -74,7 +74,7 @@ TEST(FloorPlane, CarriesTheAntOverMostOfTheCourse) {
   auto env = test::makeEnv("ant", "course", kCourse10b3c);
   walk(*env, 400);
   const CollisionCulling& c = env->collisionCulling();
-  EXPECT_GE(c.floorBoxes(), 10);
+  EXPECT_GE(c.floorBoxes(), 6);  // 9 once abutting ones are merged (merged_boxes.h), 19 before
   EXPECT_GT(c.floorPlaneSteps(), 300);
 }
 

@@ -56,6 +56,10 @@ class Robot {
   // solid under the robot (collision_culling.h): much cheaper contacts for a many-legged robot,
   // but not the boxes' physics to the bit.
   virtual bool floorPlane() const { return false; }
+
+  // Whether the scene's MJCF merges abutting static boxes (merged_boxes.h): fewer geoms for
+  // MuJoCo's pair loop, the same surfaces, not the same floats to the bit.
+  virtual bool mergeStaticBoxes() const { return false; }
 };
 
 using RobotRegistry = Registry<Robot, const ConfigReader&>;

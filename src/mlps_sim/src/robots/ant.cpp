@@ -18,6 +18,7 @@ std::unique_ptr<Robot> AntRobot::create(const ConfigReader& r) {
   r.get("healthy_z_max", cfg.healthy_z_max, 0.0, 10.0);
   r.get("frame_skip", cfg.frame_skip, 1, 100);
   r.get("floor_plane", cfg.floor_plane);
+  r.get("merge_static_boxes", cfg.merge_static_boxes);
   if (cfg.healthy_z_min >= cfg.healthy_z_max) {
     r.fail("healthy_z_max", std::to_string(cfg.healthy_z_max),
            "must exceed healthy_z_min = " + std::to_string(cfg.healthy_z_min));

@@ -12,7 +12,8 @@ struct AntConfig {
   double healthy_z_min = 0.2;     // torso height (world z; corridor floors are at z = 0)
   double healthy_z_max = 1.0;
   int frame_skip = 5;
-  bool floor_plane = true;  // corridor floors as a plane where solid (Robot::floorPlane)
+  bool floor_plane = true;         // corridor floors as a plane where solid (Robot::floorPlane)
+  bool merge_static_boxes = true;  // abutting walls / floor boxes as one (Robot::mergeStaticBoxes)
 };
 
 class AntRobot : public Robot {
@@ -37,6 +38,7 @@ class AntRobot : public Robot {
   void proprio(const mjData* data, double* out) const override;
   std::optional<std::string> unhealthy(const mjData* data) const override;
   bool floorPlane() const override { return cfg_.floor_plane; }
+  bool mergeStaticBoxes() const override { return cfg_.merge_static_boxes; }
 
  private:
   AntConfig cfg_;
