@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - -4.4600581526756287
-    - -0.88535352051258087
-    - -1.0318516343832016
-    - -3.298421937227249
+    - -5.3688800692558285
+    - -2.6726315498352049
+    - -3.5018590271472929
+    - 0.098947923257947101
   upper:
-    - 1.3684183299541473
-    - 0.93694062232971187
-    - 1.176410409808158
-    - 2.2341034710407257
+    - -1.2931519269943239
+    - 0.39819329828023903
+    - 4.1965902090072627
+    - 4.8555552124977108
 observation:
   - name: hand
     size: 3
@@ -88,21 +88,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: d861b23a0ca3e0f82f305ea64d20b2e96985c3d6
+  git_commit: b261f9085e34bb407da2cc516c11620b7a519e06
   seed: 0
-  steps: 63244
+  steps: 278837
   metrics:
-    bounds_success: 0.625
-    iteration: 20
-    meta_test_return: 922.62545242308477
-    meta_test_success: 0.90000000000000002
+    bounds_success: 0.92500000000000004
+    iteration: 120
+    meta_test_return: 2780.5953683484768
+    meta_test_success: 1
     meta_test_tasks: 10
-    train_steps: 20000
-    wall_seconds: 400.37209903899998
+    train_steps: 120000
+    wall_seconds: 2997.5885767539985
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 5571335535e677d828a8c84b9ec1a3e6d19334fed560de059d3530e79294e887
+  sha256: 5d57f1106f1e79241f8947e9f1a82eb96e322851f7834d081e90ece3c088c978
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
