@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - -5.3688800692558285
-    - -2.6726315498352049
-    - -3.5018590271472929
-    - 0.098947923257947101
+    - -3.4984324276447296
+    - -3.1554657161235808
+    - -4.6693044662475582
+    - -0.24542274326086033
   upper:
-    - -1.2931519269943239
-    - 0.39819329828023903
-    - 4.1965902090072627
-    - 4.8555552124977108
+    - -1.3023270756006242
+    - -0.0051595353521413975
+    - 5.0190034985542287
+    - 3.5060114502906798
 observation:
   - name: hand
     size: 3
@@ -88,21 +88,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: b261f9085e34bb407da2cc516c11620b7a519e06
+  git_commit: 2e8d23a4dbfc9ee60da1aa88e97af679465b02b2
   seed: 0
-  steps: 278837
+  steps: 320382
   metrics:
-    bounds_success: 0.92500000000000004
-    iteration: 120
-    meta_test_return: 2780.5953683484768
+    bounds_success: 0.94999999999999996
+    iteration: 140
+    meta_test_return: 3322.7963877781681
     meta_test_success: 1
     meta_test_tasks: 10
-    train_steps: 120000
-    wall_seconds: 2997.5885767539985
+    train_steps: 140000
+    wall_seconds: 3383.0124078860008
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 5d57f1106f1e79241f8947e9f1a82eb96e322851f7834d081e90ece3c088c978
+  sha256: 5b51963b9e7e764a68d23782af407b5a0e49c922ab09f2784ee413b96b8c4772
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
