@@ -77,21 +77,25 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: b70bf0f82c1ade11be494923dc0bcee0096bf8e3
+  git_commit: b261f9085e34bb407da2cc516c11620b7a519e06
   seed: 2
-  steps: 136351
+  steps: 193092
   metrics:
-    bounds_success: 1
-    iteration: 70
-    meta_test_return: 4426.1593386694749
+    bounds_success: 0.66666666666666663
+    heldout_return: 4197.04
+    heldout_seed: 2
+    heldout_success: 0.92
+    heldout_success_at_end: 0.68
+    heldout_tasks: 100
+    iteration: 100
+    meta_test_return: 4238.8910659470366
     meta_test_success: 1
-    meta_test_tasks: 10
-    train_steps: 70000
-    wall_seconds: 569.28685763900046
+    train_steps: 100000
+    wall_seconds: 808.99993999999981
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 27d8106af931cc5007088e12c6194e1ceb67bdb6a27a30f90d3e8532c883770b
+  sha256: 40e9d654cd9cfe0a12d6e661169ff443887de68290623ec81448ff0a080ab200
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]

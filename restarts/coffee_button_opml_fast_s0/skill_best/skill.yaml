@@ -1,0 +1,126 @@
+format_version: 2
+name: button
+robot: gripper
+family: coffee_button
+kind: parameterized
+z_dim: 4
+action_dim: 4
+duration: 500
+bounds:
+  lower:
+    - -2.8665542721748354
+    - -1.1899065256118775
+    - -0.078089134767651558
+    - -1.6645078092813492
+  upper:
+    - -0.026630998053588033
+    - 2.1920427083969116
+    - 2.8645574748516083
+    - 3.5706646144390102
+observation:
+  - name: hand
+    size: 3
+  - name: grip
+    size: 1
+  - name: mug
+    size: 3
+  - name: mug_quat
+    size: 4
+  - name: button
+    size: 3
+policy_inputs:
+  - hand
+  - grip
+  - mug
+  - mug_quat
+  - button
+encoder_inputs:
+  - hand
+hyperparameters:
+  train_tasks: 20
+  alpha: 0
+  beta: 0
+  kappa: 0.5
+  meta_batch: 8
+  embedding_batch: 64
+  encoder_hidden: [128, 128, 128]
+  hidden: [128, 128]
+  lr: 3.0e-4
+  kl_weight: 0.1
+  latent_dim: 4
+  encoder_dims: [hand]
+  dtw_dims: [hand]
+  obs_std_floor: 0.02
+  batch_size: 128
+  iterations: 300
+  initial_steps: 1000
+  tasks_per_iteration: 2
+  steps_prior: 500
+  steps_extra_posterior: 500
+  train_steps: 1000
+  replay_capacity: 50000
+  meta_test: {tasks: 10, every: 10}
+  bounds: {repeats: 2}
+  seed: 0
+  env:
+    robot_config:
+      action_scale: 0.01
+      workspace_low: [-0.5, 0.35, 0.02]
+      workspace_high: [0.5, 1.0, 0.5]
+      reset_noise: 0.0
+    family_config:
+      horizon: 500
+      end_on_success: false
+      button_x_range: [-0.1, 0.1]
+      button_y_range: [0.58, 0.76]
+      hold_mug_fraction: 0.0
+      scene:
+        mug_radius: 0.03
+        mug_half_height: 0.035
+        mug_mass: 0.25
+        friction: 0.5
+        button_travel: 0.03
+        button_stiffness: 50.0
+        button_damping: 2.0
+        press_threshold: 0.02
+        hand_home: [0.0, 0.4, 0.2]
+        above_mug: 0.12
+        mug_success: 0.07
+        hand_success: 0.05
+provenance:
+  git_commit: 562f871e3bfaeade701e05cdbe1f5b75125ebac1
+  seed: 0
+  steps: 60000
+  metrics:
+    bounds_success: 0.94999999999999996
+    iteration: 20
+    meta_test_return: 2861.1949823299137
+    meta_test_success: 1
+    meta_test_tasks: 10
+    train_steps: 20000
+    wall_seconds: 374.56659248800071
+  blas_core: Haswell
+weights:
+  file: weights.bin
+  sha256: 3b60bb1c70db2673017c04216c4191addf098c838aaa3f99488348db98f91b72
+  tensors:
+    actor.log_std.bias: [4]
+    actor.log_std.weight: [4, 128]
+    actor.mean.bias: [4]
+    actor.mean.weight: [4, 128]
+    actor.obs_mean: [14]
+    actor.obs_std: [14]
+    actor.trunk.0.bias: [128]
+    actor.trunk.0.weight: [128, 18]
+    actor.trunk.1.bias: [128]
+    actor.trunk.1.weight: [128, 128]
+    encoder.in_mean: [8]
+    encoder.in_std: [8]
+    encoder.net.layers.0.bias: [128]
+    encoder.net.layers.0.weight: [128, 8]
+    encoder.net.layers.1.bias: [128]
+    encoder.net.layers.1.weight: [128, 128]
+    encoder.net.layers.2.bias: [128]
+    encoder.net.layers.2.weight: [128, 128]
+    encoder.net.layers.3.bias: [8]
+    encoder.net.layers.3.weight: [8, 128]
