@@ -93,6 +93,11 @@ provenance:
   steps: 320382
   metrics:
     bounds_success: 0.94999999999999996
+    heldout_return: 2925.83
+    heldout_seed: 2
+    heldout_success: 0.98
+    heldout_success_at_end: 0.24
+    heldout_tasks: 100
     iteration: 140
     meta_test_return: 3322.7963877781681
     meta_test_success: 1
