@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - -2.8665542721748354
-    - -1.1899065256118775
-    - -0.078089134767651558
-    - -1.6645078092813492
+    - -6.7960763335227963
+    - -4.6224825859069822
+    - -3.5958593606948854
+    - -2.7396597266197205
   upper:
-    - -0.026630998053588033
-    - 2.1920427083969116
-    - 2.8645574748516083
-    - 3.5706646144390102
+    - -1.9451246500015262
+    - 2.0446062624454497
+    - 1.3287751048803316
+    - 3.8913224935531612
 observation:
   - name: hand
     size: 3
@@ -88,21 +88,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: 562f871e3bfaeade701e05cdbe1f5b75125ebac1
+  git_commit: 96e68b4452437f128ea382f0cf87e4fc02ffa549
   seed: 0
-  steps: 60000
+  steps: 280000
   metrics:
-    bounds_success: 0.94999999999999996
-    iteration: 20
-    meta_test_return: 2861.1949823299137
+    bounds_success: 0.97499999999999998
+    iteration: 130
+    meta_test_return: 2925.4716645723602
     meta_test_success: 1
     meta_test_tasks: 10
-    train_steps: 20000
-    wall_seconds: 374.56659248800071
+    train_steps: 130000
+    wall_seconds: 3606.1995980709989
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 3b60bb1c70db2673017c04216c4191addf098c838aaa3f99488348db98f91b72
+  sha256: 98083709cb37341058a93f882144264b967a8634ce00ad775c14dd94952b853c
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
