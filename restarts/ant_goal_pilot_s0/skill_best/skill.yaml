@@ -8,11 +8,11 @@ action_dim: 8
 duration: 400
 bounds:
   lower:
-    - -1.2558906674385071
-    - -1.3578307807445527
+    - -1.5357484161853789
+    - -2.0936415255069734
   upper:
-    - 0.28345781415700916
-    - 1.3080893576145174
+    - 1.9726180851459512
+    - 2.4817079663276678
 observation:
   - name: x
     size: 1
@@ -83,21 +83,21 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 96e68b4452437f128ea382f0cf87e4fc02ffa549
+  git_commit: 75bfea6dff575c91a5096e5eddc587655915318c
   seed: 0
-  steps: 70910
+  steps: 88487
   metrics:
     bounds_success: 0
-    iteration: 10
-    meta_test_return: 0.59567915911627023
+    iteration: 20
+    meta_test_return: 1.8643713208222117
     meta_test_success: 0
     meta_test_tasks: 10
-    train_steps: 10000
-    wall_seconds: 2103.295599695
+    train_steps: 20000
+    wall_seconds: 3109.3134149460002
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 8a16e73071a86aa76876d87cf6af8483b8dd6c0b06eadf66f4b94f35586eb65c
+  sha256: 77177354ed1e352800723b7d2efff935cd38682aaa7db82b40c16f221ba4d838
   tensors:
     actor.log_std.bias: [8]
     actor.log_std.weight: [8, 300]

@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - -6.7960763335227963
-    - -4.6224825859069822
-    - -3.5958593606948854
-    - -2.7396597266197205
+    - -5.5943165421485901
+    - -3.0884405374526978
+    - -3.3506704032421113
+    - 0.61475753709673886
   upper:
-    - -1.9451246500015262
-    - 2.0446062624454497
-    - 1.3287751048803316
-    - 3.8913224935531612
+    - -2.3689727097749715
+    - 1.061463901400566
+    - 2.5293461620807647
+    - 2.4234931886196129
 observation:
   - name: hand
     size: 3
@@ -88,21 +88,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: 96e68b4452437f128ea382f0cf87e4fc02ffa549
+  git_commit: b0b09dfec920477872853d26050c6da91dcfd22c
   seed: 0
-  steps: 280000
+  steps: 380000
   metrics:
-    bounds_success: 0.97499999999999998
-    iteration: 130
-    meta_test_return: 2925.4716645723602
+    bounds_success: 1
+    iteration: 180
+    meta_test_return: 3271.4836838949354
     meta_test_success: 1
     meta_test_tasks: 10
-    train_steps: 130000
-    wall_seconds: 3606.1995980709989
+    train_steps: 180000
+    wall_seconds: 4545.5938259079994
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 98083709cb37341058a93f882144264b967a8634ce00ad775c14dd94952b853c
+  sha256: c11c78d13818a28a299408b5e0d3d391c3a767dd84e695d31c5df1981cecd6a0
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
