@@ -190,10 +190,8 @@ long MlpsTrainer::loadRestartPoint(const std::string& dir) {
     replay_.encoder(t).clear();
     collect(t, m.initial_steps, true, true);
     const long missing = target - static_cast<long>(replay_.rl(t).size());
-    if (missing > 0 && m.latent_dim > 0)
-      collect(t, static_cast<int>(missing), false, false);
-    else if (missing > 0)
-      collect(t, static_cast<int>(missing), true, false);
+    // Posterior episodes for a latent skill; a discrete one has only the prior.
+    if (missing > 0) collect(t, static_cast<int>(missing), m.latent_dim == 0, false);
   }
   refill_steps_ = env_steps_ - env_steps_before;
   return st["csv_rows"].as<long>();
