@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - -5.5943165421485901
-    - -3.0884405374526978
-    - -3.3506704032421113
-    - 0.61475753709673886
+    - -5.0254140019416811
+    - -6.1597928166389462
+    - -3.6154317975044252
+    - 0.82911357581615452
   upper:
-    - -2.3689727097749715
-    - 1.061463901400566
-    - 2.5293461620807647
-    - 2.4234931886196129
+    - -2.5751893222332001
+    - 0.32891568318009368
+    - 2.609203827381132
+    - 2.3969904184341431
 observation:
   - name: hand
     size: 3
@@ -88,21 +88,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: b0b09dfec920477872853d26050c6da91dcfd22c
+  git_commit: 80760d5a5d32529e58e0aecf71d2551013611373
   seed: 0
-  steps: 380000
+  steps: 420000
   metrics:
     bounds_success: 1
-    iteration: 180
-    meta_test_return: 3271.4836838949354
+    iteration: 200
+    meta_test_return: 3487.6979195398576
     meta_test_success: 1
     meta_test_tasks: 10
-    train_steps: 180000
-    wall_seconds: 4545.5938259079994
+    train_steps: 200000
+    wall_seconds: 4969.3210392110004
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: c11c78d13818a28a299408b5e0d3d391c3a767dd84e695d31c5df1981cecd6a0
+  sha256: e10a9e0369289e58198420148bbe8fa79bb914523bb648cfa5fa0c5e492a443b
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
