@@ -22,7 +22,9 @@
 #                         (docs/results/coffee_*/) and the Ant runs (docs/results/ant_*/), shipped
 #                         or not, stopped ones for what they ran: the next runs are planned from them;
 #                         train.coffee<L>.<method>.wall_s the make-coffee HPS runs over the scripted
-#                         coffee skills on layout L (docs/results/hps_make_coffee_scripted/layout<L>/)
+#                         coffee skills on layout L (docs/results/hps_make_coffee_scripted/layout<L>/);
+#                         train.coffee<L>_learned.<method>.wall_s over the learned push and chain
+#                         button (docs/results/hps_make_coffee_pilot_chain/layout<L>/)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -75,6 +77,9 @@ hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle15 "onecoin15_boxgentle_
 hps_wall docs/results/hps_15b4c_one_coin_box_gentle_idle15_60k "onecoin15_boxgentle_idle15_60k."  # the same, 30k -> 60k
 for l in docs/results/hps_make_coffee_scripted/layout*; do
   [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}."  # make-coffee over the scripted skills
+done
+for l in docs/results/hps_make_coffee_pilot_chain/layout*; do
+  [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}_learned."  # over the learned push and chain button
 done
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then

@@ -16,8 +16,8 @@
 # shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned);
 # DEMO=make_coffee_scripted the gripper making coffee (push, button, return, reach, pull; layout 1)
 # over the scripted coffee skills (artifacts/hps/gripper_make_coffee_scripted_layout1);
-# DEMO=make_coffee_pilot the same over the learned push (a pilot policy) and button with the
-# scripted return, reach and pull, 8 calls, layout 3 (artifacts/hps/gripper_make_coffee_pilot_d8_layout3;
+# DEMO=make_coffee_pilot the same over the learned push (a pilot policy) and chain button with the
+# scripted return, reach and pull, 5 calls, layout 4 (artifacts/hps/gripper_make_coffee_chain_layout4;
 # docs/experiments/coffee_skills.md).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -55,9 +55,9 @@ case "${DEMO:-10b3c}" in
                                 "skill_config:=$share/config/hps/solve/gripper_make_coffee_scripted_skills.yaml"
                                 "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout1_sim.yaml" "max_decisions:=5"
                                 "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
-  make_coffee_pilot) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_pilot_d8_layout3"
-                             "skill_config:=$share/config/hps/solve/gripper_make_coffee_pilot_skills.yaml"
-                             "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout3_sim.yaml" "max_decisions:=8"
+  make_coffee_pilot) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_chain_layout4"
+                             "skill_config:=$share/config/hps/solve/gripper_make_coffee_chain_skills.yaml"
+                             "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout4_sim.yaml" "max_decisions:=5"
                              "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
   *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned, make_coffee_scripted or make_coffee_pilot, not '$DEMO'" >&2; exit 2 ;;
 esac

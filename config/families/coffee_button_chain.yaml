@@ -5,3 +5,6 @@
 # (docs/experiments/coffee_skills.md, "Why the extra call"). Test CoffeeFamilies.HoldMug*.
 base: coffee_button.yaml
 hold_mug_fraction: 0.5
+# A mug tipped over (more than 45 degrees from upright) ends the episode, as in make_coffee,
+# where it spills the coffee: letting go of the mug must leave it standing.
+max_mug_tilt_deg: 45.0

@@ -16,6 +16,8 @@ push_offset_y: 0.15
 reward: sparse                    # sparse | dense
 per_subtask_reward: 5.0
 final_reward: 100.0
+max_mug_tilt_deg: 45.0            # a mug tilted more than this from upright ends the episode
+                                  # (reason mug_tipped); 0: unchecked
 scene:                       # shared by every coffee family (mlps_sim::CoffeeSceneConfig)
   mug_radius: 0.03
   mug_half_height: 0.035          # the mug centre (its observed position) rests at this height

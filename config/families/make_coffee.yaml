@@ -13,6 +13,8 @@ order: [push, button, return, reach, pull]
 shuffle_order: false
 button_needs_mug: true            # the button counts only with the mug under the spout (within
                                   # scene.mug_success of the push goal); false: any press counts
+max_mug_tilt_deg: 45.0            # a mug tilted more than this from upright ends the episode
+                                  # (reason mug_tipped: spilled, no coffee); 0: unchecked
 reward: sparse                    # sparse | dense (adds the current subtask's MetaWorld reward)
 per_subtask_reward: 5.0
 final_reward: 100.0

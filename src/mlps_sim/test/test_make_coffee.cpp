@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "coffee_test_helpers.h"
 #include "mlps_sim/families/make_coffee.h"
@@ -142,6 +143,41 @@ TEST(MakeCoffee, TheButtonCountsOnlyWithTheMugUnderTheSpout) {
     EXPECT_GT((test::obsVec3(*env, "mug") - push).norm(), 0.1);  // the mug stayed aside
     EXPECT_GE(travel, 0.02);                                     // and the button was pressed
     EXPECT_EQ(r.subtasks_completed, needs_mug ? 1 : 2);
+  }
+}
+
+// A mug knocked over has spilled: make_coffee ends the episode there (reason mug_tipped) rather
+// than pay a press over it, as a pilot policy over learned skills found (a button that let go of
+// the mug by tipping it; docs/experiments/coffee_skills.md). With the check off it goes on.
+TEST(MakeCoffee, ATippedMugEndsTheEpisode) {
+  for (const bool checked : {true, false}) {
+    SCOPED_TRACE(checked);
+    auto env = test::coffeeEnv(
+        "make_coffee", std::string("{seed: 1, max_mug_tilt_deg: ") + (checked ? "45" : "0") + "}");
+    env->resetSampled(0);
+    const int q = env->layout().entry("mug_quat").start;
+    double max_tilt = 0.0;  // degrees from upright
+    auto on = [&](const StepResult&) {
+      const auto& o = env->observation();
+      const double c = 1.0 - 2.0 * (o[q + 1] * o[q + 1] + o[q + 2] * o[q + 2]);
+      max_tilt = std::max(max_tilt, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
+    };
+    const Eigen::Vector3d mug = test::obsVec3(*env, "mug");
+    auto fixed = [&](const Eigen::Vector3d& d) { return at(mug + d); };
+    // Grasped, lifted, swung sideways and let go in flight: the mug lands on its side.
+    const StepResult r = test::runWaypoints(*env,
+                                            {
+                                                Waypoint{fixed({0, 0, 0}), -1.0},
+                                                Waypoint{fixed({0, 0, 0}), 1.0, 0.0, 10},
+                                                Waypoint{fixed({0, 0, 0.15}), 1.0},
+                                                Waypoint{fixed({0.15, 0, 0.15}), 1.0, 0.0, 20},
+                                                Waypoint{fixed({0, 0, 0.15}), -1.0, 0.0, 40},
+                                            },
+                                            on);
+    EXPECT_GT(max_tilt, 45.0);
+    EXPECT_FALSE(r.success);
+    EXPECT_EQ(r.done, checked) << r.reason;
+    EXPECT_EQ(r.reason, checked ? "mug_tipped" : "");
   }
 }
 

@@ -21,10 +21,7 @@ std::unique_ptr<TaskFamily> CoffeeButtonFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> CoffeeButtonFamily::makeTask(const TaskParams& p) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
-  s.end_on_success = end_on_success_;
+  CoffeeTaskSpec s = baseSpec();
   s.geometry.machine = Eigen::Vector2d(p[0], p[1] - scene_.spout_offset_y);
   s.mug_x = {p[0], p[0]};
   s.mug_y = {p[1], p[1]};

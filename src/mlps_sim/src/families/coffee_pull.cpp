@@ -25,10 +25,7 @@ std::unique_ptr<TaskFamily> CoffeePullFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> CoffeePullFamily::makeTask(const TaskParams& p) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
-  s.end_on_success = end_on_success_;
+  CoffeeTaskSpec s = baseSpec();
   const Eigen::Vector3d goal(p[0], p[1], scene_.mug_half_height);
   const Eigen::Vector2d spout(p[2], p[3]);
   s.geometry.machine = Eigen::Vector2d(spout.x(), spout.y() - scene_.spout_offset_y);

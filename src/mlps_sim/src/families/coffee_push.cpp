@@ -23,10 +23,7 @@ std::unique_ptr<TaskFamily> CoffeePushFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> CoffeePushFamily::makeTask(const TaskParams& p) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
-  s.end_on_success = end_on_success_;
+  CoffeeTaskSpec s = baseSpec();
   const Eigen::Vector3d goal(p[0], p[1], scene_.mug_half_height);
   s.geometry.machine = Eigen::Vector2d(p[0], p[1] - scene_.spout_offset_y);
   s.geometry.goals = {goal};

@@ -25,10 +25,7 @@ std::unique_ptr<TaskFamily> ReachFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> ReachFamily::makeTask(const TaskParams&) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
-  s.end_on_success = end_on_success_;
+  CoffeeTaskSpec s = baseSpec();
   s.geometry.machine = cfg_.machine;
   s.mug_x = cfg_.mug_x;
   s.mug_y = cfg_.mug_y;

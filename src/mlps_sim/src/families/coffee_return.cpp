@@ -23,10 +23,7 @@ std::unique_ptr<TaskFamily> ReturnFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> ReturnFamily::makeTask(const TaskParams&) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
-  s.end_on_success = end_on_success_;
+  CoffeeTaskSpec s = baseSpec();
   s.geometry.machine = cfg_.where.machine;
   s.mug_x = cfg_.where.mug_x;
   s.mug_y = cfg_.where.mug_y;

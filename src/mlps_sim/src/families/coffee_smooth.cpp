@@ -35,9 +35,7 @@ Eigen::Vector3d CoffeeSmoothFamily::target(int i) const {
 }
 
 std::unique_ptr<Task> CoffeeSmoothFamily::makeTask(const TaskParams&) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
+  CoffeeTaskSpec s = baseSpec();
   s.mug_x = {cfg_.start.x(), cfg_.start.x()};
   s.mug_y = {cfg_.start.y(), cfg_.start.y()};
   s.hand_start = HandStart::AboveMug;

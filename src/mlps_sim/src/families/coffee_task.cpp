@@ -1,6 +1,7 @@
 #include "mlps_sim/families/coffee_task.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "mlps_sim/families/metaworld_reward.h"
@@ -180,6 +181,15 @@ void CoffeeTask::graspMug(World& world, const GripperRobot& g) {
   mj_kinematics(world.model, world.data);
 }
 
+bool CoffeeTask::mugTipped(const CoffeeState& s) const {
+  if (spec_.max_mug_tilt_deg <= 0.0) return false;
+  // The mug's axis in the world: the z column of its rotation, whose z component for a unit
+  // quaternion (w, x, y, z) is 1 - 2 (x^2 + y^2) = cos(tilt).
+  const Eigen::Vector4d& q = s.mug_quat;
+  const double cos_tilt = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+  return cos_tilt < std::cos(spec_.max_mug_tilt_deg * M_PI / 180.0);
+}
+
 TaskStep CoffeeTask::afterStep(World& world) {
   TaskStep ts;
   const CoffeeState s = binding_.read(world);
@@ -187,12 +197,14 @@ TaskStep CoffeeTask::afterStep(World& world) {
   const double dense = subtasks_[current_]->step(s, success);
   double sparse = 0.0;
   const int n = static_cast<int>(subtasks_.size());
-  // A mug off the table ends every episode (nothing can be done after it), whatever else.
-  const bool mug_lost = s.mug.z() < -0.05;
+  // A mug off the table ends every episode (nothing can be done after it), whatever else; so
+  // does a tipped mug where the task checks it.
+  const char* lost = s.mug.z() < -0.05 ? "mug_off_table" : mugTipped(s) ? "mug_tipped" : nullptr;
+  const bool mug_lost = lost != nullptr;
   if (n == 1 && !spec_.end_on_success) {
     ts.success = success && !mug_lost;
     ts.reward = dense;
-    if (mug_lost) ts.done = true, ts.reason = "mug_off_table";
+    if (mug_lost) ts.done = true, ts.reason = lost;
     return ts;
   }
   if (success) {
@@ -210,7 +222,7 @@ TaskStep CoffeeTask::afterStep(World& world) {
   }
   if (!ts.done && mug_lost) {
     ts.done = true;
-    ts.reason = "mug_off_table";
+    ts.reason = lost;
   }
   ts.subtasks_completed = completed_;
   switch (spec_.reward) {
@@ -258,6 +270,17 @@ CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r, int default_
       scene_(readCoffeeSceneConfig(r.child("scene"))) {
   r.get("horizon", horizon_, 1, 1000000);
   if (single) r.get("end_on_success", end_on_success_);
+  max_mug_tilt_deg_ = single ? 0.0 : 45.0;
+  r.get("max_mug_tilt_deg", max_mug_tilt_deg_, 0.0, 179.0);
+}
+
+CoffeeTaskSpec CoffeeFamily::baseSpec() const {
+  CoffeeTaskSpec s;
+  s.family = name_;
+  s.scene = scene_;
+  s.end_on_success = end_on_success_;
+  s.max_mug_tilt_deg = max_mug_tilt_deg_;
+  return s;
 }
 
 }  // namespace mlps_sim

@@ -102,9 +102,7 @@ std::unique_ptr<TaskFamily> MakeCoffeeFamily::create(const ConfigReader& r) {
 }
 
 std::unique_ptr<Task> MakeCoffeeFamily::makeTask(const TaskParams&) const {
-  CoffeeTaskSpec s;
-  s.family = name_;
-  s.scene = scene_;
+  CoffeeTaskSpec s = baseSpec();
   const double z = scene_.mug_half_height;
   const Eigen::Vector3d push(setup_.push_goal.x(), setup_.push_goal.y(), z);
   const Eigen::Vector3d pull(setup_.pull_goal.x(), setup_.pull_goal.y(), z);

@@ -118,6 +118,10 @@ struct CoffeeTaskSpec {
   // reward of the remaining steps: loitering next to the solution then outscores solving
   // (test CoffeeRewards.*).
   bool end_on_success = false;
+  // > 0: a mug tilted more than this many degrees from upright ends the episode without
+  // success (reason "mug_tipped"): a knocked-over mug has spilled, and coffee poured into it is
+  // no coffee. 0: unchecked (MetaWorld's single tasks do not check it).
+  double max_mug_tilt_deg = 0.0;
 };
 
 class CoffeeTask : public Task {
@@ -141,6 +145,7 @@ class CoffeeTask : public Task {
 
  private:
   void graspMug(World& world, const GripperRobot& g);  // the hold_mug_fraction start
+  bool mugTipped(const CoffeeState& s) const;          // past spec_.max_mug_tilt_deg, if checked
   CoffeeTaskSpec spec_;
   std::vector<std::unique_ptr<CoffeeSubtask>> subtasks_;
   CoffeeBinding binding_;
@@ -162,12 +167,16 @@ class CoffeeFamily : public TaskFamily {
   const CoffeeSceneConfig& scene() const { return scene_; }
 
  protected:
-  // Reads `horizon` and the `scene` section; single families also `end_on_success`.
+  // Reads `horizon`, `max_mug_tilt_deg` (default 0, unchecked, for single families; 45 for the
+  // chained ones) and the `scene` section; single families also `end_on_success`.
   CoffeeFamily(std::string name, const ConfigReader& r, int default_horizon = 500,
                bool single = true);
+  // The spec fields every coffee family sets the same way: family, scene and the two keys above.
+  CoffeeTaskSpec baseSpec() const;
   std::string name_;
   int horizon_ = 500;
   bool end_on_success_ = false;
+  double max_mug_tilt_deg_ = 0.0;
   CoffeeSceneConfig scene_;
   ParamSpec spec_;
 };
