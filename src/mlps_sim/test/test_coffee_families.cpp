@@ -127,6 +127,35 @@ TEST(CoffeeFamilies, HoldMugFractionStartsWithTheMugInTheGrip) {
   }
 }
 
+// hold_mug_lift: the held mug starts lifted off the table, as the learned push leaves it
+// (1.6 cm in make-coffee; docs/experiments/coffee_skills.md), still upright and in the grip.
+TEST(CoffeeFamilies, HoldMugLiftStartsWithTheMugCarried) {
+  for (const std::string family : {"coffee_button", "return"}) {
+    SCOPED_TRACE(family);
+    auto env = test::coffeeEnv(family, "{hold_mug_fraction: 1.0, hold_mug_lift: [0.015, 0.03]}");
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      env->resetSampled(seed);
+      const int q = env->layout().entry("mug_quat").start;
+      const Eigen::Vector3d mug = test::obsVec3(*env, "mug");
+      EXPECT_GT(mug.z(), 0.035 + 0.01);
+      EXPECT_LT(mug.z(), 0.035 + 0.035);
+      const auto& o = env->observation();
+      EXPECT_GT(1.0 - 2.0 * (o[q + 1] * o[q + 1] + o[q + 2] * o[q + 2]), std::cos(0.2));  // upright
+      // Held: it stays up while the fingers stay closed, and drops when they open.
+      for (int t = 0; t < 10; ++t) env->step({0.0, 0.0, 0.0, 1.0});
+      EXPECT_GT(test::obsVec3(*env, "mug").z(), 0.035 + 0.008);
+      for (int t = 0; t < 30; ++t) env->step({0.0, 0.0, 0.0, -1.0});
+      EXPECT_LT(test::obsVec3(*env, "mug").z(), 0.035 + 0.005);
+    }
+  }
+  try {
+    test::coffeeEnv("coffee_button", "{hold_mug_lift: [0.03, 0.01]}");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("hold_mug_lift"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CoffeeFamilies, RejectsOutOfRangeParameterNamingItsRange) {
   auto env = test::coffeeEnv("coffee_push");
   try {

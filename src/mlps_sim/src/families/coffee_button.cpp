@@ -14,7 +14,7 @@ std::unique_ptr<TaskFamily> CoffeeButtonFamily::create(const ConfigReader& r) {
   c.button_x = readRange(r, "button_x_range", c.button_x, -0.3, 0.3);
   // The hand must fit in front of the button: its y stays above the workspace's 0.35 + 0.1.
   c.button_y = readRange(r, "button_y_range", c.button_y, 0.5, 0.8);
-  r.get("hold_mug_fraction", c.hold_mug_fraction, 0.0, 1.0);
+  c.hold_mug = readHoldMugStart(r);
   auto f = std::make_unique<CoffeeButtonFamily>(r, c);
   r.rejectUnknownKeys();
   return f;
@@ -26,7 +26,7 @@ std::unique_ptr<Task> CoffeeButtonFamily::makeTask(const TaskParams& p) const {
   s.mug_x = {p[0], p[0]};
   s.mug_y = {p[1], p[1]};
   s.hand_start = HandStart::Home;
-  s.hold_mug_fraction = cfg_.hold_mug_fraction;
+  s.hold_mug = cfg_.hold_mug;
   s.observe_button = true;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;
   sub.push_back(makeCoffeeSubtask("button", Eigen::Vector3d::Zero(), scene_));

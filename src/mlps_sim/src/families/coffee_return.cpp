@@ -16,7 +16,7 @@ std::unique_ptr<TaskFamily> ReturnFamily::create(const ConfigReader& r) {
       readRange(r, "hand_z_range", {c.hand_low.z(), c.hand_high.z()}, 0.02, 0.5);
   c.hand_low = {x[0], y[0], z[0]};
   c.hand_high = {x[1], y[1], z[1]};
-  r.get("hold_mug_fraction", c.hold_mug_fraction, 0.0, 1.0);
+  c.hold_mug = readHoldMugStart(r);
   auto f = std::make_unique<ReturnFamily>(r, c);
   r.rejectUnknownKeys();
   return f;
@@ -30,7 +30,7 @@ std::unique_ptr<Task> ReturnFamily::makeTask(const TaskParams&) const {
   s.hand_start = HandStart::RandomBox;
   s.hand_low = cfg_.hand_low;
   s.hand_high = cfg_.hand_high;
-  s.hold_mug_fraction = cfg_.hold_mug_fraction;
+  s.hold_mug = cfg_.hold_mug;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;
   sub.push_back(makeCoffeeSubtask("return", Eigen::Vector3d::Zero(), scene_));
   return std::make_unique<CoffeeTask>(std::move(s), std::move(sub));

@@ -160,23 +160,42 @@ void CoffeeTask::reset(World& world, Rng& rng) {
   const GripperRobot* g = CoffeeBinding::gripper(world.robot);
   if (g) g->place(world.model, world.data, hand);
   mj_kinematics(world.model, world.data);
-  if (g && spec_.hold_mug_fraction > 0.0 &&
-      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < spec_.hold_mug_fraction)
-    graspMug(world, *g);
+  if (g && spec_.hold_mug.fraction > 0.0 &&
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < spec_.hold_mug.fraction)
+    graspMug(world, *g, rng);
   current_ = 0;
   completed_ = 0;
   subtasks_[0]->begin(binding_.read(world));
 }
 
-void CoffeeTask::graspMug(World& world, const GripperRobot& g) {
+void CoffeeTask::graspMug(World& world, const GripperRobot& g, Rng& rng) {
   // The hand at the mug's centre, then the fingers closed on it for a few control steps
   // (the push's scripted grasp takes 10), so the episode starts with the mug in the grip.
   const Eigen::Vector3d at(mug_start_.x(), mug_start_.y(), spec_.scene.mug_half_height);
   g.place(world.model, world.data, at);
+  auto run = [&](const double* action, int steps) {
+    for (int t = 0; t < steps; ++t) {
+      g.applyAction(action, world.model, world.data);
+      for (int i = 0; i < g.frameSkip(); ++i) mj_step(world.model, world.data);
+    }
+  };
   const double close[4] = {0.0, 0.0, 0.0, 1.0};
-  for (int t = 0; t < 15; ++t) {
-    g.applyAction(close, world.model, world.data);
-    for (int i = 0; i < g.frameSkip(); ++i) mj_step(world.model, world.data);
+  run(close, 15);
+  const Eigen::Vector2d& lift = spec_.hold_mug.lift;
+  if (lift[1] > 0.0) {
+    // Up at most half speed (0.5 cm per step) until the hand is that much higher, then a few
+    // steps at rest with the mug held.
+    const double height = std::uniform_real_distribution<double>(lift[0], lift[1])(rng);
+    mj_kinematics(world.model, world.data);
+    const double target = binding_.read(world).hand.z() + height;
+    for (int t = 0; t < 60; ++t) {
+      mj_kinematics(world.model, world.data);
+      const double dz = target - binding_.read(world).hand.z();
+      if (dz <= 0.001) break;
+      const double up[4] = {0.0, 0.0, std::min(0.5, 100.0 * dz), 1.0};
+      run(up, 1);
+    }
+    run(close, 5);
   }
   mj_kinematics(world.model, world.data);
 }
@@ -272,6 +291,13 @@ CoffeeFamily::CoffeeFamily(std::string name, const ConfigReader& r, int default_
   if (single) r.get("end_on_success", end_on_success_);
   max_mug_tilt_deg_ = single ? 0.0 : 45.0;
   r.get("max_mug_tilt_deg", max_mug_tilt_deg_, 0.0, 179.0);
+}
+
+HoldMugStart readHoldMugStart(const ConfigReader& r) {
+  HoldMugStart h;
+  r.get("hold_mug_fraction", h.fraction, 0.0, 1.0);
+  h.lift = readRange(r, "hold_mug_lift", h.lift, 0.0, 0.1);
+  return h;
 }
 
 CoffeeTaskSpec CoffeeFamily::baseSpec() const {

@@ -11,7 +11,7 @@ struct CoffeeButtonConfig {
   // MetaWorld's machine range x in [-0.1, 0.1], y in [0.8, 0.9], moved to the button (-0.22),
   // widened in y to cover make_coffee's buttons (at its push goal, y in [0.70, 0.75]).
   Eigen::Vector2d button_x{-0.1, 0.1}, button_y{0.58, 0.76};
-  double hold_mug_fraction = 0.0;  // CoffeeTaskSpec::hold_mug_fraction
+  HoldMugStart hold_mug;  // CoffeeTaskSpec::hold_mug
 };
 
 class CoffeeButtonFamily : public CoffeeFamily {

@@ -10,7 +10,7 @@ namespace mlps_sim {
 struct CoffeeReturnConfig {
   CoffeeReachConfig where;  // machine and mug ranges, as for reach
   Eigen::Vector3d hand_low{-0.1, 0.45, 0.12}, hand_high{0.1, 0.65, 0.3};  // clear of the mug
-  double hold_mug_fraction = 0.0;  // CoffeeTaskSpec::hold_mug_fraction
+  HoldMugStart hold_mug;  // CoffeeTaskSpec::hold_mug
 };
 
 class ReturnFamily : public CoffeeFamily {

@@ -89,6 +89,19 @@ CoffeeReward readCoffeeReward(const ConfigReader& r, CoffeeReward def);
 
 enum class HandStart { Home, AboveMug, RandomBox };
 
+// A start with the hand holding the mug (button and return, chained after a push or pull).
+struct HoldMugStart {
+  // Fraction of resets that start with the hand holding the mug where it stands (fingers closed
+  // on it, as a push or pull leaves it), so a skill chained after those learns to let go.
+  // 0: never (no random draw, resets as before).
+  double fraction = 0.0;
+  // Then the hand lifts the held mug by a height drawn uniformly from [lift[0], lift[1]] (m):
+  // the learned push ends with the mug carried off the table. [0, 0]: no lift, no draw.
+  Eigen::Vector2d lift = Eigen::Vector2d::Zero();
+};
+// Reads hold_mug_fraction and hold_mug_lift.
+HoldMugStart readHoldMugStart(const ConfigReader& r);
+
 struct CoffeeTaskSpec {
   std::string family;
   CoffeeSceneConfig scene;
@@ -100,10 +113,7 @@ struct CoffeeTaskSpec {
   double min_separation = 0.0;
   HandStart hand_start = HandStart::Home;
   Eigen::Vector3d hand_low = Eigen::Vector3d::Zero(), hand_high = Eigen::Vector3d::Zero();
-  // Fraction of resets that start instead with the hand holding the mug where it stands (fingers
-  // closed on it, as a push or pull leaves it), so a skill chained after those learns to let go.
-  // 0: never (no random draw, resets as before).
-  double hold_mug_fraction = 0.0;
+  HoldMugStart hold_mug;
   // Observation entries beyond hand, grip, mug, mug_quat.
   bool observe_goal = false;    // `goal` (3): the current subtask's goal (zeros if none)
   bool observe_button = false;  // `button` (3): the button tip position
@@ -144,8 +154,8 @@ class CoffeeTask : public Task {
   const Eigen::Vector2d& mugStart() const { return mug_start_; }
 
  private:
-  void graspMug(World& world, const GripperRobot& g);  // the hold_mug_fraction start
-  bool mugTipped(const CoffeeState& s) const;          // past spec_.max_mug_tilt_deg, if checked
+  void graspMug(World& world, const GripperRobot& g, Rng& rng);  // the hold_mug start
+  bool mugTipped(const CoffeeState& s) const;  // past spec_.max_mug_tilt_deg, if checked
   CoffeeTaskSpec spec_;
   std::vector<std::unique_ptr<CoffeeSubtask>> subtasks_;
   CoffeeBinding binding_;
