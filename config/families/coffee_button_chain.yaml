@@ -5,10 +5,9 @@
 # (docs/experiments/coffee_skills.md, "Why the extra call"). Test CoffeeFamilies.HoldMug*.
 base: coffee_button.yaml
 hold_mug_fraction: 0.5
-# Those starts lift the held mug by 0-3 cm first: the learned push ends with the mug carried
-# 1.6 cm off the table (hps_probe after a push), and a button trained only from a mug standing
-# on the table tips 61 of 81 grid z over when it lets go of it there.
-hold_mug_lift: [0.0, 0.03]
+# hold_mug_lift: [0.0, 0.03] lifts the held mug first, as the learned push leaves it (1.6 cm);
+# tried, not kept: 0.71 on the family's held-out tasks and 6 of 81 grid z after a push, against
+# 0.97 and 4 without (docs/experiments/coffee_skills.md).
 # A mug tipped over (more than 45 degrees from upright) ends the episode, as in make_coffee,
 # where it spills the coffee: letting go of the mug must leave it standing.
 max_mug_tilt_deg: 45.0
