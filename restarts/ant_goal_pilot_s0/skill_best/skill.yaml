@@ -8,11 +8,11 @@ action_dim: 8
 duration: 400
 bounds:
   lower:
-    - -1.5357484161853789
-    - -2.0936415255069734
+    - -1.9340766161680221
+    - -1.6412163347005844
   upper:
-    - 1.9726180851459512
-    - 2.4817079663276678
+    - 2.6662686467170733
+    - 2.5581337630748755
 observation:
   - name: x
     size: 1
@@ -83,21 +83,21 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 75bfea6dff575c91a5096e5eddc587655915318c
+  git_commit: 1e0d5b56b6303820fb7f9451a4ccdeb820892c19
   seed: 0
-  steps: 88487
+  steps: 107491
   metrics:
     bounds_success: 0
-    iteration: 20
-    meta_test_return: 1.8643713208222117
+    iteration: 30
+    meta_test_return: 2.7493653333344619
     meta_test_success: 0
     meta_test_tasks: 10
-    train_steps: 20000
-    wall_seconds: 3109.3134149460002
+    train_steps: 30000
+    wall_seconds: 11175.559429574001
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 77177354ed1e352800723b7d2efff935cd38682aaa7db82b40c16f221ba4d838
+  sha256: 19ac37d3cdfcc2c169b986cfed9477b23adf311f2aaa0401f1339bcacfe704c3
   tensors:
     actor.log_std.bias: [8]
     actor.log_std.weight: [8, 300]
