@@ -88,6 +88,45 @@ TEST(LearnedSkill, AppliesTheArtifactsActionScale) {
   EXPECT_NEAR(act[1], 0.5 * std::tanh(0.5 * -1.0), 1e-5);
 }
 
+// run_to_duration: the call goes on past its subtask's end (a push that lets go of the mug after
+// it, docs/experiments/coffee_skills.md) and ends at its duration, a success if the subtask ended
+// on the way; by default it ends with the subtask.
+TEST(LearnedSkill, RunToDurationGoesOnPastTheSubtaskAndSucceedsAtTheEnd) {
+  auto env = pointGoal();
+  env->resetSampled(3);
+  TmpDir tmp;
+  writeSyntheticArtifact((tmp.path / "push").string(), spec(*env, 0.3));
+  for (const bool to_duration : {false, true}) {
+    SCOPED_TRACE(to_duration);
+    setSkillBaseDir(tmp.path.string());
+    SkillLibrary lib = SkillLibrary::fromString(
+        std::string("[{name: push, kind: learned, artifact: push, run_to_duration: ") +
+        (to_duration ? "true" : "false") + "}]");
+    setSkillBaseDir("");
+    Skill& skill = lib.at(0);
+    lib.bind(env->layout());
+    skill.begin({0.0, 0.0});
+    mlps_sim::StepResult done, running;
+    done.subtask_done = true;
+    std::vector<double> a;
+    int ended_at = -1;
+    for (int t = 1; t <= 77 && ended_at < 0; ++t) {
+      skill.act(env->observation(), a);
+      // The subtask ends at step 10; later steps report it no more, as the env does.
+      if (skill.finished(env->observation(), t == 10 ? done : running)) ended_at = t;
+    }
+    EXPECT_EQ(ended_at, to_duration ? 77 : 10);
+    // Without a subtask on the way, a call run to its duration does not succeed.
+    skill.begin({0.0, 0.0});
+    bool finished = false;
+    for (int t = 1; t <= 77; ++t) {
+      skill.act(env->observation(), a);
+      finished = finished || skill.finished(env->observation(), running);
+    }
+    EXPECT_FALSE(finished);
+  }
+}
+
 TEST(LearnedSkill, MissingArtifactAndUnknownKeysNameTheProblem) {
   try {
     SkillLibrary::fromString("[{name: a, kind: learned, artifact: /nonexistent/skill}]");

@@ -106,6 +106,8 @@ void LearnedSkill::bind(const mlps_sim::ObsLayout& layout) {
 
 void LearnedSkill::begin(const std::vector<double>& z) {
   validateZ(info_, z, false);
+  call_steps_ = 0;
+  subtask_seen_ = false;
   for (int i = 0; i < info_.z_dim; ++i) z_[i] = static_cast<float>(z[i]);
 }
 
@@ -113,6 +115,7 @@ void LearnedSkill::act(const std::vector<double>& obs, std::vector<double>& acti
   if (obs_idx_.size() != in_.size())
     throw std::logic_error("skill '" + info_.name + "' used before bind()");
   for (size_t i = 0; i < obs_idx_.size(); ++i) in_[i] = static_cast<float>(obs.at(obs_idx_[i]));
+  ++call_steps_;
   const Eigen::VectorXf& a = policy_->act(in_.data(), z_.data(), cfg_.deterministic, rng_);
   action.resize(static_cast<size_t>(a.size()));
   for (int i = 0; i < a.size(); ++i) action[i] = policy_->actionScale() * a[i];
@@ -162,6 +165,13 @@ bool LearnedSkill::applyStaged() {
   return true;
 }
 
+bool LearnedSkill::finished(const std::vector<double>& obs, const mlps_sim::StepResult& r) const {
+  (void)obs;
+  if (!cfg_.run_to_duration) return r.subtask_done;
+  subtask_seen_ = subtask_seen_ || r.subtask_done;
+  return subtask_seen_ && call_steps_ >= info_.duration;
+}
+
 std::unique_ptr<Skill> makeLearnedSkill(const mlps_sim::ConfigReader& r) {
   LearnedSkillConfig c;
   std::string kind;
@@ -173,6 +183,7 @@ std::unique_ptr<Skill> makeLearnedSkill(const mlps_sim::ConfigReader& r) {
     c.artifact = (fs::path(skillBaseDir()) / c.artifact).string();
   r.get("duration", c.duration, 0, 1000000);
   r.get("deterministic", c.deterministic);
+  r.get("run_to_duration", c.run_to_duration);
   unsigned long seed = 0;
   r.get("seed", seed);
   c.seed = seed;

@@ -25,6 +25,10 @@ struct LearnedSkillConfig {
   int duration = 0;           // 0: the artifact's duration
   bool deterministic = true;  // tanh(mean) (deployment); false samples (exploration)
   std::uint64_t seed = 0;     // for stochastic actions
+  // true: a call runs its whole duration, past its subtask's end, and succeeds if the subtask
+  // ended on the way. A MetaWorld-trained push goes on to let go of the mug and back off, which
+  // a skill chained after it needs; false (default): the call ends with its subtask.
+  bool run_to_duration = false;
 };
 
 // Identity of the files of an artifact on disk (saveArtifact replaces the directory, so a new
@@ -52,6 +56,7 @@ class LearnedSkill : public Skill {
   void bind(const mlps_sim::ObsLayout& layout) override;
   void begin(const std::vector<double>& z) override;
   void act(const std::vector<double>& obs, std::vector<double>& action) override;
+  bool finished(const std::vector<double>& obs, const mlps_sim::StepResult& r) const override;
 
   // Loads the artifact now and stages it; throws ArtifactError (the running weights are kept)
   // if it is broken or no longer fits (other z_dim, action_dim or policy inputs).
@@ -75,6 +80,8 @@ class LearnedSkill : public Skill {
   void install(Loaded l);
 
   LearnedSkillConfig cfg_;
+  int call_steps_ = 0;                 // act() calls since begin()
+  mutable bool subtask_seen_ = false;  // run_to_duration: the subtask ended during this call
   SkillInfo info_;
   SkillMeta meta_;
   std::unique_ptr<EigenTanhGaussianPolicy> policy_;
