@@ -81,6 +81,9 @@ done
 for l in docs/results/hps_make_coffee_pilot_chain/layout*; do
   [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}_learned."  # over the learned push and chain button
 done
+for l in docs/results/hps_make_coffee_pilot_push_to_duration/layout*; do
+  [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}_push_to_duration."  # the push run to its duration
+done
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
   awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "BENCH demo.wall_s %.1f s\n", b - a }'
