@@ -189,11 +189,11 @@ void CoffeeTask::graspMug(World& world, const GripperRobot& g, Rng& rng) {
     mj_kinematics(world.model, world.data);
     const double target = binding_.read(world).hand.z() + height;
     for (int t = 0; t < 60; ++t) {
-      mj_kinematics(world.model, world.data);
       const double dz = target - binding_.read(world).hand.z();
       if (dz <= 0.001) break;
       const double up[4] = {0.0, 0.0, std::min(0.5, 100.0 * dz), 1.0};
       run(up, 1);
+      mj_kinematics(world.model, world.data);  // positions of the state after the step
     }
     run(close, 5);
   }
