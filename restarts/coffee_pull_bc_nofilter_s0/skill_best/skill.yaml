@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - 2.2955994307994843
-    - 1.8778667837381362
-    - -4.9078545689582826
-    - 2.7202168524265291
+    - 1.5121047705411912
+    - 1.5258756458759308
+    - -4.2857823133468624
+    - 1.2207876682281493
   upper:
-    - 3.8142850399017321
-    - 4.2635421514511105
-    - -3.6276456952095035
-    - 6.1246725201606731
+    - 2.8436582207679741
+    - 2.9891511857509614
+    - -2.4255470871925358
+    - 3.5753959119319911
 observation:
   - name: hand
     size: 3
@@ -96,21 +96,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: b0e823afdf7c750948f4789d02fb9ce3fef8e24a
+  git_commit: f065a8da3b7eac1b27b14d3536bc404304b6fda6
   seed: 0
-  steps: 63570
+  steps: 108049
   metrics:
-    bounds_success: 0.65000000000000002
-    iteration: 20
-    meta_test_return: 2018.6824976069627
-    meta_test_success: 0.69999999999999996
+    bounds_success: 0.67500000000000004
+    iteration: 40
+    meta_test_return: 2211.301434289403
+    meta_test_success: 0.80000000000000004
     meta_test_tasks: 10
-    train_steps: 20000
-    wall_seconds: 293.06236981200078
+    train_steps: 40000
+    wall_seconds: 2337.6203454640013
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 394c2b7cef2ab457e18d40c839c86682b7dd29cbdc811269063e2427a5fc64a3
+  sha256: 2713358a838e5f7c34e928f088338c062541fd7f0352d428871349f3829a7b54
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
