@@ -16,8 +16,8 @@
 # shipped MLPS skills and the HPS policy trained over them (artifacts/hps/point_course_2b_learned);
 # DEMO=make_coffee_scripted the gripper making coffee (push, button, return, reach, pull; layout 1)
 # over the scripted coffee skills (artifacts/hps/gripper_make_coffee_scripted_layout1);
-# DEMO=make_coffee_pilot the same over the learned push (a pilot policy) and chain button with the
-# scripted return, reach and pull, 5 calls, layout 4 (artifacts/hps/gripper_make_coffee_chain_layout4;
+# DEMO=make_coffee the same over learned coffee skills (the push, a pilot policy, the chain button,
+# return and reach; the pull scripted), 5 calls, layout 3 (artifacts/hps/gripper_make_coffee_learned_layout3;
 # docs/experiments/coffee_skills.md).
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -55,11 +55,11 @@ case "${DEMO:-10b3c}" in
                                 "skill_config:=$share/config/hps/solve/gripper_make_coffee_scripted_skills.yaml"
                                 "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout1_sim.yaml" "max_decisions:=5"
                                 "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
-  make_coffee_pilot) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_chain_layout4"
-                             "skill_config:=$share/config/hps/solve/gripper_make_coffee_chain_skills.yaml"
-                             "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout4_sim.yaml" "max_decisions:=5"
-                             "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
-  *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned, make_coffee_scripted or make_coffee_pilot, not '$DEMO'" >&2; exit 2 ;;
+  make_coffee) course=("artifact:=$share/artifacts/hps/gripper_make_coffee_learned_layout3"
+                       "skill_config:=$share/config/hps/solve/gripper_make_coffee_learned_skills.yaml"
+                       "sim_config:=$share/config/hps/solve/gripper_make_coffee_layout3_sim.yaml" "max_decisions:=5"
+                       "rviz_config:=$share/rviz/make_coffee.rviz" "marker_scale:=0.05") ;;
+  *) echo "demo: DEMO must be 10b3c, 15b4c, 10b3c_two_coin, 10b3c_scripted, 2b, 2b_learned, make_coffee_scripted or make_coffee, not '$DEMO'" >&2; exit 2 ;;
 esac
 echo "demo: roslaunch mlps_bringup solve.launch solve_on_start:=true ${course[*]//$share\//} (roscore on port $port)"
 # hps_node is required when solving on start: when it exits, roslaunch shuts everything down.

@@ -4,26 +4,30 @@
 # free port), with the budget of the in-process `mlps_train --config config/skills/point_goal.yaml
 # --profile fast`, then meta-tests the artifact as scripts/train_point_skills.sh's runs are
 # meta-tested (mlps_eval). Prints the wall time of the training and of the meta-test.
-# Usage: [TINY=1] [ROUNDS=N] scripts/train_skill_ros.sh OUT_DIR
+# Usage: [TINY=1] [ROUNDS=N] [UNPACED=1] scripts/train_skill_ros.sh OUT_DIR
 #   OUT_DIR/goal         the artifact (trainer_node's <out_dir>/<skill name>), OUT_DIR/checkpoint
 #   OUT_DIR/launch.log   roslaunch's output, OUT_DIR/ros_log/ the nodes' logs (trainer*.log: rounds)
 #   OUT_DIR/meta_test.txt  mlps_eval's report
 # Budget (profile fast -> trainer_node / collectors): train_tasks 16 -> 2 actors x 8 task ids;
 # initial_steps 300 -> min_transitions_per_task 300; train_steps 300 -> updates_per_round 300;
 # iterations 80 (ROUNDS overrides) -> max_rounds; steps_prior / steps_extra_posterior 150 / 150 per
-# task visit -> the same per collector visit. Not the same: collection is asynchronous (the
-# collectors go on while the trainer trains, at the sims' pace, instead of 2 task visits per
-# iteration), and the collectors act with the artifact of the latest round.
-# TINY=1: 2 rounds of 20 updates from 150 transitions per task (a check of the path, seconds).
+# task visit -> the same per collector visit; tasks_per_iteration 2 -> each of the 2 collectors
+# visits one task per round (visits_per_artifact 1) and each round waits for those 600 new
+# transitions (new_transitions_per_round), the artifact written every round. Not the same:
+# in-process an iteration collects, then trains; here round 1 trains on the initial data alone.
+# UNPACED=1: the collectors run at the sims' pace instead, artifact every 10 rounds (the first
+# version of this loop). TINY=1: 2 rounds of 20 updates from 150 transitions per task (a check
+# of the path, seconds).
 set -euo pipefail
-[ $# -eq 1 ] || { sed -n '2,18p' "$0" >&2; exit 2; }
+[ $# -eq 1 ] || { sed -n '2,21p' "$0" >&2; exit 2; }
 cd "$(dirname "$0")/.."
 source scripts/lib/compute_env.sh
 OUT=$(realpath -m "$1")
 [ -f devel/setup.bash ] || { echo "build first (make build): devel/setup.bash missing" >&2; exit 1; }
 set +u; source devel/setup.bash; set -u  # ROS's setup scripts read unset variables
-ROUNDS=${ROUNDS:-80} UPDATES=300 MIN_PER_TASK=300 EVERY=10
-if [ -n "${TINY:-}" ]; then ROUNDS=2 UPDATES=20 MIN_PER_TASK=150 EVERY=1; fi
+ROUNDS=${ROUNDS:-80} UPDATES=300 MIN_PER_TASK=300 EVERY=1 VISITS=1 NEW=600
+if [ -n "${TINY:-}" ]; then ROUNDS=2 UPDATES=20 MIN_PER_TASK=150; fi
+if [ -n "${UNPACED:-}" ]; then EVERY=10 VISITS=0 NEW=0; fi
 mkdir -p "$OUT"
 PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$PORT ROS_IP=127.0.0.1 ROS_LOG_DIR="$OUT/ros_log"
@@ -34,7 +38,8 @@ roslaunch -p "$PORT" mlps_bringup train_distributed.launch output:=log out_dir:=
   skill_config:="$PWD/config/skills/point_goal.yaml" profile:=fast skill_name:=goal \
   tasks_per_actor:=8 steps_prior:=150 steps_extra_posterior:=150 max_rounds:="$ROUNDS" \
   updates_per_round:="$UPDATES" min_transitions_per_task:="$MIN_PER_TASK" \
-  artifact_every:="$EVERY" > "$OUT/launch.log" 2>&1 || true
+  artifact_every:="$EVERY" visits_per_artifact:="$VISITS" new_transitions_per_round:="$NEW" \
+  > "$OUT/launch.log" 2>&1 || true
 train_s=$(python3 -c "import time; print('%.1f' % (time.time() - $start))")
 [ -f "$OUT/goal/skill.yaml" ] || { echo "no artifact in $OUT/goal: see $OUT/launch.log" >&2; exit 1; }
 start=$(date +%s.%N)

@@ -32,6 +32,10 @@
   <arg name="min_transitions_per_task" default="200"
        doc="trainer_node: transitions every task needs before the first round"/>
   <arg name="artifact_every" default="1" doc="trainer_node: rounds between artifact writes"/>
+  <arg name="visits_per_artifact" default="0"
+       doc="collectors: task visits per new artifact after the first pass (0: unpaced)"/>
+  <arg name="new_transitions_per_round" default="0"
+       doc="trainer_node: fresh transitions each round after the first waits for (0: none)"/>
   <arg name="output" default="screen" doc="the nodes' output: screen or log"/>
   <param name="/use_sim_time" value="false"/>  <!-- two sims: each keeps its own clock topic off -->
 
@@ -55,6 +59,7 @@
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="1"/>
       <param name="artifact" value="$(arg out_dir)/$(arg skill_name)"/>
+      <param name="visits_per_artifact" value="$(arg visits_per_artifact)"/>
     </node>
   </group>
   <group ns="actor1">
@@ -77,6 +82,7 @@
       <param name="rounds" value="$(arg rounds)"/>
       <param name="seed" value="2"/>
       <param name="artifact" value="$(arg out_dir)/$(arg skill_name)"/>
+      <param name="visits_per_artifact" value="$(arg visits_per_artifact)"/>
     </node>
   </group>
   <node name="trainer" pkg="mlps_skills" type="trainer_node" output="$(arg output)" required="true">
@@ -88,5 +94,6 @@
     <param name="updates_per_round" value="$(arg updates_per_round)"/>
     <param name="min_transitions_per_task" value="$(arg min_transitions_per_task)"/>
     <param name="artifact_every" value="$(arg artifact_every)"/>
+    <param name="new_transitions_per_round" value="$(arg new_transitions_per_round)"/>
   </node>
 </launch>

@@ -26,8 +26,7 @@ const fs::path kRoot = test::kRepoRoot;
 // config/hps/<file> of each shipped policy.
 const std::map<std::string, std::string> kExperimentOf = {
     {"gripper_make_coffee_scripted_layout1", "gripper_make_coffee_scripted/layout1.yaml"},
-    {"gripper_make_coffee_chain_layout4",
-     "gripper_make_coffee/pilot_push_button_chain_layout4.yaml"},
+    {"gripper_make_coffee_learned_layout3", "gripper_make_coffee_learned/layout3.yaml"},
     {"point_course_10b3c_learned_epsgreedy_h20", "point_10b3c/epsgreedy_h20.yaml"},
     {"point_course_10b3c_one_coin_learned_epsgreedy_h20_g90", "point_10b3c_one_coin/base.yaml"},
     {"point_course_10b3c_scripted", "point_10b3c_scripted/base.yaml"},

@@ -57,6 +57,29 @@ YAML::Node readYaml(const fs::path& file) {
 
 fs::path identity(const fs::path& file) { return fs::weakly_canonical(fs::absolute(file)); }
 
+YAML::Node loadLayered(const fs::path& file, std::vector<fs::path>& chain);
+
+// A section the base names by file (env.family_config: ../families/x.yaml) and the overlay
+// changes key by key (env.family_config: {seed: 3}): the file read in first, so the overlay's
+// keys land on it instead of replacing the whole section with those keys alone.
+void readSectionFilesUnder(YAML::Node base, const YAML::Node& overlay, const fs::path& base_dir,
+                           std::vector<fs::path>& chain) {
+  if (!base || !base.IsMap() || !overlay.IsMap()) return;
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    YAML::Node current = base[key];
+    if (!current) continue;
+    const bool section = key == "family_config" || key == "robot_config";
+    if (section && current.IsScalar() && kv.second.IsMap()) {
+      fs::path p = current.Scalar();
+      if (p.is_relative()) p = base_dir / p;
+      base[key] = loadLayered(p, chain);
+    } else if (current.IsMap()) {
+      readSectionFilesUnder(current, kv.second, base_dir, chain);
+    }
+  }
+}
+
 YAML::Node loadLayered(const fs::path& file, std::vector<fs::path>& chain) {
   const fs::path id = identity(file);
   if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
@@ -91,6 +114,9 @@ YAML::Node loadLayered(const fs::path& file, std::vector<fs::path>& chain) {
   if (identity(base_file).parent_path() != id.parent_path())
     makePathsAbsolute(base, base_file.parent_path(), base && base.IsMap() && base["config_dir"]);
   node.remove("base");
+  chain.push_back(id);
+  readSectionFilesUnder(base, node, base_file.parent_path(), chain);
+  chain.pop_back();
   return mergeConfig(base, node);
 }
 

@@ -39,6 +39,26 @@ class ConfigLayers : public ::testing::Test {
   fs::path dir_;
 };
 
+// An overlay that changes one key of a section its base names by file (a make-coffee layout:
+// env.family_config: {seed: 3} over family_config: ../families/make_coffee.yaml) keeps the
+// file's other keys; it used to replace the section with that one key, the rest defaulted.
+TEST_F(ConfigLayers, AnOverlayOfASectionFileKeepsTheFilesOtherKeys) {
+  write("sub/family.yaml", "horizon: 2500\nseed: 0\nreward: sparse\n");
+  write("sub/base.yaml", "env: {robot: gripper, family_config: family.yaml}\n");
+  const YAML::Node n =
+      loadConfigFile(write("over.yaml", "base: sub/base.yaml\nenv: {family_config: {seed: 3}}\n"));
+  EXPECT_EQ(n["env"]["robot"].as<std::string>(), "gripper");
+  ASSERT_TRUE(n["env"]["family_config"].IsMap()) << YAML::Dump(n["env"]);
+  EXPECT_EQ(n["env"]["family_config"]["seed"].as<int>(), 3);
+  EXPECT_EQ(n["env"]["family_config"]["horizon"].as<int>(), 2500);
+  EXPECT_EQ(n["env"]["family_config"]["reward"].as<std::string>(), "sparse");
+  // A whole new file still replaces the section.
+  write("other.yaml", "horizon: 10\n");
+  const YAML::Node m = loadConfigFile(
+      write("over2.yaml", "base: sub/base.yaml\nenv: {family_config: other.yaml}\n"));
+  EXPECT_EQ(m["env"]["family_config"].as<std::string>(), "other.yaml");
+}
+
 TEST_F(ConfigLayers, TheOverlayMergesMapsReplacesListsAndRemovesNulls) {
   write("base.yaml",
         "seed: 0\nagent: {algorithm: hps, gamma: 0.99, hidden: [300, 300], drop: 1}\n"

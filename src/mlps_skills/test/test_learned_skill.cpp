@@ -104,6 +104,8 @@ TEST(LearnedSkill, RunToDurationGoesOnPastTheSubtaskAndSucceedsAtTheEnd) {
         (to_duration ? "true" : "false") + "}]");
     setSkillBaseDir("");
     Skill& skill = lib.at(0);
+    // Served so (ListSkills), hps_node leaves the call running past its subtask's end too.
+    EXPECT_EQ(skill.info().run_to_duration, to_duration);
     lib.bind(env->layout());
     skill.begin({0.0, 0.0});
     mlps_sim::StepResult done, running;

@@ -324,6 +324,50 @@ TEST(StreamTrainer, RefusesTransitionsOfAnotherEnvNamingTheMismatch) {
   EXPECT_NE(refused(task).find("task id 4 is outside [0, 4)"), std::string::npos) << refused(task);
 }
 
+// trainer_node with paced collectors: after the first round, a round waits for
+// new_transitions_per_round fresh transitions, so updates per collected step stay mlps_train's
+// instead of following how fast the collectors run.
+TEST(StreamTrainer, ARoundWaitsForNewTransitionsOnceTrainingStarted) {
+  torch::set_num_threads(1);
+  StreamTrainerConfig s;
+  s.updates_per_round = 2;
+  s.min_transitions_per_task = 20;
+  s.new_transitions_per_round = 30;
+  StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), s);
+  const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
+  StreamTransition t;
+  t.obs.assign(obs, 0.1);
+  t.next_obs.assign(obs, 0.2);
+  t.action.assign(act, 0.0);
+  std::string error;
+  auto addSteps = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      t.task = i % 4;
+      ASSERT_TRUE(st.add(t, error)) << error;
+    }
+  };
+  addSteps(80);  // 20 per task: the first round needs no new data beyond that
+  ASSERT_TRUE(st.ready()) << st.readiness();
+  st.round();
+  EXPECT_FALSE(st.ready());
+  EXPECT_EQ(st.readiness(), "0/30 new transitions since round 1");
+  addSteps(29);
+  EXPECT_FALSE(st.ready()) << st.readiness();
+  addSteps(1);
+  EXPECT_TRUE(st.ready()) << st.readiness();
+  st.round();
+  EXPECT_FALSE(st.ready());
+  EXPECT_EQ(st.rounds(), 2);
+  s.new_transitions_per_round = 0;  // the default: rounds back to back on the data there is
+  StreamTrainer unpaced(readSkillTrainConfigString(tinyConfig("")), s);
+  for (int i = 0; i < 80; ++i) {
+    t.task = i % 4;
+    ASSERT_TRUE(unpaced.add(t, error)) << error;
+  }
+  unpaced.round();
+  EXPECT_TRUE(unpaced.ready()) << unpaced.readiness();
+}
+
 // task_sampling: stratified puts one training door in each of the train_tasks equal stretches of
 // the door range (uniform draws of 8 doors with this seed leave some stretches empty); resume
 // keeps them (expectResumeIdentical compares the whole run).

@@ -14,6 +14,7 @@ mlps_skills::SkillInfo skillInfoFromMsg(const mlps_msgs::SkillInfo& m) {
   i.z_lower = m.z_lower;
   i.z_upper = m.z_upper;
   i.duration = static_cast<int>(m.duration);
+  i.run_to_duration = m.run_to_duration;
   return i;
 }
 

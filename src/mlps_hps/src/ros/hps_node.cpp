@@ -8,6 +8,7 @@
 #include <mlps_msgs/ResetEnv.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -267,6 +268,11 @@ CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start,
                     cv_.notify_all();
                   });
   const std::vector<double> start_sig = policy_->subtaskSignature(start.data);
+  // A skill served with run_to_duration goes on past its subtask's end (as in-process, where
+  // the TPAMDP ends a call when the skill says it is finished): not canceled there.
+  const bool to_duration = std::any_of(served_.begin(), served_.end(), [&](const auto& s) {
+    return s.name == call.skill && s.run_to_duration;
+  });
   const auto skill_deadline = after(cfg_.skill_timeout);
   Clock::time_point give_up = Clock::time_point::max();
   std::string canceled;  // why we canceled ("" = we did not)
@@ -276,7 +282,7 @@ CallResult HpsNode::runCall(const PlannedCall& call, const Obs& start,
   std::unique_lock<std::mutex> lock(mutex_);
   while (!pending->done) {
     if (canceled.empty()) {
-      if (obs_count_ > count && latest_ && latest_->episode == start.episode &&
+      if (!to_duration && obs_count_ > count && latest_ && latest_->episode == start.episode &&
           latest_->step > start.step && policy_->subtaskSignature(latest_->data) != start_sig) {
         // The TPAMDP ends a skill when its subtask ends; the server only knows the episode's end.
         canceled = "ended at its subtask's end (" + list(start_sig) + " -> " +

@@ -18,6 +18,7 @@ StreamTrainerConfig readStreamTrainerConfig(const mlps_sim::ConfigReader& r) {
   StreamTrainerConfig c;
   r.get("updates_per_round", c.updates_per_round, 1, 10000000);
   r.get("min_transitions_per_task", c.min_transitions_per_task, 1, 100000000);
+  r.get("new_transitions_per_round", c.new_transitions_per_round, 0, 100000000);
   r.get("bounds_sigma", c.bounds_sigma, 0.01, 100.0);
   return c;
 }
@@ -95,7 +96,7 @@ bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
 bool StreamTrainer::ready() const {
   for (int t = 0; t < replay_.numTasks(); ++t)
     if (replay_.rl(t).size() < s_.min_transitions_per_task) return false;
-  return true;
+  return rounds_ == 0 || added_ - added_at_last_round_ >= s_.new_transitions_per_round;
 }
 
 std::string StreamTrainer::readiness() const {
@@ -106,6 +107,10 @@ std::string StreamTrainer::readiness() const {
       out += "task " + std::to_string(t) + ": " + std::to_string(n) + "/" +
              std::to_string(s_.min_transitions_per_task) + "; ";
   }
+  if (out.empty() && !ready())
+    out = std::to_string(added_ - added_at_last_round_) + "/" +
+          std::to_string(s_.new_transitions_per_round) + " new transitions since round " +
+          std::to_string(rounds_);
   return out.empty() ? "ready" : out;
 }
 
@@ -127,6 +132,7 @@ IterationMetrics StreamTrainer::round() {
   fs::remove_all(tmpl);
   if (rounds_ == 0) trainer_->initialize();  // again, now with data: fits the normalizers
   ++rounds_;
+  added_at_last_round_ = added_;
   return trainer_->iterate();
 }
 

@@ -5,6 +5,7 @@
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>
 #include <mlps_msgs/SetTask.h>
+#include <ros/master.h>
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
@@ -33,6 +34,12 @@ CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r) {
   r.get("artifact", c.artifact);
   r.get("seed", c.seed);
   r.get("step_timeout", c.step_timeout, 0.01, 3600.0);
+  r.get("visits_per_artifact", c.visits_per_artifact, 0, 1000000);
+  r.get("artifact_timeout", c.artifact_timeout, 0.1, 1e6);
+  r.get("initial_wait", c.initial_wait, 0.1, 1e6);
+  if (c.visits_per_artifact > 0 && c.artifact.empty())
+    r.fail("visits_per_artifact", std::to_string(c.visits_per_artifact),
+           "0 without an `artifact` to wait for");
   r.rejectUnknownKeys();
   return c;
 }
@@ -196,6 +203,57 @@ bool Collector::visit(int task) {
   return true;
 }
 
+bool Collector::awaitArtifact() {
+  if (cfg_.visits_per_artifact <= 0) return true;
+  const bool initial = !paced_.exists;  // the first pass over the tasks is the initial data
+  if (initial ? paced_visits_ < cfg_.tasks : paced_visits_ < cfg_.visits_per_artifact) return true;
+  const auto start = ros::WallTime::now();
+  auto last_log = start;
+  ArtifactStamp now = artifactStamp(cfg_.artifact);
+  while (ros::ok() && (!now.exists || now == paced_)) {
+    const double waited = (ros::WallTime::now() - start).toSec();
+    if (initial && waited > cfg_.initial_wait) {
+      // The trainer may still lack initial data (transitions it dropped or missed): one more
+      // pass rather than a deadlock of a waiting collector and a waiting trainer.
+      ROS_WARN("collector: no first artifact %s after %.0f s: another pass of initial data",
+               cfg_.artifact.c_str(), waited);
+      paced_visits_ = 0;
+      return true;
+    }
+    if (waited > cfg_.artifact_timeout) {
+      ROS_ERROR(
+          "collector: no new artifact %s within %.0f s (artifact_timeout): is the trainer "
+          "running?",
+          cfg_.artifact.c_str(), cfg_.artifact_timeout);
+      return false;
+    }
+    if ((ros::WallTime::now() - last_log).toSec() > 10.0) {
+      ROS_INFO("collector: waiting %.0f s for the trainer's %s artifact", waited,
+               initial ? "first" : "next");
+      last_log = ros::WallTime::now();
+    }
+    ros::WallDuration(0.01).sleep();
+    now = artifactStamp(cfg_.artifact);
+  }
+  paced_ = now;
+  paced_visits_ = 0;
+  return ros::ok();
+}
+
+bool Collector::learnerSubscribed() const {
+  // The transitions go from sim_node to the learner (trainer_node or rosbag record); the master
+  // lists who subscribed to them.
+  const std::string topic = nh_.resolveName(cfg_.sim + "/transition");
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
+  XmlRpc::XmlRpcValue& subscribers = payload[1];
+  for (int i = 0; i < subscribers.size(); ++i)
+    if (static_cast<std::string>(subscribers[i][0]) == topic && subscribers[i][1].size() > 0)
+      return true;
+  return false;
+}
+
 int Collector::run() {
   if (!set_task_.waitForExistence(ros::Duration(30))) {
     ROS_ERROR("collector: no %s/set_task", nh_.resolveName(cfg_.sim).c_str());
@@ -204,9 +262,17 @@ int Collector::run() {
   const auto deadline = ros::WallTime::now() + ros::WallDuration(30);
   while (ros::ok() && cmd_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.02).sleep();
+  if (cfg_.visits_per_artifact > 0) {
+    // Paced: the initial pass is collected once, so nothing of it may go unheard.
+    while (ros::ok() && !learnerSubscribed() && ros::WallTime::now() < deadline)
+      ros::WallDuration(0.05).sleep();
+    if (!learnerSubscribed())
+      ROS_WARN("collector: nobody subscribes to %s/transition yet; collecting anyway",
+               cfg_.sim.c_str());
+  }
   for (int round = 0; ros::ok() && (cfg_.rounds == 0 || round < cfg_.rounds); ++round) {
-    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i)
-      if (!visit(cfg_.first_task + i)) return 1;
+    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i, ++paced_visits_)
+      if (!awaitArtifact() || !visit(cfg_.first_task + i)) return 1;
     ROS_INFO("collector: round %d done: %ld episodes (%ld with posterior z), %ld steps", round + 1,
              episodes_, posterior_episodes_, steps_);
   }

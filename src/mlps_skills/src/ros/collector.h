@@ -31,6 +31,14 @@ struct CollectorConfig {
   std::string artifact;            // "" or not yet written: uniform random actions
   unsigned long seed = 0;
   double step_timeout = 5.0;
+  // Pacing (0: off, collect at the sim's pace). After one pass over its tasks (the initial data,
+  // started once the learner subscribes to the transitions) the collector waits for the
+  // trainer's first artifact, then, after every this many task visits, for a new one: with
+  // trainer_node's new_transitions_per_round, mlps_train's loop of collection and updates (it
+  // visits tasks_per_iteration tasks per iteration) with the collection spread over processes.
+  int visits_per_artifact = 0;
+  double artifact_timeout = 600.0;  // s to wait for a new artifact before giving up (exit 1)
+  double initial_wait = 30.0;       // s without a first artifact before another initial pass
 };
 CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r);
 
@@ -48,6 +56,9 @@ class Collector {
   bool visit(int task);
   void action(const mlps_msgs::Observation& o, std::vector<double>& a);
   void refreshPolicy();
+  // Pacing: before a task visit, wait for a new artifact if this one's visits are made.
+  bool awaitArtifact();
+  bool learnerSubscribed() const;  // someone subscribes to the sim's transition topic
 
   ros::NodeHandle nh_;
   CollectorConfig cfg_;
@@ -60,6 +71,8 @@ class Collector {
   std::unique_ptr<LearnedSkill> policy_;
   ArtifactEncoder encoder_;  // of the same artifact generation as policy_
   ArtifactStamp loaded_;
+  ArtifactStamp paced_;    // the artifact the current paced batch of visits started from
+  long paced_visits_ = 0;  // visits made since
   bool bound_ = false;
   at::Generator gen_;  // z draws
   std::mt19937_64 rng_;

@@ -59,6 +59,7 @@ mlps_msgs::SkillInfo toSkillInfoMsg(const SkillInfo& info, int k) {
   m.z_lower = info.z_lower;
   m.z_upper = info.z_upper;
   m.duration = static_cast<std::uint32_t>(info.duration);
+  m.run_to_duration = info.run_to_duration;
   return m;
 }
 

@@ -29,6 +29,13 @@ TrainerNodeConfig readTrainerNodeConfig(const mlps_sim::ConfigReader& r) {
   r.get("task_seed", c.task_seed);
   c.stream = readStreamTrainerConfig(r);
   if (c.topics.empty() && c.bags.empty()) r.fail("topics", "[]", "at least one topic or one bag");
+  if (c.topics.empty() && c.stream.new_transitions_per_round > 0)
+    r.fail("new_transitions_per_round", std::to_string(c.stream.new_transitions_per_round),
+           "0 when training from bags only (topics: []): it paces live collectors");
+  if (c.stream.new_transitions_per_round > 0 && c.artifact_every != 1)
+    r.fail("artifact_every", std::to_string(c.artifact_every),
+           "1 when new_transitions_per_round > 0 (paced collectors wait for each round's "
+           "artifact, the round for their data)");
   r.rejectUnknownKeys();
   return c;
 }
@@ -43,7 +50,7 @@ TrainerNode::TrainerNode(ros::NodeHandle nh, TrainerNodeConfig cfg)
       train_cfg_(readSkillTrainConfig(cfg_.skill_config, cfg_.profile)) {
   trainer_ = std::make_unique<StreamTrainer>(train_cfg_, cfg_.stream);
   for (const auto& t : cfg_.topics)
-    subs_.push_back(nh_.subscribe(t, 10000, &TrainerNode::onTransition, this));
+    subs_.push_back(nh_.subscribe(t, 100000, &TrainerNode::onTransition, this));
   ROS_INFO("trainer_node: skill '%s' (%s x %s), %d tasks, %zu topics, %zu bags -> %s",
            train_cfg_.name.c_str(), train_cfg_.robot.c_str(), train_cfg_.family.c_str(),
            train_cfg_.mlps.train_tasks, cfg_.topics.size(), cfg_.bags.size(),

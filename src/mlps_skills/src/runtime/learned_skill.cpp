@@ -81,6 +81,7 @@ void LearnedSkill::install(Loaded l) {
   info_.z_lower = meta_.bounds.lower;
   info_.z_upper = meta_.bounds.upper;
   info_.duration = cfg_.duration > 0 ? cfg_.duration : meta_.duration;
+  info_.run_to_duration = cfg_.run_to_duration;
   validateInfo(info_);
   in_.assign(policy_->obsDim(), 0.0f);
   z_.assign(info_.z_dim, 0.0f);

@@ -23,9 +23,13 @@ namespace mlps_skills {
 struct StreamTrainerConfig {
   int updates_per_round = 100;         // gradient steps per round
   int min_transitions_per_task = 200;  // every task needs this many before training starts
-  double bounds_sigma = 2.0;           // artifact bounds: [-s, s] per dim of the N(0, I) prior
+  // After the first round, each round waits for this many transitions added since the last one
+  // (0: rounds back to back). With paced collectors (collector `visits_per_artifact`) it keeps
+  // mlps_train's ratio of updates to collected steps, instead of the collectors' pace setting it.
+  int new_transitions_per_round = 0;
+  double bounds_sigma = 2.0;  // artifact bounds: [-s, s] per dim of the N(0, I) prior
 };
-// Keys: updates_per_round, min_transitions_per_task, bounds_sigma.
+// Keys: updates_per_round, min_transitions_per_task, new_transitions_per_round, bounds_sigma.
 StreamTrainerConfig readStreamTrainerConfig(const mlps_sim::ConfigReader& r);
 
 struct StreamTransition {
@@ -48,9 +52,10 @@ class StreamTrainer {
   bool add(const StreamTransition& t, std::string& error);
   long added() const { return added_; }
   long episodes() const { return episodes_; }
-  // Every task has min_transitions_per_task transitions.
+  // Every task has min_transitions_per_task transitions and, after the first round,
+  // new_transitions_per_round came in since the last round.
   bool ready() const;
-  std::string readiness() const;  // "task 3: 120/200 transitions; ..."
+  std::string readiness() const;  // "task 3: 120/200 transitions; ..." or "120/600 new ..."
   // One round of updates on everything stored so far. Requires ready().
   IterationMetrics round();
   int rounds() const { return rounds_; }
@@ -67,6 +72,7 @@ class StreamTrainer {
   MultiTaskReplay replay_;
   int obs_dim_ = 0, act_dim_ = 0;
   long added_ = 0, episodes_ = 0;
+  long added_at_last_round_ = 0;
   int rounds_ = 0;
   std::vector<float> o_, a_, n_;
 };

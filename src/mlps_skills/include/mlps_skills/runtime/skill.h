@@ -27,6 +27,9 @@ struct SkillInfo {
   std::vector<double> z_lower;  // per-dimension bounds of z (the t% central range for MLPS skills)
   std::vector<double> z_upper;
   int duration = 100;  // T: low-level steps per call at most
+  // A call goes on past its subtask's end to `duration` (LearnedSkill's run_to_duration), so a
+  // caller must not end it there itself (hps_node otherwise cancels a call at its subtask's end).
+  bool run_to_duration = false;
 };
 
 class Skill {

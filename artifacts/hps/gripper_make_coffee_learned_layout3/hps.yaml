@@ -14,6 +14,6 @@ agent:
   state_std: [0.1, 0.15, 0.1, 0.1, 0.1, 0.02, 0.4, 0.4, 0.4, 0.4, 0.4, 2.5, 2.5]
   discrete_update: expected
   discrete_entropy: 1.0
-weights: {file: weights.pt, sha256: 210e0588ef4547c3426911cff7c2a5a8dd9e0af89639b7bb7588fae249f68835}
+weights: {file: weights.pt, sha256: 0cdce1f55edf8c077fc0aa3ce5c53b3e8affa3e7e651745943fc684786a786df}
 provenance:
   blas_core: Haswell

@@ -4,11 +4,11 @@ env:
   family: make_coffee
   family_config:
     horizon: 2500
-    seed: 4
+    seed: 3
     order: [push, button, return, reach, pull]
     shuffle_order: false
     button_needs_mug: true
-    max_mug_tilt_deg: 0.0  # trained before make_coffee checked it; evaluated at 45 (evaluation.txt)
+    max_mug_tilt_deg: 45.0
     reward: sparse
     per_subtask_reward: 5.0
     final_reward: 100.0
@@ -33,10 +33,10 @@ env:
       mug_success: 0.07
       hand_success: 0.05
 skills:
-  - {name: push, kind: learned, artifact: ../../gripper_pilot/push_bc_iter80, duration: 500}
-  - {name: button, kind: learned, artifact: ../../gripper/button_chain, duration: 500}
-  - {name: return, kind: scripted, controller: coffee_return, duration: 500}
-  - {name: reach, kind: scripted, controller: coffee_reach, duration: 500}
+  - {name: push, kind: learned, artifact: ../../../artifacts/gripper_pilot/push_bc_iter80, duration: 500, run_to_duration: true}
+  - {name: button, kind: learned, artifact: ../../../artifacts/gripper/button_chain, duration: 500}
+  - {name: return, kind: learned, artifact: ../../../artifacts/gripper/return, duration: 500}
+  - {name: reach, kind: learned, artifact: ../../../artifacts/gripper/reach, duration: 500}
   - {name: pull, kind: scripted, controller: coffee_pull, duration: 500}
 tpamdp:
   state: [hand, mug, subtask, subtasks_done, decisions]
