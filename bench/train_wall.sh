@@ -24,7 +24,9 @@
 #                         train.coffee<L>.<method>.wall_s the make-coffee HPS runs over the scripted
 #                         coffee skills on layout L (docs/results/hps_make_coffee_scripted/layout<L>/);
 #                         train.coffee<L>_learned.<method>.wall_s over the learned push and chain
-#                         button (docs/results/hps_make_coffee_pilot_chain/layout<L>/)
+#                         button (docs/results/hps_make_coffee_pilot_chain/layout<L>/);
+#                         train.coffee<L>_learned_rr.<method>.wall_s HPS and the baselines over the
+#                         learned push, button, return and reach (docs/results/hps_make_coffee_learned/)
 #   demo.wall_s           one `scripts/demo.sh` (roscore, sim_node, skill_server, hps_node
 #                         solving 10b-3c through ROS over the MLPS skills), timed here
 # The training figures come from runs on a shared, loaded machine: compare them with each other,
@@ -83,6 +85,9 @@ for l in docs/results/hps_make_coffee_pilot_chain/layout*; do
 done
 for l in docs/results/hps_make_coffee_pilot_push_to_duration/layout*; do
   [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}_push_to_duration."  # the push run to its duration
+done
+for l in docs/results/hps_make_coffee_learned/layout*; do
+  [ -d "$l" ] && hps_wall "$l" "coffee${l##*layout}_learned_rr."  # with the learned return, reach
 done
 start=$(date +%s.%N)
 if bash scripts/demo.sh > /dev/null 2>&1; then
