@@ -5,7 +5,8 @@ itself after max_rounds) -> the artifact in the folder a running skill_server se
 -> the server serves the new artifact (ListSkills reports its meta-test z bounds, not the old
 artifact's, and a goal runs on it). A bag cut short trains on the transitions it holds and the
 trainer says how many; a bag from another robot is refused before any update, naming the
-mismatch and the dims. Every wait is on a condition (ros_graph_test.py)."""
+mismatch and the dims. Live and paced, a collector and trainer_node keep one task visit per
+round. Every wait is on a condition (ros_graph_test.py)."""
 import os
 import re
 import unittest
@@ -130,6 +131,36 @@ class TrainSkillFromBagTest(GraphProcs, unittest.TestCase):
                       "(point x goal) has obs " % ant, log)
         self.assertNotIn("round", log)
         self.assertFalse(os.path.exists(os.path.join(out, "point_goal")))
+
+    def test_d_paced_collection_takes_one_visit_per_round(self):
+        """Live and paced (collector visits_per_artifact 1, trainer_node new_transitions_per_round
+        HORIZON): after the initial pass each round gets one task visit's transitions, as
+        mlps_train's iterations do; unpaced, the collector would run on at the sim's pace."""
+        out = os.path.join(self.tmp, "paced")
+        rospy.set_param("/paced_trainer", {
+            "skill_config": rospy.get_param("~skill_config"), "topics": ["/sim/transition"],
+            "out_dir": out, "max_rounds": 4, "updates_per_round": 5, "artifact_every": 1,
+            "min_transitions_per_task": HORIZON, "new_transitions_per_round": HORIZON})
+        trainer = self.spawn([exe("mlps_skills", "trainer_node"), "__name:=paced_trainer"],
+                             "paced_trainer")
+        collector = self.spawn([exe("mlps_skills", "collector"), "__name:=paced_collector",
+                                "_sim:=/sim", "_tasks:=%d" % TASKS, "_steps_prior:=%d" % HORIZON,
+                                "_steps_posterior:=0", "_steps_extra_posterior:=0", "_rounds:=0",
+                                "_visits_per_artifact:=1", "_artifact:=" + out + "/point_goal"],
+                               "paced_collector")
+        code = trainer.wait(2 * STARTUP)
+        collector.terminate()
+        collector.wait(10)
+        log = self.log("paced_trainer")
+        self.assertEqual(code, 0, log)
+        counts = [int(n) for n in re.findall(r"round \d+: (\d+) transitions", log)]
+        self.assertEqual(len(counts), 4, log)
+        self.assertGreaterEqual(counts[0], TASKS * HORIZON, log)  # every task's initial data
+        for before, after in zip(counts, counts[1:]):
+            # One visit: whole episodes until HORIZON steps, so at least HORIZON, under two
+            # episodes' worth.
+            self.assertGreaterEqual(after - before, HORIZON, counts)
+            self.assertLess(after - before, 2 * HORIZON, counts)
 
 
 if __name__ == "__main__":
