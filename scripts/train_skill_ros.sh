@@ -4,7 +4,7 @@
 # free port), with the budget of the in-process `mlps_train --config config/skills/point_goal.yaml
 # --profile fast`, then meta-tests the artifact as scripts/train_point_skills.sh's runs are
 # meta-tested (mlps_eval). Prints the wall time of the training and of the meta-test.
-# Usage: [TINY=1] [ROUNDS=N] [UNPACED=1] scripts/train_skill_ros.sh OUT_DIR
+# Usage: [TINY=1] [ROUNDS=N] [UNPACED=1] [SEED=S] scripts/train_skill_ros.sh OUT_DIR
 #   OUT_DIR/goal         the artifact (trainer_node's <out_dir>/<skill name>), OUT_DIR/checkpoint
 #   OUT_DIR/launch.log   roslaunch's output, OUT_DIR/ros_log/ the nodes' logs (trainer*.log: rounds)
 #   OUT_DIR/meta_test.txt  mlps_eval's report
@@ -29,13 +29,18 @@ ROUNDS=${ROUNDS:-80} UPDATES=300 MIN_PER_TASK=300 EVERY=1 VISITS=1 NEW=600
 if [ -n "${TINY:-}" ]; then ROUNDS=2 UPDATES=20 MIN_PER_TASK=150; fi
 if [ -n "${UNPACED:-}" ]; then EVERY=10 VISITS=0 NEW=0; fi
 mkdir -p "$OUT"
+SKILL_CONFIG=$PWD/config/skills/point_goal.yaml
+if [ -n "${SEED:-}" ]; then  # the same config with another training seed (mlps_train --seed)
+  SKILL_CONFIG=$OUT/point_goal_seed$SEED.yaml
+  printf 'base: %s\nmlps:\n  seed: %d\n' "$PWD/config/skills/point_goal.yaml" "$SEED" > "$SKILL_CONFIG"
+fi
 PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$PORT ROS_IP=127.0.0.1 ROS_LOG_DIR="$OUT/ros_log"
 echo "== train_distributed.launch (roscore on port $PORT): $ROUNDS rounds x $UPDATES updates -> $OUT"
 start=$(date +%s.%N)
 # The trainer is required="true": the launch ends when it exits after max_rounds.
 roslaunch -p "$PORT" mlps_bringup train_distributed.launch output:=log out_dir:="$OUT" \
-  skill_config:="$PWD/config/skills/point_goal.yaml" profile:=fast skill_name:=goal \
+  skill_config:="$SKILL_CONFIG" profile:=fast skill_name:=goal \
   tasks_per_actor:=8 steps_prior:=150 steps_extra_posterior:=150 max_rounds:="$ROUNDS" \
   updates_per_round:="$UPDATES" min_transitions_per_task:="$MIN_PER_TASK" \
   artifact_every:="$EVERY" visits_per_artifact:="$VISITS" new_transitions_per_round:="$NEW" \
