@@ -8,15 +8,15 @@ action_dim: 4
 duration: 500
 bounds:
   lower:
-    - 1.5121047705411912
-    - 1.5258756458759308
-    - -4.2857823133468624
-    - 1.2207876682281493
+    - -0.43257478773593905
+    - 0.84909224957227702
+    - -2.9006514966487886
+    - -1.6523523777723312
   upper:
-    - 2.8436582207679741
-    - 2.9891511857509614
-    - -2.4255470871925358
-    - 3.5753959119319911
+    - 1.2317780017852782
+    - 2.954431015253066
+    - -1.637037605047226
+    - 1.1840398997068404
 observation:
   - name: hand
     size: 3
@@ -96,21 +96,21 @@ hyperparameters:
         mug_success: 0.07
         hand_success: 0.05
 provenance:
-  git_commit: f065a8da3b7eac1b27b14d3536bc404304b6fda6
+  git_commit: 508ce02187dabbc6e9948ba22169956e2644584f
   seed: 0
-  steps: 108049
+  steps: 476708
   metrics:
-    bounds_success: 0.67500000000000004
-    iteration: 40
-    meta_test_return: 2211.301434289403
+    bounds_success: 0.75
+    iteration: 210
+    meta_test_return: 2276.3764210215513
     meta_test_success: 0.80000000000000004
     meta_test_tasks: 10
-    train_steps: 40000
-    wall_seconds: 2337.6203454640013
+    train_steps: 210000
+    wall_seconds: 10269.334352621003
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 2713358a838e5f7c34e928f088338c062541fd7f0352d428871349f3829a7b54
+  sha256: 7182fa9076c8b697641cea48ab41aa63518fceef421b6983d1e0528e7931a814
   tensors:
     actor.log_std.bias: [4]
     actor.log_std.weight: [4, 128]
