@@ -538,6 +538,21 @@ def smoothness_10k(results):
                             for p in files))
 
 
+def smoothness_loss(results):
+    """The smoothness loss of each skill measured after training (docs/experiments/smoothness.sh loss;
+    mlps_eval --smoothness over 50 meta-test tasks): normalized (both distances over their mean) and
+    the raw loss at the skill's kappa, with the meta-test success of the same tasks."""
+    for f in sorted(glob.glob(os.path.join(results, "smoothness_loss", "*.txt"))):
+        name = os.path.basename(f)[:-len(".txt")]
+        text = open(f).read()
+        m = re.search(r"normalized loss ([0-9.]+), loss ([0-9.]+) \(kappa ([0-9.e+-]+)\)", text)
+        if not m:
+            continue
+        report("smoothness_loss.%s.normalized" % name, m.group(1))
+        report("smoothness_loss.%s.raw_at_kappa_%s" % (name, m.group(3)), m.group(2))
+        report("smoothness_loss.%s.meta_test_50" % name, "%.2f" % success_rate_of(f))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/results")
@@ -558,6 +573,7 @@ def main():
     pdqn_vs_hps(a.results, a.figures)
     dtw_cv(a.results)
     smoothness_10k(a.results)
+    smoothness_loss(a.results)
     heldout(a.results, report)
     print("figures in %s" % a.figures)
 

@@ -3,7 +3,8 @@
 # goal_opml, 1: goal, 5: goal_b5, trained here), each used by HPS on the paper's 10b-3c in place
 # of the shipped goal skill (over gather_one_coin), with the reverse and the forward KL, 6 seeds;
 # then the paper's HPS at 10k calls on our two-coin course per beta; then the report.
-# PARTS (default all, in this order): goal_b5 paper_course two_coin report.
+# then the smoothness loss of every skill trained with and without it (loss); then the report.
+# PARTS (default all, in this order): goal_b5 paper_course two_coin loss report.
 # Killed runs resume; finished parts are skipped.
 # Usage: [ITERATIONS=N (two_coin's goal skills, default 300)] docs/experiments/smoothness.sh [PART ...]
 set -euo pipefail
@@ -76,12 +77,30 @@ two_coin() {
   done
 }
 
+loss() {
+  # The paper's smoothness loss measured after training (mlps_eval --smoothness): every shipped
+  # skill trained with and without it, 50 meta-test tasks (seed 2, not the training tasks), one
+  # deterministic episode each with its inferred z; docs/results/smoothness_loss/<robot>_<skill>.txt.
+  local RESULTS=docs/results/smoothness_loss a f
+  mkdir -p "$RESULTS"
+  for a in point/goal_opml point/goal point/goal_b5 point/goal_opml_600 point/goal_600 \
+    point/bridge_opml point/bridge point/gather_one_coin_opml point/gather_one_coin \
+    gripper/button_opml gripper/button gripper_pilot/push_bc_iter80; do
+    f="$RESULTS/${a//\//_}.txt"
+    [ -s "$f" ] && continue
+    devel/lib/mlps_skills/mlps_eval --artifact "artifacts/$a" --tasks 50 --seed 2 --smoothness |
+      grep -E "^(meta-test|smoothness)" > "$f.tmp"
+    mv "$f.tmp" "$f"
+    echo "$a: $(tail -1 "$f")"
+  done
+}
+
 PARTS=("$@")
-[ ${#PARTS[@]} -eq 0 ] && PARTS=(goal_b5 paper_course two_coin report)
+[ ${#PARTS[@]} -eq 0 ] && PARTS=(goal_b5 paper_course two_coin loss report)
 for part in "${PARTS[@]}"; do
   case "$part" in
-    goal_b5 | paper_course | two_coin) "$part" ;;
+    goal_b5 | paper_course | two_coin | loss) "$part" ;;
     report) make report ;;
-    *) echo "unknown part '$part' (goal_b5 paper_course two_coin report)" >&2; exit 2 ;;
+    *) echo "unknown part '$part' (goal_b5 paper_course two_coin loss report)" >&2; exit 2 ;;
   esac
 done

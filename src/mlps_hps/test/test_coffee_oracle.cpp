@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mlps_hps/experiment.h"
+#include "mlps_sim/families/coffee_smooth.h"
 #include "mlps_sim/families/make_coffee.h"
 
 namespace mlps_hps {
@@ -80,6 +81,38 @@ TEST(CoffeeOracle, RightSkillAndZPerSubtaskMakesCoffeeInFiveCalls) {
       EXPECT_DOUBLE_EQ(r.ret, 5 * 5.0 + 100.0) << r.log;
     }
   }
+}
+
+// coffee_smooth: push (even subtasks) and pull (odd) to the family's 12 fixed targets, one call
+// each, in the 12 calls of the horizon: the ceiling of the smoothness experiment.
+TEST(CoffeeOracle, PushAndPullToEachTargetSolveCoffeeSmoothInTwelveCalls) {
+  torch::set_num_threads(1);
+  const std::string file = std::string(MLPS_HPS_FIXTURES) +
+                           "/../../../../config/hps/gripper_coffee_smooth_scripted/base.yaml";
+  Experiment e = loadExperiment(file);
+  auto tp = makeTpamdp(e);
+  const auto& fam = dynamic_cast<const mlps_sim::CoffeeSmoothFamily&>(tp->env().family());
+  tp->reset(experimentTask(e, fam), 7);
+  double ret = 0;
+  std::string log;
+  HighLevelStep h;
+  for (int i = 0; !tp->done(); ++i) {
+    const bool push = i % 2 == 0;
+    const Eigen::Vector3d t = fam.target(i);
+    const std::vector<double> z = push ? unit(t.head<2>(), {0.0, 0.745}, {0.1, 0.045})
+                                       : unit(t.head<2>(), {0.0, 0.60}, {0.1, 0.05});
+    h = tp->step(push ? 0 : 1, z);
+    ret += h.reward;
+    char line[200];
+    std::snprintf(line, sizeof line, "  %d %s to (%.3f, %.3f): reward %.0f, subtasks %d, %s\n", i,
+                  push ? "push" : "pull", t.x(), t.y(), h.reward, h.subtasks_completed,
+                  h.reason.c_str());
+    log += line;
+  }
+  if (std::getenv("MLPS_ORACLE_LOG")) std::printf("coffee_smooth\n%s", log.c_str());
+  EXPECT_TRUE(h.success) << h.subtasks_completed << " subtasks\n" << log;
+  EXPECT_EQ(tp->decisions(), 12) << log;
+  EXPECT_DOUBLE_EQ(ret, 12 * 5.0 + 100.0) << log;
 }
 
 }  // namespace

@@ -69,12 +69,21 @@ TEST(MlpsEvalArguments, ArgumentsThatDoNotFitTheArtifactAreRefusedBeforeAnyRollo
                       "needs a parameterized skill");
   expectRefusedAtOnce("--artifact " + artifact("goal") + " --z-csv /tmp/z.csv", "--z-csv",
                       "needs --bounds or --write-bounds");
+  expectRefusedAtOnce("--artifact " + artifact("box") + " --smoothness", "--smoothness",
+                      "needs a parameterized skill");
 }
 
 TEST(MlpsEvalArguments, AValidCallStillRuns) {
   const EvalRun r = runEval("--artifact " + artifact("goal") + " --tasks 2 --percent 95");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("meta-test: 2 tasks"), std::string::npos) << r.output;
+}
+
+TEST(MlpsEvalArguments, SmoothnessPrintsTheLossOverEveryPairOfTasks) {
+  const EvalRun r = runEval("--artifact " + artifact("goal") + " --tasks 4 --smoothness");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("smoothness: 4 tasks"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("6 pairs, normalized loss"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] [--bounds] [--repeats R]
 //           [--percent T] [--z-csv FILE] [--write-bounds] [--sweep G]
-//           [--trace FILE] [--trace-tasks N]
+//           [--trace FILE] [--trace-tasks N] [--smoothness]
 // Meta-test of a skill artifact on tasks from its training distribution (per task and overall
 // return and success), and optionally the parameter bounds: R meta-tests over the run's training
 // tasks (re-drawn from the artifact's seed exactly as mlps_train drew them), the T% central range
@@ -9,6 +9,9 @@
 // tasks some z solves, what a high-level policy choosing z can reach; mlps_skills/z_sweep.h).
 // --trace FILE writes every step of one deterministic episode on each of the first N meta-test
 // tasks (--trace-tasks, default 5) with the z meta-test inferred for it (mlps_skills/trace.h).
+// --smoothness: one deterministic episode per meta-test task with its inferred z, and how well
+// the latent distances match the DTW distances of those episodes over the artifact's DTW dims
+// (the paper's Eq. dtw; normalised and raw: mlps_skills/embedding_smoothness.h).
 #include <torch/torch.h>
 
 #include <cstdio>
@@ -18,16 +21,50 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mlps_sim/common/command_line.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_skills/analysis/embedding_smoothness.h"
 #include "mlps_skills/analysis/trace.h"
 #include "mlps_skills/analysis/z_sweep.h"
 #include "mlps_skills/artifacts/artifact.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
 #include "mlps_skills/learning/meta_test.h"
+#include "mlps_skills/learning/rollout.h"
 
 using namespace mlps_skills;  // NOLINT: a tool's main file
+
+namespace {
+
+void printSmoothness(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy, const SkillMeta& meta,
+                     const MlpsConfig& m, const MetaTestResult& r, std::uint64_t seed) {
+  const std::vector<int> obs_select = meta.policyIndices();
+  const std::vector<int> dims = meta.policyLayout().indices(m.dtw_dims);  // of the policy inputs
+  std::mt19937_64 rng(seed);                                              // unused by mean actions
+  std::vector<std::vector<double>> zs;
+  std::vector<Eigen::MatrixXd> trajs;
+  int solved = 0;
+  for (size_t i = 0; i < r.tasks.size(); ++i) {
+    const std::vector<float> z(r.tasks[i].z.begin(), r.tasks[i].z.end());
+    const Episode e = rollout(env, r.tasks[i].params, seed + i, policy, z, /*deterministic=*/true,
+                              rng, env.horizon(), obs_select);
+    solved += e.success ? 1 : 0;
+    zs.push_back(r.tasks[i].z);
+    trajs.push_back(e.states(dims));
+  }
+  DistanceSettings ds;
+  ds.length = m.dtw_length;
+  ds.norm = m.dtw_normalization == "sum" ? DtwNormalization::Sum : DtwNormalization::Mean;
+  const EmbeddingSmoothness s = embeddingSmoothness(zs, trajs, ds, m.kappa);
+  std::printf(
+      "smoothness: %zu tasks (%d solved), %d pairs, normalized loss %.4f, loss %.4f (kappa %g), "
+      "mean |dz| %.4f, mean DTW %.4f\n",
+      r.tasks.size(), solved, s.pairs, s.normalized_loss, s.loss, m.kappa, s.mean_z_distance,
+      s.mean_dtw);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   mlps_sim::configureComputeProcess();
@@ -35,7 +72,7 @@ int main(int argc, char** argv) {
   int tasks = -1, episodes = -1, repeats = -1, sweep = 0, trace_tasks = 5;
   double percent = -1;
   long seed = 12345;
-  bool bounds = false, write_bounds = false;
+  bool bounds = false, write_bounds = false, smoothness = false;
   // Every range is the training config's for the same setting (mlps_config.cpp: meta_test.tasks,
   // meta_test.context_episodes, bounds.repeats, bounds.percent), so a value the run would refuse is
   // refused here, before any rollout.
@@ -44,9 +81,9 @@ int main(int argc, char** argv) {
       "usage: mlps_eval --artifact DIR [--tasks N in [0, 100000]] [--seed S >= 0] "
       "[--episodes K in [1, 1000]] [--bounds] [--repeats R in [1, 1000]] "
       "[--percent T in [90, 99.999]] [--z-csv FILE] [--write-bounds] [--sweep G in [0, 1000]]\n"
-      "  [--trace FILE] [--trace-tasks N in [1, 1000]]\n"
+      "  [--trace FILE] [--trace-tasks N in [1, 1000]] [--smoothness]\n"
       "  --tasks 0: as many as the run's training tasks; --z-csv needs --bounds or "
-      "--write-bounds; --sweep needs a parameterized skill");
+      "--write-bounds; --sweep and --smoothness need a parameterized skill");
   cli.text("--artifact", &dir, /*required=*/true);
   cli.number("--tasks", &tasks, 0, 100000);
   cli.number("--seed", &seed, 0L);
@@ -59,6 +96,7 @@ int main(int argc, char** argv) {
   cli.number("--sweep", &sweep, 0, 1000);
   cli.text("--trace", &trace);
   cli.number("--trace-tasks", &trace_tasks, 1, 1000);
+  cli.flag("--smoothness", &smoothness);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   if (!zcsv.empty() && !bounds && !write_bounds) {
     std::fprintf(stderr, "mlps_eval: --z-csv '%s' needs --bounds or --write-bounds\n",
@@ -74,6 +112,9 @@ int main(int argc, char** argv) {
       throw std::runtime_error("--sweep needs a parameterized skill with bounds (z dim " +
                                std::to_string(meta.z_dim) + ", bounds dim " +
                                std::to_string(meta.bounds.dim()) + ")");
+    if (smoothness && meta.z_dim == 0)
+      throw std::runtime_error("--smoothness needs a parameterized skill: '" + dir +
+                               "' is discrete");
     MlpsConfig m = artifactMlpsConfig(meta);
     if (tasks >= 0) m.meta_test.tasks = tasks;
     if (episodes >= 1) m.meta_test.context_episodes = episodes;
@@ -120,6 +161,7 @@ int main(int argc, char** argv) {
       std::printf("trace: %d steps of %zu tasks written to %s\n", rows, traced.size(),
                   trace.c_str());
     }
+    if (smoothness) printSmoothness(*env, policy, meta, m, r, static_cast<std::uint64_t>(seed));
     if (sweep > 0) {
       ZSweepResult zs = sweepZ(*env, policy, meta.bounds, sweep, test_tasks,
                                static_cast<std::uint64_t>(seed), obs_select);
