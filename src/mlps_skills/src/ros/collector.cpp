@@ -51,6 +51,8 @@ CollectorConfig Collector::loadConfig(const ros::NodeHandle& pnh) {
 Collector::Collector(ros::NodeHandle nh, CollectorConfig cfg)
     : nh_(nh),
       cfg_(std::move(cfg)),
+      pacer_(PacingConfig{cfg_.tasks, cfg_.visits_per_artifact, cfg_.artifact_timeout,
+                          cfg_.initial_wait}),
       gen_(at::make_generator<at::CPUGeneratorImpl>(cfg_.seed + 1)),
       rng_(cfg_.seed) {
   mlps_sim::configureComputeProcess();  // one compute thread per process (docs/architecture.md)
@@ -204,28 +206,27 @@ bool Collector::visit(int task) {
 }
 
 bool Collector::awaitArtifact() {
-  if (cfg_.visits_per_artifact <= 0) return true;
-  const bool initial = !paced_.exists;  // the first pass over the tasks is the initial data
-  if (initial ? paced_visits_ < cfg_.tasks : paced_visits_ < cfg_.visits_per_artifact) return true;
+  if (!pacer_.mustWait()) return true;
+  const bool initial = pacer_.initial();
   const auto start = ros::WallTime::now();
   auto last_log = start;
-  ArtifactStamp now = artifactStamp(cfg_.artifact);
-  while (ros::ok() && (!now.exists || now == paced_)) {
+  while (ros::ok()) {
     const double waited = (ros::WallTime::now() - start).toSec();
-    if (initial && waited > cfg_.initial_wait) {
-      // The trainer may still lack initial data (transitions it dropped or missed): one more
-      // pass rather than a deadlock of a waiting collector and a waiting trainer.
-      ROS_WARN("collector: no first artifact %s after %.0f s: another pass of initial data",
-               cfg_.artifact.c_str(), waited);
-      paced_visits_ = 0;
-      return true;
-    }
-    if (waited > cfg_.artifact_timeout) {
-      ROS_ERROR(
-          "collector: no new artifact %s within %.0f s (artifact_timeout): is the trainer "
-          "running?",
-          cfg_.artifact.c_str(), cfg_.artifact_timeout);
-      return false;
+    switch (pacer_.poll(artifactStamp(cfg_.artifact), waited)) {
+      case PaceDecision::Collect:
+        return true;
+      case PaceDecision::AnotherInitialPass:
+        ROS_WARN("collector: no first artifact %s after %.0f s: another pass of initial data",
+                 cfg_.artifact.c_str(), waited);
+        return true;
+      case PaceDecision::TimedOut:
+        ROS_ERROR(
+            "collector: no new artifact %s within %.0f s (artifact_timeout): is the trainer "
+            "running?",
+            cfg_.artifact.c_str(), cfg_.artifact_timeout);
+        return false;
+      case PaceDecision::Wait:
+        break;
     }
     if ((ros::WallTime::now() - last_log).toSec() > 10.0) {
       ROS_INFO("collector: waiting %.0f s for the trainer's %s artifact", waited,
@@ -233,11 +234,8 @@ bool Collector::awaitArtifact() {
       last_log = ros::WallTime::now();
     }
     ros::WallDuration(0.01).sleep();
-    now = artifactStamp(cfg_.artifact);
   }
-  paced_ = now;
-  paced_visits_ = 0;
-  return ros::ok();
+  return false;
 }
 
 bool Collector::learnerSubscribed() const {
@@ -271,7 +269,7 @@ int Collector::run() {
                cfg_.sim.c_str());
   }
   for (int round = 0; ros::ok() && (cfg_.rounds == 0 || round < cfg_.rounds); ++round) {
-    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i, ++paced_visits_)
+    for (int i = 0; i < cfg_.tasks && ros::ok(); ++i, pacer_.visited())
       if (!awaitArtifact() || !visit(cfg_.first_task + i)) return 1;
     ROS_INFO("collector: round %d done: %ld episodes (%ld with posterior z), %ld steps", round + 1,
              episodes_, posterior_episodes_, steps_);

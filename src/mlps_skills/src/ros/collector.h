@@ -16,7 +16,7 @@
 #include <random>
 #include <string>
 
-#include "collection.h"
+#include "mlps_skills/learning/collection.h"
 #include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
@@ -56,12 +56,13 @@ class Collector {
   bool visit(int task);
   void action(const mlps_msgs::Observation& o, std::vector<double>& a);
   void refreshPolicy();
-  // Pacing: before a task visit, wait for a new artifact if this one's visits are made.
+  // Pacing: before a task visit, wait while pacer_ says so.
   bool awaitArtifact();
   bool learnerSubscribed() const;  // someone subscribes to the sim's transition topic
 
   ros::NodeHandle nh_;
   CollectorConfig cfg_;
+  ArtifactPacer pacer_;  // pacing: when the next visit may start (collection.h)
   ros::Publisher cmd_pub_;
   ros::Subscriber obs_sub_;
   ros::ServiceClient set_task_, reset_;
@@ -71,8 +72,6 @@ class Collector {
   std::unique_ptr<LearnedSkill> policy_;
   ArtifactEncoder encoder_;  // of the same artifact generation as policy_
   ArtifactStamp loaded_;
-  ArtifactStamp paced_;    // the artifact the current paced batch of visits started from
-  long paced_visits_ = 0;  // visits made since
   bool bound_ = false;
   at::Generator gen_;  // z draws
   std::mt19937_64 rng_;

@@ -1,6 +1,7 @@
-#include "collection.h"
+#include "mlps_skills/learning/collection.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace mlps_skills {
 
@@ -62,6 +63,34 @@ void TaskVisit::add(Episode e) {
   steps_[static_cast<int>(p)] += e.steps;
   ++episodes_;
   if (p != CollectionPhase::ExtraPosterior && e.steps > 0) context_.push_back(std::move(e));
+}
+
+ArtifactPacer::ArtifactPacer(const PacingConfig& c) : c_(c) {
+  if (c.tasks < 1 || c.visits_per_artifact < 0 || !(c.artifact_timeout > 0) ||
+      !(c.initial_wait > 0))
+    throw std::invalid_argument("pacing: tasks " + std::to_string(c.tasks) +
+                                " (>= 1), visits_per_artifact " +
+                                std::to_string(c.visits_per_artifact) +
+                                " (>= 0), artifact_timeout " + std::to_string(c.artifact_timeout) +
+                                " and initial_wait " + std::to_string(c.initial_wait) + " (> 0 s)");
+}
+
+bool ArtifactPacer::mustWait() const {
+  if (c_.visits_per_artifact == 0) return false;
+  return visits_ >= (initial() ? c_.tasks : c_.visits_per_artifact);
+}
+
+PaceDecision ArtifactPacer::poll(const ArtifactStamp& now, double waited_s) {
+  if (now.exists && now != started_from_) {
+    started_from_ = now;
+    visits_ = 0;
+    return PaceDecision::Collect;
+  }
+  if (initial() && waited_s > c_.initial_wait) {
+    visits_ = 0;
+    return PaceDecision::AnotherInitialPass;
+  }
+  return waited_s > c_.artifact_timeout ? PaceDecision::TimedOut : PaceDecision::Wait;
 }
 
 }  // namespace mlps_skills

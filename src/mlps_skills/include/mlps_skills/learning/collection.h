@@ -13,6 +13,7 @@
 
 #include "mlps_skills/artifacts/artifact_tools.h"
 #include "mlps_skills/learning/rollout.h"
+#include "mlps_skills/runtime/learned_skill.h"
 
 namespace mlps_skills {
 
@@ -51,6 +52,43 @@ class TaskVisit {
   int steps_[3] = {0, 0, 0};
   int episodes_ = 0;
   std::vector<Episode> context_;
+};
+
+// When a paced collector may visit its next task (the collector node polls it while it waits):
+// mlps_train's loop of collection then updates, with collection in other processes. The first
+// pass over the collector's `tasks` is the initial data, collected without an artifact; then
+// each `visits_per_artifact` visits need an artifact newer than the one they started from.
+struct PacingConfig {
+  int tasks = 1;
+  int visits_per_artifact = 0;      // 0: unpaced, never wait
+  double artifact_timeout = 600.0;  // s to wait for a new artifact before giving up
+  double initial_wait = 30.0;       // s without a first artifact before another initial pass
+};
+
+enum class PaceDecision {
+  Collect,             // visit the next task
+  Wait,                // poll again later
+  AnotherInitialPass,  // no first artifact after initial_wait: the trainer may lack initial
+                       // data (transitions it dropped); collect the initial pass again rather
+                       // than deadlock a waiting collector and a waiting trainer
+  TimedOut,            // no new artifact within artifact_timeout: give up
+};
+
+class ArtifactPacer {
+ public:
+  explicit ArtifactPacer(const PacingConfig& c);  // throws std::invalid_argument
+  // Whether the next visit has to wait for an artifact (poll until it may collect).
+  bool mustWait() const;
+  // While mustWait(): the artifact on disk now and the seconds waited so far. Collect and
+  // AnotherInitialPass start a new batch of visits.
+  PaceDecision poll(const ArtifactStamp& now, double waited_s);
+  void visited() { ++visits_; }
+  bool initial() const { return !started_from_.exists; }  // no artifact seen yet
+
+ private:
+  PacingConfig c_;
+  ArtifactStamp started_from_;  // the artifact the current batch of visits started from
+  long visits_ = 0;             // visits made since
 };
 
 }  // namespace mlps_skills

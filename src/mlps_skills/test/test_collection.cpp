@@ -1,5 +1,5 @@
-// The collector's PEARL schedule (prior, posterior, extra posterior) and its posterior z from an
-// artifact's encoder; the trainer node's meta-test bounds of an artifact. No roscore.
+// The collector's PEARL schedule (prior, posterior, extra posterior), its posterior z from an
+// artifact's encoder and its pacing; the trainer node's meta-test bounds of an artifact.
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "collection.h"
 #include "mlps_skills/artifacts/artifact_tools.h"
+#include "mlps_skills/learning/collection.h"
 #include "mlps_skills/learning/stream_trainer.h"
 
 namespace mlps_skills {
@@ -163,6 +163,60 @@ TEST(ArtifactBounds, AreTheCentralRangeOfMetaTestZOverTheCollectorsTasks) {
   EXPECT_NE(b.bounds.lower, a.meta.bounds.lower);
   // Same seed, same bounds (the artifact alone determines them).
   EXPECT_EQ(artifactBounds(a, *env, tasks, 11).bounds.upper, b.bounds.upper);
+}
+
+ArtifactStamp stamp(std::uint64_t inode) {
+  ArtifactStamp a;
+  a.inode = inode;
+  a.size = 100;
+  a.mtime_ns = 7;
+  a.exists = true;
+  return a;
+}
+
+TEST(ArtifactPacer, UnpacedNeverWaits) {
+  ArtifactPacer p(PacingConfig{3, 0, 600.0, 30.0});
+  for (int i = 0; i < 10; ++i, p.visited()) EXPECT_FALSE(p.mustWait());
+}
+
+TEST(ArtifactPacer, AnInitialPassThenVisitsPerArtifactEachNeedingANewOne) {
+  ArtifactPacer p(PacingConfig{3, 2, 600.0, 30.0});
+  for (int i = 0; i < 3; ++i, p.visited()) EXPECT_FALSE(p.mustWait()) << "initial visit " << i;
+  ASSERT_TRUE(p.mustWait());
+  EXPECT_EQ(p.poll(ArtifactStamp{}, 1.0), PaceDecision::Wait);  // not written yet
+  EXPECT_EQ(p.poll(stamp(1), 2.0), PaceDecision::Collect);
+  EXPECT_FALSE(p.initial());
+  for (int i = 0; i < 2; ++i, p.visited()) EXPECT_FALSE(p.mustWait()) << "visit " << i;
+  ASSERT_TRUE(p.mustWait());
+  EXPECT_EQ(p.poll(stamp(1), 100.0), PaceDecision::Wait);  // the same artifact again
+  EXPECT_EQ(p.poll(stamp(2), 101.0), PaceDecision::Collect);
+  EXPECT_FALSE(p.mustWait());
+}
+
+TEST(ArtifactPacer, NoFirstArtifactMeansAnotherInitialPassNotADeadlock) {
+  ArtifactPacer p(PacingConfig{2, 1, 600.0, 30.0});
+  p.visited();
+  p.visited();
+  ASSERT_TRUE(p.mustWait());
+  EXPECT_EQ(p.poll(ArtifactStamp{}, 29.0), PaceDecision::Wait);
+  EXPECT_EQ(p.poll(ArtifactStamp{}, 31.0), PaceDecision::AnotherInitialPass);
+  EXPECT_TRUE(p.initial());
+  EXPECT_FALSE(p.mustWait());  // the pass is collected again
+  p.visited();
+  p.visited();
+  EXPECT_TRUE(p.mustWait());
+}
+
+TEST(ArtifactPacer, ATrainerThatStopsWritingTimesOutAndBadSettingsAreRefused) {
+  ArtifactPacer p(PacingConfig{1, 1, 60.0, 30.0});
+  p.visited();
+  ASSERT_EQ(p.poll(stamp(1), 0.0), PaceDecision::Collect);
+  p.visited();
+  EXPECT_EQ(p.poll(stamp(1), 59.0), PaceDecision::Wait);
+  EXPECT_EQ(p.poll(stamp(1), 61.0), PaceDecision::TimedOut);
+  EXPECT_THROW(ArtifactPacer(PacingConfig{0, 1, 60.0, 30.0}), std::invalid_argument);
+  EXPECT_THROW(ArtifactPacer(PacingConfig{1, -1, 60.0, 30.0}), std::invalid_argument);
+  EXPECT_THROW(ArtifactPacer(PacingConfig{1, 1, 0.0, 30.0}), std::invalid_argument);
 }
 
 }  // namespace
