@@ -6,9 +6,11 @@ itself after max_rounds) -> the artifact in the folder a running skill_server se
 artifact's, and a goal runs on it). A bag cut short trains on the transitions it holds and the
 trainer says how many; a bag from another robot is refused before any update, naming the
 mismatch and the dims. Live and paced, a collector and trainer_node keep one task visit per
-round. Every wait is on a condition (ros_graph_test.py)."""
+round. The collector tells sim_node each episode's collection phase, which its Transitions
+carry with the task visit. Every wait is on a condition (ros_graph_test.py)."""
 import os
 import re
+import threading
 import unittest
 
 import rosbag
@@ -161,6 +163,40 @@ class TrainSkillFromBagTest(GraphProcs, unittest.TestCase):
             # episodes' worth.
             self.assertGreaterEqual(after - before, HORIZON, counts)
             self.assertLess(after - before, 2 * HORIZON, counts)
+
+    def test_e_transitions_carry_the_collectors_phase_and_visit(self):
+        """trainer_node keeps extra-posterior transitions out of the encoder's context and starts
+        a fresh context per visit (StreamTrainer.ExtraPosterior...): that needs each Transition
+        to say its phase (prior, then extra posterior within a visit) and its visit."""
+        got, cv = [], threading.Condition()
+
+        def on_transition(m):
+            with cv:
+                got.append((m.task_id, m.visit, m.phase))
+                cv.notify_all()
+
+        sub = rospy.Subscriber("/sim/transition", Transition, on_transition, tcp_nodelay=True)
+        self.wait_connected("/sim", "/sim/transition")
+        code, log = self.run_node([exe("mlps_skills", "collector"), "__name:=phase_collector",
+                                   "_sim:=/sim", "_tasks:=2", "_steps_prior:=%d" % HORIZON,
+                                   "_steps_posterior:=0", "_steps_extra_posterior:=%d" % HORIZON,
+                                   "_rounds:=1"], "phase_collector")
+        self.assertEqual(code, 0, log)
+        steps = int(re.findall(r"round 1 done: \d+ episodes \(\d+ with posterior z\), (\d+) steps",
+                               log)[-1])
+        with cv:
+            self.assertTrue(cv.wait_for(lambda: len(got) >= steps, STARTUP), (len(got), steps))
+        sub.unregister()
+        mine = got[-steps:]
+        visits = sorted(set(v for _, v, _ in mine))
+        self.assertEqual(len(visits), 2, mine[:3])  # one visit per task
+        for task, visit in zip((0, 1), visits):
+            phases = [p for t, v, p in mine if v == visit]
+            self.assertTrue(all(t == task for t, v, _ in mine if v == visit))
+            first_extra = phases.index(Transition.PHASE_EXTRA_POSTERIOR)
+            self.assertGreaterEqual(first_extra, HORIZON, phases)  # the prior phase's steps first
+            self.assertEqual(set(phases[:first_extra]), {Transition.PHASE_PRIOR})
+            self.assertEqual(set(phases[first_extra:]), {Transition.PHASE_EXTRA_POSTERIOR})
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "mlps_skills/artifacts/torch_weights.h"
 #include "mlps_skills/learning/mlps_trainer.h"
@@ -366,6 +367,37 @@ TEST(StreamTrainer, ARoundWaitsForNewTransitionsOnceTrainingStarted) {
   }
   unpaced.round();
   EXPECT_TRUE(unpaced.ready()) << unpaced.readiness();
+}
+
+// trainer_node's buffers follow mlps_train's collection when the collector says the phase: each
+// visit starts a fresh context, and extra-posterior transitions (z from the posterior) stay out
+// of it, so the encoder trains on contexts like the ones it is given at meta-test.
+TEST(StreamTrainer, ExtraPosteriorStaysOutOfTheContextAndAVisitStartsAFreshOne) {
+  StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), StreamTrainerConfig{});
+  const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
+  StreamTransition t;
+  t.obs.assign(obs, 0.1);
+  t.next_obs.assign(obs, 0.2);
+  t.action.assign(act, 0.0);
+  std::string error;
+  auto add = [&](int task, std::optional<CollectionPhase> phase, std::int64_t visit, int n) {
+    t.task = task;
+    t.phase = phase;
+    t.visit = visit;
+    for (int i = 0; i < n; ++i) ASSERT_TRUE(st.add(t, error)) << error;
+  };
+  add(0, CollectionPhase::Prior, 1, 5);
+  add(0, CollectionPhase::ExtraPosterior, 1, 3);
+  EXPECT_EQ(st.replay().encoder(0).size(), 5);
+  EXPECT_EQ(st.replay().rl(0).size(), 8);
+  add(0, CollectionPhase::Posterior, 1, 1);  // the posterior phase joins the context
+  EXPECT_EQ(st.replay().encoder(0).size(), 6);
+  add(0, CollectionPhase::Prior, 7, 2);  // the next visit of task 0
+  EXPECT_EQ(st.replay().encoder(0).size(), 2);
+  EXPECT_EQ(st.replay().rl(0).size(), 11);
+  add(1, std::nullopt, 0, 4);  // no phase said (not a collector): both buffers, as before
+  EXPECT_EQ(st.replay().encoder(1).size(), 4);
+  EXPECT_EQ(st.replay().rl(1).size(), 4);
 }
 
 // task_sampling: stratified puts one training door in each of the train_tasks equal stretches of

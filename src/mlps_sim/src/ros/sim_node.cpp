@@ -304,6 +304,8 @@ bool SimNode::step(const std::vector<double>& action, ColocatedState* peer) {
     t.family = cfg_.family;
     t.episode = episodes_ - 1;
     t.task_id = task_id_;
+    t.phase = phase_;
+    t.visit = visit_;
     t.step = static_cast<std::uint32_t>(env_->episodeStep());
     t.obs = std::move(obs);
     t.action = action;
@@ -375,6 +377,7 @@ bool SimNode::onReset(mlps_msgs::ResetEnv::Request& req, mlps_msgs::ResetEnv::Re
   const std::uint64_t seed = req.use_seed ? req.seed : cfg_.seed + episodes_;
   std::string error;
   res.success = startEpisode(params, seed, error);
+  if (res.success) phase_ = req.phase;
   res.message = res.success ? "episode " + std::to_string(episodes_ - 1) + " started" : error;
   ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), nullptr};
   res.observation = ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
@@ -391,7 +394,11 @@ bool SimNode::onSetTask(mlps_msgs::SetTask::Request& req, mlps_msgs::SetTask::Re
   }
   std::string error;
   res.success = startEpisode(params, cfg_.seed + episodes_, error);
-  if (res.success) task_id_ = req.task_id;
+  if (res.success) {
+    task_id_ = req.task_id;
+    phase_ = req.phase;
+    ++visit_;
+  }
   res.message = res.success ? "task " + std::to_string(task_id_) + " set" : error;
   res.hidden_params = task_;
   ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()), nullptr};

@@ -90,6 +90,8 @@ class SimNode {
   std::unique_ptr<Env> env_;
   TaskParams task_;  // the task of this and later resets
   std::uint32_t task_id_ = 0;
+  std::uint8_t phase_ = 0;      // the collection phase of the current episode (Transition PHASE_*)
+  std::uint32_t visit_ = 0;     // set_task calls so far: a task visit's transitions share it
   std::uint64_t episodes_ = 0;  // started so far; the current one is episodes_ - 1
   std::uint64_t ticks_ = 0;     // control steps + resets since start: sim time = ticks_ * dt
   double dt_ = 0.0;

@@ -51,6 +51,7 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
                     m.latent_dim > 0 ? enc_cap : 1);
   replay_ = MultiTaskReplay(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                             m.latent_dim > 0 ? enc_cap : 1, dtw);
+  context_visit_.assign(static_cast<size_t>(m.train_tasks), -1);
   trainer_->initialize();  // no data yet: samples its (unused) tasks so checkpoints load
 }
 
@@ -83,8 +84,17 @@ bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
   selectObservation(t.next_obs, trainer_->policyIndices(), n_);
   a_.assign(t.action.begin(), t.action.end());
   const bool terminal = t.done && t.reason != "timeout";
+  bool context = cfg_.mlps.latent_dim > 0;
+  if (context && t.phase) {
+    context = *t.phase != CollectionPhase::ExtraPosterior;
+    std::int64_t& held = context_visit_[static_cast<size_t>(t.task)];
+    if (context && t.visit != held) {
+      replay_.encoder(t.task).clear();  // a fresh context for this visit, as PEARL does
+      held = t.visit;
+    }
+  }
   replay_.add(t.task, o_.data(), a_.data(), static_cast<float>(t.reward), n_.data(), terminal,
-              cfg_.mlps.latent_dim > 0);
+              context);
   ++added_;
   if (t.done) {
     replay_.endTrajectory(t.task, t.success);

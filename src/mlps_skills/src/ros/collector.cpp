@@ -5,6 +5,7 @@
 #include <mlps_msgs/Command.h>
 #include <mlps_msgs/ResetEnv.h>
 #include <mlps_msgs/SetTask.h>
+#include <mlps_msgs/Transition.h>
 #include <ros/master.h>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -17,6 +18,20 @@
 #include "mlps_sim/ros/node_params.h"
 
 namespace mlps_skills {
+
+namespace {
+
+// Transition PHASE_* of a visit's phase (Prior = 0 -> PHASE_PRIOR = 1).
+std::uint8_t phaseCode(CollectionPhase p) {
+  static_assert(
+      static_cast<int>(CollectionPhase::Prior) + 1 == mlps_msgs::Transition::PHASE_PRIOR &&
+          static_cast<int>(CollectionPhase::ExtraPosterior) + 1 ==
+              mlps_msgs::Transition::PHASE_EXTRA_POSTERIOR,
+      "CollectionPhase and Transition PHASE_* disagree");
+  return static_cast<std::uint8_t>(static_cast<int>(p) + 1);
+}
+
+}  // namespace
 
 CollectorConfig readCollectorConfig(const mlps_sim::ConfigReader& r) {
   CollectorConfig c;
@@ -168,18 +183,20 @@ bool Collector::episode(int task, const mlps_msgs::Observation& first, const std
 }
 
 bool Collector::visit(int task) {
+  TaskVisit v(cfg_.schedule);
   mlps_msgs::SetTask st;
   st.request.task_id = static_cast<std::uint32_t>(task);
   st.request.seed = cfg_.task_seed + static_cast<unsigned long>(task);
+  st.request.phase = phaseCode(v.phase());
   if (!set_task_.call(st) || !st.response.success) {
     ROS_ERROR("collector: set_task %d failed: %s", task, st.response.message.c_str());
     return false;
   }
   mlps_msgs::Observation first = st.response.observation;
-  TaskVisit v(cfg_.schedule);
   while (ros::ok() && !v.done()) {
     if (v.episodes() > 0) {
       mlps_msgs::ResetEnv r;  // same task, next reset-noise seed
+      r.request.phase = phaseCode(v.phase());
       if (!reset_.call(r) || !r.response.success) {
         ROS_ERROR("collector: reset failed: %s", r.response.message.c_str());
         return false;

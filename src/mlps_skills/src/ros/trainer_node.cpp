@@ -78,6 +78,9 @@ StreamTransition fromMsg(const mlps_msgs::Transition& m) {
   t.done = m.done;
   t.success = m.success;
   t.reason = m.reason;
+  if (m.phase != mlps_msgs::Transition::PHASE_UNKNOWN)
+    t.phase = static_cast<CollectionPhase>(m.phase - 1);  // PHASE_PRIOR = 1 -> Prior = 0
+  t.visit = m.visit;
   return t;
 }
 
@@ -85,6 +88,12 @@ StreamTransition fromMsg(const mlps_msgs::Transition& m) {
 
 void TrainerNode::add(const mlps_msgs::Transition& m) {
   std::string error;
+  if (m.phase > mlps_msgs::Transition::PHASE_EXTRA_POSTERIOR) {
+    if (rejected_++ % 1000 == 0)
+      ROS_ERROR("trainer_node: transition dropped (%ld so far): phase %u is not a PHASE_*",
+                rejected_, static_cast<unsigned>(m.phase));
+    return;
+  }
   if (!trainer_->add(fromMsg(m), error) && rejected_++ % 1000 == 0)
     ROS_ERROR("trainer_node: transition dropped (%ld so far): %s", rejected_, error.c_str());
 }

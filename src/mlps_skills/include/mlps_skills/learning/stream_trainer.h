@@ -11,9 +11,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mlps_skills/learning/collection.h"
 #include "mlps_skills/learning/mlps_trainer.h"
 #include "mlps_skills/learning/replay_buffer.h"
 #include "mlps_skills/mlps_config.h"
@@ -40,6 +42,12 @@ struct StreamTransition {
   bool done = false;  // the episode ended here
   bool success = false;
   std::string reason;  // "timeout" = truncated at the horizon (bootstrapped through)
+  // The collection phase (collection.h) when a collector said it, with the visit it belongs to.
+  // Then, as mlps_train collects: a new visit starts a fresh context, and extra-posterior
+  // transitions go to the RL buffer only. Unknown (a sim driven by something else): every
+  // transition goes to both, the encoder buffer keeping the latest of the task.
+  std::optional<CollectionPhase> phase;
+  std::int64_t visit = 0;
 };
 
 class StreamTrainer {
@@ -64,6 +72,7 @@ class StreamTrainer {
   void writeArtifact(const std::string& dir) const;
   void writeCheckpoint(const std::string& dir) const;
   const MlpsTrainer& trainer() const { return *trainer_; }
+  const MultiTaskReplay& replay() const { return replay_; }  // what the next round trains on
 
  private:
   SkillTrainConfig cfg_;
@@ -75,6 +84,7 @@ class StreamTrainer {
   long added_at_last_round_ = 0;
   int rounds_ = 0;
   std::vector<float> o_, a_, n_;
+  std::vector<std::int64_t> context_visit_;  // per task: the visit its encoder buffer holds
 };
 
 }  // namespace mlps_skills
