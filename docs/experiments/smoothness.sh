@@ -80,19 +80,28 @@ two_coin() {
 loss() {
   # The paper's smoothness loss measured after training (mlps_eval --smoothness): every shipped
   # skill trained with and without it, 50 meta-test tasks (seed 2, not the training tasks), one
-  # deterministic episode each with its inferred z; docs/results/smoothness_loss/<robot>_<skill>.txt.
+  # deterministic episode each with its inferred z; docs/results/smoothness_loss/<robot>_<skill>.txt
+  # (every task's parameters and z, then the summary lines; scripts/embedding_mds.py draws them).
   local RESULTS=docs/results/smoothness_loss a f
   mkdir -p "$RESULTS"
   for a in point/goal_opml point/goal point/goal_b5 point/goal_opml_600 point/goal_600 \
     point/bridge_opml point/bridge point/gather_one_coin_opml point/gather_one_coin \
-    gripper/button_opml gripper/button gripper_pilot/push_bc_iter80; do
+    gripper/button_opml gripper/button gripper_pilot/push_bc_iter80 gripper_pilot/pull_bc_iter210; do
     f="$RESULTS/${a//\//_}.txt"
     [ -s "$f" ] && continue
-    devel/lib/mlps_skills/mlps_eval --artifact "artifacts/$a" --tasks 50 --seed 2 --smoothness |
-      grep -E "^(meta-test|smoothness)" > "$f.tmp"
+    devel/lib/mlps_skills/mlps_eval --artifact "artifacts/$a" --tasks 50 --seed 2 --smoothness > "$f.tmp"
     mv "$f.tmp" "$f"
     echo "$a: $(tail -1 "$f")"
   done
+  local R=$RESULTS
+  /usr/bin/python3 scripts/embedding_mds.py docs/figures/smoothness_embedding_goal.png \
+    --title "goal skills by beta, 50 held-out tasks" "beta 0 (goal_opml)=$R/point_goal_opml.txt" \
+    "beta 1 (goal)=$R/point_goal.txt" "beta 5 (goal_b5)=$R/point_goal_b5.txt"
+  /usr/bin/python3 scripts/embedding_mds.py docs/figures/smoothness_embedding_coffee.png \
+    --title "coffee skills, 50 held-out tasks (MDS of z in R^4)" \
+    "button, beta 0=$R/gripper_button_opml.txt" "button, beta 0.1=$R/gripper_button.txt" \
+    "push pilot, beta 0.1=$R/gripper_pilot_push_bc_iter80.txt" \
+    "pull pilot, beta 0.1=$R/gripper_pilot_pull_bc_iter210.txt"
 }
 
 PARTS=("$@")
