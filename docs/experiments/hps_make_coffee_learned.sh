@@ -5,7 +5,7 @@
 # SAC 100k primitive steps), SEEDS on each of LAYOUTS (make_coffee's seed; 3 and 4 were never
 # used while choosing settings), each final policy evaluated on 20 and 100 episodes. Seeds
 # outermost, so every method and layout gets seed 0 first. Killed runs resume; finished ones are
-# skipped. About 6-12 min per run on the shared 2-core machine.
+# skipped. About 6-12 min per run on the shared 2-core machine. Then the success curves.
 # Usage: [LAYOUTS="3 4"] [SEEDS="0 1 2"] [METHODS="hps pdqn hyar hhqn flat_sac"]
 #        docs/experiments/hps_make_coffee_learned.sh [RUN_DIR (default runs/hps_coffee_learned)]
 set -euo pipefail
@@ -19,4 +19,16 @@ for seed in ${SEEDS:-0 1 2}; do
       scripts/run_hps_comparisons.sh config/hps/gripper_make_coffee_learned \
       "$RUNS/layout$layout" "$seed" "${METHODS:-hps pdqn hyar hhqn flat_sac}"
   done
+done
+# The success curves of the page, from the result files (mean +- 1 std over the seeds there).
+for layout in ${LAYOUTS:-3 4}; do
+  D=docs/results/hps_make_coffee_learned/layout$layout
+  curves=()
+  for m in hps hhqn pdqn hyar; do
+    files=$(ls "$D/${m}"_s*_eval.csv 2>/dev/null | paste -sd, || true)
+    [ -n "$files" ] && curves+=("$m=$files")
+  done
+  /usr/bin/python3 scripts/hps_plot.py "${curves[@]}" \
+    --out "docs/figures/hps_make_coffee_learned_layout${layout}_success.png" \
+    --title "make-coffee over learned skills, layout $layout (held out)"
 done
