@@ -395,6 +395,10 @@ TEST(StreamTrainer, ExtraPosteriorStaysOutOfTheContextAndAVisitStartsAFreshOne) 
   add(0, CollectionPhase::Prior, 7, 2);  // the next visit of task 0
   EXPECT_EQ(st.replay().encoder(0).size(), 2);
   EXPECT_EQ(st.replay().rl(0).size(), 11);
+  // A whole 60-step prior episode (the collector never cuts one) stays whole, though
+  // steps_prior is 30: the context the encoder is given at meta-test is a whole episode too.
+  add(0, CollectionPhase::Prior, 8, 60);
+  EXPECT_EQ(st.replay().encoder(0).size(), 60);
   add(1, std::nullopt, 0, 4);  // no phase said (not a collector): both buffers, as before
   EXPECT_EQ(st.replay().encoder(1).size(), 4);
   EXPECT_EQ(st.replay().rl(1).size(), 4);

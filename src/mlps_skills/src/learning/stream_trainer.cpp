@@ -44,8 +44,11 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
   std::vector<int> dtw;
   if (m.latent_dim > 0)
     dtw = trainer_->layout().indices(m.dtw_dims.empty() ? m.encoder_dims : m.dtw_dims);
+  // One visit's context: the collector runs whole episodes until it has steps_prior +
+  // steps_posterior, so up to one horizon more (MlpsTrainer sizes its encoder buffer so too).
   const int64_t enc_cap = std::max<int64_t>(
-      1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior)));
+      1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior) +
+                                                  trainer_->horizon()));
   // Its own replay beside the trainer's (already allocated, so no longer available).
   checkReplayMemory(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                     m.latent_dim > 0 ? enc_cap : 1);
