@@ -373,7 +373,10 @@ TEST(StreamTrainer, ARoundWaitsForNewTransitionsOnceTrainingStarted) {
 // visit starts a fresh context, and extra-posterior transitions (z from the posterior) stay out
 // of it, so the encoder trains on contexts like the ones it is given at meta-test.
 TEST(StreamTrainer, ExtraPosteriorStaysOutOfTheContextAndAVisitStartsAFreshOne) {
-  StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), StreamTrainerConfig{});
+  StreamTrainerConfig sc;
+  sc.min_transitions_per_task = 20;
+  sc.updates_per_round = 2;
+  StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), sc);
   const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
   StreamTransition t;
   t.obs.assign(obs, 0.1);
@@ -402,6 +405,20 @@ TEST(StreamTrainer, ExtraPosteriorStaysOutOfTheContextAndAVisitStartsAFreshOne) 
   add(1, std::nullopt, 0, 4);  // no phase said (not a collector): both buffers, as before
   EXPECT_EQ(st.replay().encoder(1).size(), 4);
   EXPECT_EQ(st.replay().rl(1).size(), 4);
+  // A task whose prior phase went unheard has no context: no round until it has some.
+  add(2, CollectionPhase::ExtraPosterior, 12, 60);
+  add(3, CollectionPhase::ExtraPosterior, 13, 60);
+  EXPECT_FALSE(st.ready());
+  EXPECT_NE(st.readiness().find("task 2: no context"), std::string::npos) << st.readiness();
+  // And a round trains on them: every task with a visit of prior then extra-posterior episodes.
+  for (int task = 1; task < 4; ++task) {
+    add(task, CollectionPhase::Prior, 20 + task, 60);
+    add(task, CollectionPhase::ExtraPosterior, 20 + task, 60);
+  }
+  ASSERT_TRUE(st.ready()) << st.readiness();
+  torch::set_num_threads(1);
+  st.round();
+  EXPECT_EQ(st.rounds(), 1);
 }
 
 // task_sampling: stratified puts one training door in each of the train_tasks equal stretches of

@@ -47,8 +47,8 @@ StreamTrainer::StreamTrainer(const SkillTrainConfig& cfg, const StreamTrainerCon
   // One visit's context: the collector runs whole episodes until it has steps_prior +
   // steps_posterior, so up to one horizon more (MlpsTrainer sizes its encoder buffer so too).
   const int64_t enc_cap = std::max<int64_t>(
-      1, std::min<int64_t>(m.replay_capacity, std::max(1, m.steps_prior + m.steps_posterior) +
-                                                  trainer_->horizon()));
+      1, std::min<int64_t>(m.replay_capacity,
+                           std::max(1, m.steps_prior + m.steps_posterior) + trainer_->horizon()));
   // Its own replay beside the trainer's (already allocated, so no longer available).
   checkReplayMemory(m.train_tasks, obs_dim_, act_dim_, m.replay_capacity,
                     m.latent_dim > 0 ? enc_cap : 1);
@@ -106,9 +106,13 @@ bool StreamTrainer::add(const StreamTransition& t, std::string& error) {
   return true;
 }
 
+bool StreamTrainer::hasContext(int task) const {
+  return cfg_.mlps.latent_dim == 0 || replay_.encoder(task).size() > 0;
+}
+
 bool StreamTrainer::ready() const {
   for (int t = 0; t < replay_.numTasks(); ++t)
-    if (replay_.rl(t).size() < s_.min_transitions_per_task) return false;
+    if (replay_.rl(t).size() < s_.min_transitions_per_task || !hasContext(t)) return false;
   return rounds_ == 0 || added_ - added_at_last_round_ >= s_.new_transitions_per_round;
 }
 
@@ -119,6 +123,8 @@ std::string StreamTrainer::readiness() const {
     if (n < s_.min_transitions_per_task)
       out += "task " + std::to_string(t) + ": " + std::to_string(n) + "/" +
              std::to_string(s_.min_transitions_per_task) + "; ";
+    else if (!hasContext(t))
+      out += "task " + std::to_string(t) + ": no context (prior-phase transitions) yet; ";
   }
   if (out.empty() && !ready())
     out = std::to_string(added_ - added_at_last_round_) + "/" +

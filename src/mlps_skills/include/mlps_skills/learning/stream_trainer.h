@@ -60,8 +60,10 @@ class StreamTrainer {
   bool add(const StreamTransition& t, std::string& error);
   long added() const { return added_; }
   long episodes() const { return episodes_; }
-  // Every task has min_transitions_per_task transitions and, after the first round,
-  // new_transitions_per_round came in since the last round.
+  // Every task has min_transitions_per_task transitions and (a latent skill) some context,
+  // and, after the first round, new_transitions_per_round came in since the last round. A task
+  // whose prior phase went unheard (a subscriber not yet connected drops what came before) has
+  // extra-posterior transitions only: it waits for the collector's next pass.
   bool ready() const;
   std::string readiness() const;  // "task 3: 120/200 transitions; ..." or "120/600 new ..."
   // One round of updates on everything stored so far. Requires ready().
@@ -75,6 +77,7 @@ class StreamTrainer {
   const MultiTaskReplay& replay() const { return replay_; }  // what the next round trains on
 
  private:
+  bool hasContext(int task) const;
   SkillTrainConfig cfg_;
   StreamTrainerConfig s_;
   std::unique_ptr<MlpsTrainer> trainer_;
