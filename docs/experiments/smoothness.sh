@@ -86,7 +86,8 @@ loss() {
   mkdir -p "$RESULTS"
   for a in point/goal_opml point/goal point/goal_b5 point/goal_opml_600 point/goal_600 \
     point/bridge_opml point/bridge point/gather_one_coin_opml point/gather_one_coin \
-    gripper/button_opml gripper/button gripper_pilot/push_bc_iter80 gripper_pilot/pull_bc_iter210; do
+    gripper/button_opml gripper/button gripper_pilot/push_opml_bc_iter80 gripper_pilot/push_bc_iter80 \
+    gripper_pilot/pull_bc_iter210; do
     f="$RESULTS/${a//\//_}.txt"
     [ -s "$f" ] && continue
     devel/lib/mlps_skills/mlps_eval --artifact "artifacts/$a" --tasks 50 --seed 2 --smoothness > "$f.tmp"
@@ -100,6 +101,7 @@ loss() {
   /usr/bin/python3 scripts/embedding_mds.py docs/figures/smoothness_embedding_coffee.png \
     --title "coffee skills, 50 held-out tasks (MDS of z in R^4)" \
     "button, beta 0=$R/gripper_button_opml.txt" "button, beta 0.1=$R/gripper_button.txt" \
+    "push pilot, beta 0=$R/gripper_pilot_push_opml_bc_iter80.txt" \
     "push pilot, beta 0.1=$R/gripper_pilot_push_bc_iter80.txt" \
     "pull pilot, beta 0.1=$R/gripper_pilot_pull_bc_iter210.txt"
 }
