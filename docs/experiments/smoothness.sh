@@ -87,6 +87,7 @@ loss() {
   for a in point/goal_opml point/goal point/goal_b5 point/goal_opml_600 point/goal_600 \
     point/bridge_opml point/bridge point/gather_one_coin_opml point/gather_one_coin \
     gripper/button_opml gripper/button gripper_pilot/push_opml_bc_iter80 gripper_pilot/push_bc_iter80 \
+    gripper_pilot/push_bc_s1_best \
     gripper_pilot/pull_bc_iter210; do
     f="$RESULTS/${a//\//_}.txt"
     [ -s "$f" ] && continue
