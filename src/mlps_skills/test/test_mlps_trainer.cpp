@@ -325,6 +325,15 @@ TEST(StreamTrainer, RefusesTransitionsOfAnotherEnvNamingTheMismatch) {
   EXPECT_NE(refused(task).find("task id 4 is outside [0, 4)"), std::string::npos) << refused(task);
 }
 
+// A transition of the dims the stream trainer's env expects (values irrelevant to the test).
+StreamTransition blankTransition(const StreamTrainer& st) {
+  StreamTransition t;
+  t.obs.assign(st.trainer().envLayout().size(), 0.1);
+  t.next_obs.assign(st.trainer().envLayout().size(), 0.2);
+  t.action.assign(st.trainer().actDim(), 0.0);
+  return t;
+}
+
 // trainer_node with paced collectors: after the first round, a round waits for
 // new_transitions_per_round fresh transitions, so updates per collected step stay mlps_train's
 // instead of following how fast the collectors run.
@@ -335,11 +344,7 @@ TEST(StreamTrainer, ARoundWaitsForNewTransitionsOnceTrainingStarted) {
   s.min_transitions_per_task = 20;
   s.new_transitions_per_round = 30;
   StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), s);
-  const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
-  StreamTransition t;
-  t.obs.assign(obs, 0.1);
-  t.next_obs.assign(obs, 0.2);
-  t.action.assign(act, 0.0);
+  StreamTransition t = blankTransition(st);
   std::string error;
   auto addSteps = [&](int n) {
     for (int i = 0; i < n; ++i) {
@@ -377,11 +382,7 @@ TEST(StreamTrainer, ExtraPosteriorStaysOutOfTheContextAndAVisitStartsAFreshOne) 
   sc.min_transitions_per_task = 20;
   sc.updates_per_round = 2;
   StreamTrainer st(readSkillTrainConfigString(tinyConfig("")), sc);
-  const int obs = st.trainer().envLayout().size(), act = st.trainer().actDim();
-  StreamTransition t;
-  t.obs.assign(obs, 0.1);
-  t.next_obs.assign(obs, 0.2);
-  t.action.assign(act, 0.0);
+  StreamTransition t = blankTransition(st);
   std::string error;
   auto add = [&](int task, std::optional<CollectionPhase> phase, std::int64_t visit, int n) {
     t.task = task;
