@@ -16,7 +16,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from mlps_msgs.msg import Command, Observation, Transition
-from mlps_msgs.srv import Pause, ResetEnv, SetTask
+from mlps_msgs.srv import GetObservation, Pause, ResetEnv, SetTask
 
 TIMEOUT = 10.0  # wall seconds for any single event
 DT = 0.1        # control dt of the point robot (timestep 0.02 x frame skip 5)
@@ -75,7 +75,8 @@ class SimNodeTest(unittest.TestCase):
         cls.markers = Inbox("/sim/markers", MarkerArray)
         cls.transitions = Inbox("/sim/transition", Transition, tcp_nodelay=True)
         cls.cmd = rospy.Publisher("/sim/command", Command, queue_size=10, tcp_nodelay=True)
-        for s in ("/sim/reset", "/sim/set_task", "/sim/pause", "/sim_rt/pause", "/sim_rt/reset"):
+        for s in ("/sim/reset", "/sim/set_task", "/sim/pause", "/sim/get_observation",
+                  "/sim_rt/pause", "/sim_rt/reset"):
             rospy.wait_for_service(s, timeout=30)
         cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
         cls.set_task_srv = rospy.ServiceProxy("/sim/set_task", SetTask)
@@ -280,6 +281,21 @@ class SimNodeTest(unittest.TestCase):
         after = self.reset()
         self.assertEqual(after.episode, obs.episode + 1)
         self.assertIsNotNone(self.step([0.0, 1.0]))
+
+    def test_get_observation_is_the_state_the_next_command_acts_on(self):
+        # What a skill server asks at a goal's start: the observation messages of the reset
+        # may still be on their way, the service's answer is the sim's state now.
+        get = rospy.ServiceProxy("/sim/get_observation", GetObservation)
+        start = self.reset()
+        now = get().observation
+        self.assertEqual((now.episode, now.step), (start.episode, 0))
+        self.assertEqual(list(now.data), list(start.data))
+        self.assertFalse(now.done)
+        nxt = self.step([1.0, 0.0])
+        now = get().observation
+        self.assertEqual((now.episode, now.step), (nxt.episode, nxt.step))
+        self.assertEqual(list(now.data), list(nxt.data))
+        self.assertEqual((now.reward, now.done, now.reason), (nxt.reward, nxt.done, nxt.reason))
 
     def test_pause_rejects_commands_in_lockstep(self):
         obs = self.reset()

@@ -77,6 +77,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, SimConfig cfg)
   reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
   set_task_srv_ = pnh_.advertiseService("set_task", &SimNode::onSetTask, this);
   pause_srv_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
+  get_observation_srv_ = pnh_.advertiseService("get_observation", &SimNode::onGetObservation, this);
   if (cfg_.mode == SimMode::Realtime) {
     step_timer_ = nh_.createWallTimer(ros::WallDuration(dt_ / cfg_.realtime_factor),
                                       &SimNode::onStepTimer, this);
@@ -405,6 +406,17 @@ bool SimNode::onSetTask(mlps_msgs::SetTask::Request& req, mlps_msgs::SetTask::Re
   res.observation = ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
                                                cfg_.world_frame);
   if (!res.success) ROS_ERROR("sim_node: set_task rejected: %s", error.c_str());
+  return true;
+}
+
+bool SimNode::onGetObservation(mlps_msgs::GetObservation::Request&,
+                               mlps_msgs::GetObservation::Response& res) {
+  // As the observation message of the current state would carry it (with the outcome of the
+  // step that led here, none right after a reset).
+  ros_conv::ObsInfo info{episodes_ - 1, static_cast<std::uint32_t>(env_->episodeStep()),
+                         stepped_ ? &last_result_ : nullptr};
+  res.observation = ros_conv::toObservationMsg(env_->observation(), env_->layout(), info, stamp_,
+                                               cfg_.world_frame);
   return true;
 }
 

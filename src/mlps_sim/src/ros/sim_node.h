@@ -3,6 +3,7 @@
 #pragma once
 
 #include <mlps_msgs/Command.h>
+#include <mlps_msgs/GetObservation.h>
 #include <mlps_msgs/Pause.h>
 #include <mlps_msgs/ResetEnv.h>
 #include <mlps_msgs/SetTask.h>
@@ -63,6 +64,8 @@ class SimNode {
   bool onReset(mlps_msgs::ResetEnv::Request& req, mlps_msgs::ResetEnv::Response& res);
   bool onSetTask(mlps_msgs::SetTask::Request& req, mlps_msgs::SetTask::Response& res);
   bool onPause(mlps_msgs::Pause::Request& req, mlps_msgs::Pause::Response& res);
+  bool onGetObservation(mlps_msgs::GetObservation::Request& req,
+                        mlps_msgs::GetObservation::Response& res);
 
   // Validates the parameters, starts an episode and publishes it; false with `error` on failure
   // (the running episode is then left untouched).
@@ -117,7 +120,7 @@ class SimNode {
 
   ros::Publisher obs_pub_, transition_pub_, clock_pub_, marker_pub_, scene_pub_, path_pub_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer reset_srv_, set_task_srv_, pause_srv_;
+  ros::ServiceServer reset_srv_, set_task_srv_, pause_srv_, get_observation_srv_;
   ros::WallTimer step_timer_, marker_timer_, scene_timer_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };

@@ -10,6 +10,7 @@
 #include "mlps_sim/ros/log_throttle.h"
 #include "mlps_sim/ros/node_params.h"
 #include "mlps_skills/runtime/learned_skill.h"
+#include "timed_call.h"
 
 namespace mlps_skills {
 
@@ -416,7 +417,23 @@ void SkillServer::execute(Pending p) {
                   nullptr);
   }
   inbox_.clear();  // obs is the newest; the loop below looks only at later ones
-  if (obs->done && cfg_.runner.done_grace > 0) {
+  // Lockstep: the state the first command acts on, from the sim itself. The client may have
+  // called <sim>/reset just before sending the goal, and the new episode's observation message
+  // comes over another connection than the goal: it can still be on its way.
+  bool synced = false;
+  if (lockstep) {
+    std::string why;
+    if (Obs::ConstPtr now = askObservation(&why)) {
+      obs = now;
+      synced = true;
+    } else if (!why.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      RunStatus st;
+      if (interrupt(run, &st)) return finish(st, obs.get());
+      return finish(run.abort(why), obs.get());
+    }
+  }
+  if (obs->done && !synced && cfg_.runner.done_grace > 0) {
     // The client may have called <sim>/reset just before sending the goal: the new episode's
     // observation comes over another connection than the goal and can still be on its way.
     if (auto newer =
@@ -452,8 +469,12 @@ void SkillServer::execute(Pending p) {
     const std::uint32_t step = obs->step;
     // Lockstep: exactly the observation of this command. Realtime: the next one that arrives.
     Obs::ConstPtr next = waitForObservation(cfg_.runner.step_timeout, [&](const Obs& o) {
+      // Messages sent before the state the sim reported (the reset's, the last episode's) are
+      // still arriving until the first command's observation.
+      if (synced && (o.episode < episode || (o.episode == episode && o.step <= step))) return false;
       return o.episode != episode || o.step != step;
     });
+    synced = false;  // from here on in order: an older episode is a restarted sim
     if (!next) {
       st = run.abort("no observation from " + cfg_.sim + " within " +
                      std::to_string(cfg_.runner.step_timeout) +
@@ -495,6 +516,32 @@ void SkillServer::execute(Pending p) {
     }
   }
   finish(st, obs.get());
+}
+
+mlps_msgs::Observation::ConstPtr SkillServer::askObservation(std::string* why) {
+  why->clear();
+  const std::string name = cfg_.sim + "/get_observation";
+  // A persistent link breaks when the sim restarts: a new one then.
+  if (!get_observation_client_.isValid())
+    get_observation_client_ = nh_.serviceClient<mlps_msgs::GetObservation>(name, true);
+  mlps_msgs::GetObservation srv;
+  switch (callWithin(get_observation_client_, &srv, cfg_.runner.step_timeout,
+                     [this] { return preempted(); })) {
+    case CallOutcome::Answered:
+      return boost::make_shared<Obs>(srv.response.observation);
+    case CallOutcome::TimedOut:
+      *why = "no answer from " + name + " within " + std::to_string(cfg_.runner.step_timeout) +
+             " s (sim_node hung or paused by a debugger?)";
+      return nullptr;
+    case CallOutcome::Failed:
+      break;
+  }
+  get_observation_client_ = ros::ServiceClient();
+  MLPS_WARN_THROTTLE_WALL(60.0,
+                          "skill_server: no %s (a sim without it?): a goal sent right after a "
+                          "reset may act once on the pre-reset observation",
+                          name.c_str());
+  return nullptr;
 }
 
 std::string SkillServer::resetSim(mlps_msgs::ResetEnv* srv) {

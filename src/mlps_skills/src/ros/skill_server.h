@@ -21,6 +21,7 @@
 
 #include <actionlib/server/action_server.h>
 #include <mlps_msgs/ExecuteSkillAction.h>
+#include <mlps_msgs/GetObservation.h>
 #include <mlps_msgs/ListSkills.h>
 #include <mlps_msgs/Observation.h>
 #include <mlps_msgs/ResetEnv.h>
@@ -94,6 +95,10 @@ class SkillServer {
   void executeColocated(Pending p, const std::weak_ptr<mlps_sim::ColocatedSim>& sim);
   // Calls <sim>/reset; "" on success, else the goal's abort message.
   std::string resetSim(mlps_msgs::ResetEnv* srv);
+  // The sim's current state by <sim>/get_observation (lockstep). Null with `why` empty if the
+  // sim has no such service (the goal then starts from the newest observation message), with
+  // `why` set if it did not answer within step_timeout.
+  mlps_msgs::Observation::ConstPtr askObservation(std::string* why);
   // One step of the co-located sim; a refused one is retried for step_timeout.
   mlps_sim::ColocatedSim::Step stepColocated(const std::weak_ptr<mlps_sim::ColocatedSim>& sim,
                                              const std::vector<double>& action,
@@ -164,6 +169,7 @@ class SkillServer {
   std::string sim_ns_;                      // cfg_.sim resolved: the co-located sim's key
   int last_colocated_ = -1;                 // worker: the last goal's path (logged on change)
   ros::ServiceClient reset_client_;
+  ros::ServiceClient get_observation_client_;  // persistent: one round trip per goal
   ros::ServiceServer list_srv_, reload_srv_;
   ros::WallTimer reload_timer_;
   std::vector<std::unique_ptr<ActionServer>> servers_;
