@@ -127,6 +127,37 @@ TEST(CoffeeFamilies, HoldMugFractionStartsWithTheMugInTheGrip) {
   }
 }
 
+// near_mug_fraction: a pull episode can start where a reach leaves the hand (just above the mug,
+// fingers open), the rest 12 cm above it as before; nothing knocked over by the start.
+TEST(CoffeeFamilies, NearMugFractionStartsTheHandWhereAReachLeavesIt) {
+  auto near = test::coffeeEnv("coffee_pull", "{near_mug_fraction: 1.0}");
+  auto above = test::coffeeEnv("coffee_pull", "{near_mug_fraction: 0.0}");
+  auto half = test::coffeeEnv("coffee_pull", "{near_mug_fraction: 0.5}");
+  int near_starts = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    near->resetSampled(seed);
+    const Eigen::Vector3d d = test::obsVec3(*near, "hand") - test::obsVec3(*near, "mug");
+    EXPECT_LE(d.head<2>().cwiseAbs().maxCoeff(), 0.025 + 1e-3);
+    EXPECT_GT(d.z(), 0.033 - 2e-3);
+    EXPECT_LT(d.z(), 0.048 + 2e-3);
+    EXPECT_NEAR(test::obsVec3(*near, "mug").z(), 0.035, 0.005);  // standing, untouched
+    above->resetSampled(seed);
+    const Eigen::Vector3d a = test::obsVec3(*above, "hand") - test::obsVec3(*above, "mug");
+    EXPECT_NEAR(a.z(), 0.12, 0.005);
+    half->resetSampled(seed);
+    const double z = (test::obsVec3(*half, "hand") - test::obsVec3(*half, "mug")).z();
+    near_starts += z < 0.06;
+  }
+  EXPECT_GT(near_starts, 3);
+  EXPECT_LT(near_starts, 17);
+  try {
+    test::coffeeEnv("coffee_pull", "{near_mug_height: [0.01, 0.05]}");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("near_mug_height"), std::string::npos) << e.what();
+  }
+}
+
 // hold_mug_lift: the held mug starts lifted off the table, as the learned push leaves it
 // (1.6 cm in make-coffee; docs/experiments/coffee_skills.md), still upright and in the grip.
 TEST(CoffeeFamilies, HoldMugLiftStartsWithTheMugCarried) {

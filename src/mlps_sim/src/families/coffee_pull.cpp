@@ -19,6 +19,8 @@ std::unique_ptr<TaskFamily> CoffeePullFamily::create(const ConfigReader& r) {
   r.get("mug_noise", c.mug_noise, 0.0, 0.07);
   r.get("min_separation", c.min_separation, 0.0, 0.3);
   r.get("observe_goal", c.observe_goal);
+  c.hold_mug = readHoldMugStart(r);
+  c.near_mug = readNearMugStart(r);
   auto f = std::make_unique<CoffeePullFamily>(r, c);
   r.rejectUnknownKeys();
   return f;
@@ -35,6 +37,8 @@ std::unique_ptr<Task> CoffeePullFamily::makeTask(const TaskParams& p) const {
   s.keep_away = Eigen::Vector2d(p[0], p[1]);
   s.min_separation = cfg_.min_separation;
   s.hand_start = HandStart::AboveMug;
+  s.hold_mug = cfg_.hold_mug;
+  s.near_mug = cfg_.near_mug;
   s.observe_goal = cfg_.observe_goal;
   std::vector<std::unique_ptr<CoffeeSubtask>> sub;
   sub.push_back(makeCoffeeSubtask("pull", goal, scene_));

@@ -157,6 +157,14 @@ void CoffeeTask::reset(World& world, Rng& rng) {
       hand[i] = std::uniform_real_distribution<double>(spec_.hand_low[i], spec_.hand_high[i])(rng);
     }
   }
+  if (spec_.near_mug.fraction > 0.0 &&
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < spec_.near_mug.fraction) {
+    const NearMugStart& n = spec_.near_mug;
+    std::uniform_real_distribution<double> off(-n.offset, n.offset);
+    const double dx = off(rng), dy = off(rng);
+    const double dz = std::uniform_real_distribution<double>(n.height[0], n.height[1])(rng);
+    hand = {mug_start_.x() + dx, mug_start_.y() + dy, spec_.scene.mug_half_height + dz};
+  }
   const GripperRobot* g = CoffeeBinding::gripper(world.robot);
   if (g) g->place(world.model, world.data, hand);
   mj_kinematics(world.model, world.data);
@@ -298,6 +306,15 @@ HoldMugStart readHoldMugStart(const ConfigReader& r) {
   r.get("hold_mug_fraction", h.fraction, 0.0, 1.0);
   h.lift = readRange(r, "hold_mug_lift", h.lift, 0.0, 0.1);
   return h;
+}
+
+NearMugStart readNearMugStart(const ConfigReader& r) {
+  NearMugStart n;
+  r.get("near_mug_fraction", n.fraction, 0.0, 1.0);
+  // Above the mug's top (half height 3.5 cm over its centre) with the open fingers clear of it.
+  n.height = readRange(r, "near_mug_height", n.height, 0.03, 0.2);
+  r.get("near_mug_offset", n.offset, 0.0, 0.05);
+  return n;
 }
 
 CoffeeTaskSpec CoffeeFamily::baseSpec() const {

@@ -18,6 +18,10 @@ struct CoffeePullConfig {
                                 // within mug_success 0.07 of its goal)
   double min_separation = 0.1;  // mug start at least this far from the goal (x, y)
   bool observe_goal = false;
+  // Chained starts (CoffeeTaskSpec): the mug held, as a push leaves it (coffee_smooth), or the
+  // hand just above it, as a reach leaves it (make_coffee). Independent draws; a held mug wins.
+  HoldMugStart hold_mug;
+  NearMugStart near_mug;
 };
 
 class CoffeePullFamily : public CoffeeFamily {

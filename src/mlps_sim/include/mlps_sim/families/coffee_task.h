@@ -102,6 +102,20 @@ struct HoldMugStart {
 // Reads hold_mug_fraction and hold_mug_lift.
 HoldMugStart readHoldMugStart(const ConfigReader& r);
 
+// A start with the hand just above the mug, fingers open, where a reach leaves it (a pull
+// chained after a reach in make-coffee; the family's own start is higher, above_mug).
+struct NearMugStart {
+  // Fraction of resets that start so; 0: never (no random draw, resets as before).
+  double fraction = 0.0;
+  // The hand above the mug centre by a height drawn from [height[0], height[1]] (m), offset in x
+  // and y each by U(-offset, offset): the learned reach ends 3.3-4.8 cm above the mug, within
+  // 2.6 cm of its axis (coffee_pull_chain.yaml).
+  Eigen::Vector2d height{0.033, 0.048};
+  double offset = 0.025;
+};
+// Reads near_mug_fraction, near_mug_height and near_mug_offset.
+NearMugStart readNearMugStart(const ConfigReader& r);
+
 struct CoffeeTaskSpec {
   std::string family;
   CoffeeSceneConfig scene;
@@ -114,6 +128,7 @@ struct CoffeeTaskSpec {
   HandStart hand_start = HandStart::Home;
   Eigen::Vector3d hand_low = Eigen::Vector3d::Zero(), hand_high = Eigen::Vector3d::Zero();
   HoldMugStart hold_mug;
+  NearMugStart near_mug;
   // Observation entries beyond hand, grip, mug, mug_quat.
   bool observe_goal = false;    // `goal` (3): the current subtask's goal (zeros if none)
   bool observe_button = false;  // `button` (3): the button tip position
