@@ -8,11 +8,11 @@ action_dim: 8
 duration: 400
 bounds:
   lower:
-    - -1.9340766161680221
-    - -1.6412163347005844
+    - -1.0396446913480759
+    - -1.3658582746982575
   upper:
-    - 2.6662686467170733
-    - 2.5581337630748755
+    - 0.75262794196605731
+    - 0.62850379049778005
 observation:
   - name: x
     size: 1
@@ -83,21 +83,21 @@ hyperparameters:
       door_bonus: 10.0
       goal_bonus: 20.0
 provenance:
-  git_commit: 1e0d5b56b6303820fb7f9451a4ccdeb820892c19
+  git_commit: 4ecbb4e9300957ca5a4ae54c2ff794d5ad12897e
   seed: 0
-  steps: 107491
+  steps: 163142
   metrics:
     bounds_success: 0
-    iteration: 30
-    meta_test_return: 2.7493653333344619
+    iteration: 60
+    meta_test_return: 2.7609167319095009
     meta_test_success: 0
     meta_test_tasks: 10
-    train_steps: 30000
-    wall_seconds: 11175.559429574001
+    train_steps: 60000
+    wall_seconds: 20101.354874051995
   blas_core: Haswell
 weights:
   file: weights.bin
-  sha256: 19ac37d3cdfcc2c169b986cfed9477b23adf311f2aaa0401f1339bcacfe704c3
+  sha256: 159a1e7cc2feba2a934d1ee9f7ee8f5c290144df7d6527eb0572a3aada2d0078
   tensors:
     actor.log_std.bias: [8]
     actor.log_std.weight: [8, 300]

@@ -99,10 +99,10 @@ TEST(CoffeeFamilies, PushMugStartsAwayFromTheGoalAndHandAboveIt) {
   }
 }
 
-// hold_mug_fraction: a button or return episode can start where a push leaves the hand, the
+// hold_mug_fraction: a button, return or pull episode can start where a push leaves the hand, the
 // mug in the closed grip (what a skill chained after a push meets in make-coffee).
 TEST(CoffeeFamilies, HoldMugFractionStartsWithTheMugInTheGrip) {
-  for (const std::string family : {"coffee_button", "return"}) {
+  for (const std::string family : {"coffee_button", "return", "coffee_pull"}) {
     SCOPED_TRACE(family);
     auto held = test::coffeeEnv(family, "{hold_mug_fraction: 1.0}");
     auto home = test::coffeeEnv(family, "{hold_mug_fraction: 0.0}");
