@@ -11,11 +11,11 @@ import subprocess
 import tempfile
 import time
 
-import actionlib
 import rosgraph
 import roslib.packages
 import rospy
 from mlps_msgs.msg import ExecuteSkillAction
+from mlps_skills.client import SimpleActionClient
 
 try:
     from xmlrpc.client import ServerProxy
@@ -122,7 +122,7 @@ class GraphProcs(object):
         rospy.wait_for_service("/%s/list_skills" % name, STARTUP)
 
     def client(self, server):
-        c = actionlib.SimpleActionClient(server, ExecuteSkillAction)
+        c = SimpleActionClient(server, ExecuteSkillAction)
         self.assertTrue(c.wait_for_server(rospy.Duration(STARTUP)), server)
         return c
 

@@ -10,7 +10,6 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
@@ -18,6 +17,7 @@ from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResu
 from mlps_msgs.srv import ResetEnv
 
 from ros_node_util import Goal, node_pid, wait_connected, wait_for
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 150.0  # s: the manager loads both libraries slowly on a loaded machine
 RESULT = 120.0
@@ -30,7 +30,7 @@ class ColocatedSimTest(unittest.TestCase):
         cls.cond = threading.Condition()
         cls.links = {}  # hardware_id -> the last "sim link" value
         rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics, queue_size=None)
-        cls.clients = {ns: actionlib.SimpleActionClient("%s/doorway" % ns, ExecuteSkillAction)
+        cls.clients = {ns: SimpleActionClient("%s/doorway" % ns, ExecuteSkillAction)
                        for ns in ("/skills", "/skills_topics")}
         for ns, c in cls.clients.items():
             assert wait_connected(c, STARTUP), "no %s/doorway" % ns

@@ -15,7 +15,6 @@ import threading
 import time
 import unittest
 
-import actionlib
 import roslib.packages
 import rospy
 import rostest
@@ -25,6 +24,7 @@ from mlps_msgs.msg import (ExecuteSkillAction, ExecuteSkillActionResult, Execute
 
 from ros_node_util import node_pid, wait_connected, wait_for, Goal
 from test_hps_solve import SKILLS, Inbox, connect_solve
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 240.0   # s: hps_node waits for sim_node and skill_server, slowly on a loaded machine
 END_BOUND = 5.0   # s of wall time from the signal to the goals' terminal states
@@ -36,7 +36,7 @@ class HpsNodeShutdownTest(unittest.TestCase):
         rospy.init_node("test_hps_node_shutdown")
         cls.status = {n: Inbox("/skills/%s/status" % n, GoalStatusArray) for n in SKILLS}
         cls.results = {n: Inbox("/skills/%s/result" % n, ExecuteSkillActionResult) for n in SKILLS}
-        cls.next_client = actionlib.SimpleActionClient("/skills/doorway", ExecuteSkillAction)
+        cls.next_client = SimpleActionClient("/skills/doorway", ExecuteSkillAction)
 
     def start_solve(self):
         """Sends a Solve goal to the hps_node that is up; returns (its Goal, the skill and goal id

@@ -15,7 +15,6 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
@@ -26,6 +25,7 @@ from visualization_msgs.msg import MarkerArray
 from mlps_msgs.msg import HpsDecision, HpsTransition, SolveAction, SolveGoal
 from mlps_msgs.srv import Pause
 from std_srvs.srv import Trigger
+from mlps_skills.client import SimpleActionClient
 
 SOLVE_TIMEOUT = 180.0  # wall seconds for one solve (a few seconds on an idle machine)
 HERE = os.path.dirname(os.path.realpath(__file__))
@@ -82,7 +82,7 @@ def connect_solve():
     """The /hps_node/solve client, once its server is up. hps_node offers ~solve only after
     sim_node and skill_server are up and the artifact checked out against their skill list and
     observation layout; its status is latched."""
-    client = actionlib.SimpleActionClient("/hps_node/solve", SolveAction)
+    client = SimpleActionClient("/hps_node/solve", SolveAction)
     rospy.wait_for_message("/hps_node/solve/status", GoalStatusArray, timeout=240)  # wall clock
     deadline = time.monotonic() + 60
     while not client.action_client.last_status_msg or not client.action_client.pub_goal.get_num_connections():

@@ -56,6 +56,26 @@ class PythonClientTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             self.skills.call("door", z=[0.1], k=0)
 
+    def test_an_answer_before_send_goal_returns_is_not_dropped(self):
+        # actionlib's SimpleActionClient records a goal's handle only after publishing the goal;
+        # an answer in between (a rejection, on a loaded machine) was dropped and the call timed
+        # out. Forced here: send_goal lingers 1 s after publishing, while the rejection arrives.
+        c = self.skills._client("door")
+        publish = c.action_client.send_goal
+
+        def slow_send(*args, **kwargs):
+            gh = publish(*args, **kwargs)
+            time.sleep(1.0)
+            return gh
+
+        c.action_client.send_goal = slow_send
+        try:
+            r = self.skills.call("door", z=[0.1, 0.2], timeout=30.0)
+        finally:
+            c.action_client.send_goal = publish
+        self.assertIs(r.outcome, Outcome.REJECTED, r)
+        self.assertLess(r.wall_s, 10.0)
+
     def test_cancel_ends_the_call_preempted(self):
         started = threading.Event()
         handle = self.skills.send("door", z=[-0.9], max_steps=10000, timeout=60.0,  # runs long

@@ -10,7 +10,6 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from tf2_msgs.msg import TFMessage
@@ -18,6 +17,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal
 from mlps_msgs.srv import ResetEnv
+from mlps_skills.client import SimpleActionClient
 
 TIMEOUT = 30.0  # wall s for any one event (a loaded machine)
 CALL = 120.0    # wall s bound on one skill call
@@ -75,7 +75,7 @@ class SimSceneTest(unittest.TestCase):
         cls.tf = Inbox("/tf", TFMessage)
         rospy.wait_for_service("/sim/reset", timeout=TIMEOUT)
         cls.reset_srv = rospy.ServiceProxy("/sim/reset", ResetEnv)
-        cls.door = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
+        cls.door = SimpleActionClient("/skills/door", ExecuteSkillAction)
         deadline = time.monotonic() + TIMEOUT
         while not cls.door.wait_for_server(rospy.Duration(0.2)) and time.monotonic() < deadline:
             pass

@@ -8,13 +8,13 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import (ExecuteSkillAction, ExecuteSkillActionFeedback, ExecuteSkillGoal,
                            ExecuteSkillResult, Observation)
 from mlps_msgs.srv import ListSkills, ResetEnv
+from mlps_skills.client import SimpleActionClient
 
 R = ExecuteSkillResult
 STARTUP = 120.0  # s: nodes start slowly on a loaded machine
@@ -39,7 +39,7 @@ class SkillServerTest(unittest.TestCase):
         # that stands still until someone steps the sim.
         deadline = time.monotonic() + STARTUP
         for name in ("door", "go", "execute"):
-            c = actionlib.SimpleActionClient("/skills/" + name, ExecuteSkillAction)
+            c = SimpleActionClient("/skills/" + name, ExecuteSkillAction)
             while not c.wait_for_server(rospy.Duration(0.5)):
                 assert time.monotonic() < deadline and not rospy.is_shutdown(), "no /skills/" + name
             cls.clients[name] = c

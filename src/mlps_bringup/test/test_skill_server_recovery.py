@@ -13,13 +13,13 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rosparam
 import roslib.packages
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResult, Observation
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 120.0  # s: nodes start slowly on a loaded machine
 
@@ -27,7 +27,7 @@ STARTUP = 120.0  # s: nodes start slowly on a loaded machine
 class RecoveryTest(unittest.TestCase):
     def setUp(self):
         rospy.init_node("test_skill_server_recovery", anonymous=True)
-        self.client = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
+        self.client = SimpleActionClient("/skills/door", ExecuteSkillAction)
         self.assertTrue(self.client.wait_for_server(rospy.Duration(STARTUP)))
         self.sim = None
         self.seen = threading.Event()

@@ -11,7 +11,6 @@ import signal
 import time
 import unittest
 
-import actionlib
 import rosnode
 import rospy
 import rostest
@@ -20,6 +19,7 @@ from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResu
 from mlps_msgs.srv import ResetEnv
 
 from ros_node_util import Goal, node_pid, wait_connected, wait_for
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 60.0   # s: nodes start slowly on a loaded machine
 END_BOUND = 5.0  # s of wall time from the signal to the goal's terminal state
@@ -37,7 +37,7 @@ class SignalsTest(unittest.TestCase):
         pid = wait_for(lambda: node_pid("/skill_server") not in (None, old_pid) and
                        node_pid("/skill_server"), STARTUP)
         self.assertTrue(pid, "no skill_server (other than pid %s) within %g s" % (old_pid, STARTUP))
-        client = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
+        client = SimpleActionClient("/skills/door", ExecuteSkillAction)
         self.assertTrue(wait_connected(client, STARTUP), "no /skills/door")
         self.assertTrue(self.reset().success)
         goal = Goal(client, ExecuteSkillGoal(z=[-0.9], max_steps=100000))  # runs long

@@ -11,7 +11,6 @@ import signal
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
@@ -19,6 +18,7 @@ from mlps_msgs.msg import ExecuteSkillAction, ExecuteSkillGoal, ExecuteSkillResu
 from mlps_msgs.srv import ResetEnv
 
 from ros_node_util import Goal, node_pid, wait_connected, wait_for
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 60.0   # s: nodes start slowly on a loaded machine
 END_BOUND = 5.0  # s of wall time from the kill to the goal's terminal state
@@ -28,7 +28,7 @@ class SimCrashTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_skills_launch_sim_crash")
-        cls.client = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
+        cls.client = SimpleActionClient("/skills/door", ExecuteSkillAction)
         assert wait_connected(cls.client, STARTUP), "no /skills/door within %g s" % STARTUP
 
     def reset(self):

@@ -8,7 +8,6 @@ import time
 import unittest
 from xmlrpc.client import ServerProxy
 
-import actionlib
 import rosgraph
 import rospy
 import rostest
@@ -17,6 +16,7 @@ from mlps_msgs.msg import (ExecuteSkillAction, ExecuteSkillActionFeedback, Execu
                            ExecuteSkillGoal, ExecuteSkillResult)
 from mlps_msgs.srv import ResetEnv
 from rosgraph_msgs.msg import Clock
+from mlps_skills.client import SimpleActionClient
 
 STARTUP = 120.0  # s: the manager loads both libraries (libtorch) slowly on a loaded machine
 RESULT = 120.0   # s: bound on one skill call (well under a second idle)
@@ -37,7 +37,7 @@ class SkillsNodeletTest(unittest.TestCase):
                          queue_size=None, tcp_nodelay=True)
         rospy.Subscriber("/skills/door/feedback", ExecuteSkillActionFeedback, cls.on_feedback,
                          queue_size=None, tcp_nodelay=True)
-        cls.client = actionlib.SimpleActionClient("/skills/door", ExecuteSkillAction)
+        cls.client = SimpleActionClient("/skills/door", ExecuteSkillAction)
         deadline = time.monotonic() + STARTUP
         while not cls.client.wait_for_server(rospy.Duration(0.5)):
             assert time.monotonic() < deadline and not rospy.is_shutdown(), "no /skills/door"

@@ -29,6 +29,32 @@ LOST_GRACE = 2.0
 POLL = 0.05  # s between checks while waiting
 
 
+class SimpleActionClient(actionlib.SimpleActionClient):
+    """actionlib's SimpleActionClient without its send race. Its send_goal publishes the goal and
+    only then records the goal's handle; a transition that arrives in between (a goal the server
+    rejects at once, on a loaded machine) is dropped ("Got a transition callback on a goal handle
+    that we're not tracking") and done_cb never runs, so the caller waits out its timeout. Here a
+    callback waits until send_goal has recorded the handle."""
+
+    def __init__(self, ns, action_spec):
+        self._sending = threading.RLock()  # held by send_goal; callbacks take it first
+        actionlib.SimpleActionClient.__init__(self, ns, action_spec)
+
+    def send_goal(self, goal, done_cb=None, active_cb=None, feedback_cb=None):
+        with self._sending:
+            actionlib.SimpleActionClient.send_goal(self, goal, done_cb, active_cb, feedback_cb)
+
+    def _handle_transition(self, gh):
+        with self._sending:
+            pass
+        actionlib.SimpleActionClient._handle_transition(self, gh)
+
+    def _handle_feedback(self, gh, feedback):
+        with self._sending:
+            pass
+        actionlib.SimpleActionClient._handle_feedback(self, gh, feedback)
+
+
 def _connected(client):
     """actionlib's own readiness test (a status message from a server that subscribes to our
     goal and cancel topics), without its ROS-time wait."""
@@ -158,14 +184,13 @@ class SkillClient(object):
         self._why = ""  # why the last _client() returned None early ("" = timeout)
 
     def _client(self, server):
-        """A connected SimpleActionClient for <action_ns>/<server>, or None after the timeout
+        """A connected (race-free) SimpleActionClient for <action_ns>/<server>, or None after the timeout
         (or when it cannot be made: the ROS master is unreachable; self._why says so)."""
         with self._lock:
             c = self._clients.get(server)
             if c is None:
                 try:  # talks to the master (parameters, registration)
-                    c = actionlib.SimpleActionClient(self.action_ns + "/" + server,
-                                                     ExecuteSkillAction)
+                    c = SimpleActionClient(self.action_ns + "/" + server, ExecuteSkillAction)
                 except (OSError, rospy.ROSException) as e:
                     self._why = "cannot reach the ROS master to make a client (%s)" % e
                     return None
