@@ -33,6 +33,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_goal_smooth import goal_smooth  # noqa: E402
 from report_heldout import heldout  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -575,6 +576,7 @@ def main():
     smoothness_10k(a.results)
     smoothness_loss(a.results)
     heldout(a.results, report)
+    goal_smooth(a.results, report, os.path.join(a.figures, "hps_goal_smooth_success.png"))
     print("figures in %s" % a.figures)
 
 
