@@ -37,7 +37,7 @@ from report_goal_smooth import goal_smooth  # noqa: E402
 from report_heldout import heldout  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-LABELS = {"hps": "HPS (joint critic)", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
+LABELS = {"hps": "HPS (joint critic)", "opml": "OPML+HPS", "pdqn": "P-DQN", "hyar": "HyAR", "hhqn": "HHQN (two critics)",
           "epsgreedy": "HPS, epsilon-greedy k", "flat_sac": "flat SAC (dense)",
           "epsgreedy_h20": "HPS, eps-greedy k, uniform z, 20-call training episodes",
           "opml_epsgreedy_h20": "OPML+HPS, the same exploration", "pdqn_h20": "P-DQN, 20-call training episodes",
@@ -411,6 +411,21 @@ COMPARISONS = [
     ("hps_make_coffee_scripted/layout0", "coffee0", "scripted coffee skills", "make-coffee layout 0"),
     ("hps_make_coffee_scripted/layout1", "coffee1", "scripted coffee skills", "make-coffee layout 1"),
     ("hps_make_coffee_scripted/layout2", "coffee2", "scripted coffee skills", "make-coffee layout 2"),
+    # make-coffee over learned coffee skills (docs/experiments/hps_make_coffee_learned.md): the
+    # held-out layouts 3 and 4, HPS and the baselines, then HPS over a second skill seed or the
+    # learned pull
+    ("hps_make_coffee_learned/layout3", "coffeelearned3", "learned skills", "make-coffee layout 3"),
+    ("hps_make_coffee_learned/layout4", "coffeelearned4", "learned skills", "make-coffee layout 4"),
+    ("hps_make_coffee_learned_button_s1/layout3", "coffeelearnedbutton1_3",
+     "learned skills, second button seed", "make-coffee layout 3"),
+    ("hps_make_coffee_learned_button_s1/layout4", "coffeelearnedbutton1_4",
+     "learned skills, second button seed", "make-coffee layout 4"),
+    ("hps_make_coffee_learned_push_s1/layout3", "coffeelearnedpush1_3",
+     "learned skills, second push seed", "make-coffee layout 3"),
+    ("hps_make_coffee_learned_push_s1/layout4", "coffeelearnedpush1_4",
+     "learned skills, second push seed", "make-coffee layout 4"),
+    ("hps_make_coffee_learned_pull/layout3", "coffeelearnedpull3", "all five learned", "make-coffee layout 3"),
+    ("hps_make_coffee_learned_pull/layout4", "coffeelearnedpull4", "all five learned", "make-coffee layout 4"),
 ]
 
 
