@@ -4,7 +4,8 @@
 # of the pull's z? Writes docs/results/coffee_chain_probe/:
 #   reach_end.txt       where the learned reach leaves the hand (10 tasks of its family)
 #   pull_{own,near}_*   the pull pilot on 20 held-out tasks and a 3^4 z grid on 10, from its own
-#                       start (12 cm above the mug) and from the reach's end (near_mug_fraction 1)
+#                       start (12 cm above the mug) and from the reach's end
+#                       (mlps_eval --family-set near_mug_fraction=1)
 #   probe_pull_l3.txt   every pull z of a 3^4 grid after the first four calls of HPS seed 0's
 #                       best policy on layout 3 (its decisions from hps_trace, below)
 # Needs a build (make build). About 3 minutes of one core.
@@ -37,14 +38,11 @@ print("dz %.3f..%.3f, max |dx|,|dy| %.3f" % (min(dz), max(dz), max(lat)))
 PY
 
 pull=artifacts/gripper_pilot/pull_bc_iter210
-cp -r "$pull" "$tmp/pull_near"
-sed -i 's/^      observe_goal: false$/      observe_goal: false\n      near_mug_fraction: 1.0/' \
-  "$tmp/pull_near/skill.yaml"
-grep -q near_mug_fraction "$tmp/pull_near/skill.yaml" || { echo "family config not patched" >&2; exit 1; }
 for v in own near; do
-  a=$pull; [ $v = near ] && a=$tmp/pull_near
-  $BIN/mlps_skills/mlps_eval --artifact "$a" --tasks 20 --seed 2 > "$OUT/pull_${v}_tasks20_seed2.txt"
-  $BIN/mlps_skills/mlps_eval --artifact "$a" --tasks 10 --seed 2 --sweep 3 \
+  start=(); [ $v = near ] && start=(--family-set near_mug_fraction=1)
+  $BIN/mlps_skills/mlps_eval --artifact $pull --tasks 20 --seed 2 "${start[@]}" \
+    > "$OUT/pull_${v}_tasks20_seed2.txt"
+  $BIN/mlps_skills/mlps_eval --artifact $pull --tasks 10 --seed 2 --sweep 3 "${start[@]}" \
     > "$OUT/pull_${v}_sweep3_tasks10_seed2.txt"
 done
 

@@ -73,6 +73,18 @@ TEST(MlpsEvalArguments, ArgumentsThatDoNotFitTheArtifactAreRefusedBeforeAnyRollo
                       "needs a parameterized skill");
 }
 
+// --family-set changes the stored family config for the call: a key the family does not have is
+// refused naming it, before any rollout; a valid one changes the tasks drawn.
+TEST(MlpsEvalArguments, FamilySetOverridesTheStoredFamilyConfig) {
+  const std::string goal = " --artifact " + artifact("goal");
+  expectRefusedAtOnce(goal + " --family-set no_such_key=1", "--family-set", "no_such_key");
+  expectRefusedAtOnce(goal + " --family-set 'door_range=[5, 1]'", "--family-set", "door_range");
+  const EvalRun r = runEval(goal + " --tasks 3 --family-set 'door_range=[4.0, 4.0]'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("door_x=-"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("door_x=4.000"), std::string::npos) << r.output;
+}
+
 TEST(MlpsEvalArguments, AValidCallStillRuns) {
   const EvalRun r = runEval("--artifact " + artifact("goal") + " --tasks 2 --percent 95");
   EXPECT_EQ(r.status, 0) << r.output;

@@ -7,13 +7,11 @@
 
 namespace mlps_skills {
 
-namespace {
-YAML::Node envSection(const SkillMeta& meta, const char* key) {
+YAML::Node artifactEnvSection(const SkillMeta& meta, const char* key) {
   const YAML::Node hp = meta.hyperparameters;
   if (hp && hp.IsMap() && hp["env"] && hp["env"][key]) return YAML::Clone(hp["env"][key]);
   return YAML::Node(YAML::NodeType::Map);
 }
-}  // namespace
 
 MlpsConfig artifactMlpsConfig(const SkillMeta& meta) {
   YAML::Node hp = meta.hyperparameters && meta.hyperparameters.IsMap()
@@ -24,7 +22,8 @@ MlpsConfig artifactMlpsConfig(const SkillMeta& meta) {
 }
 
 std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta) {
-  return makeArtifactEnv(meta, envSection(meta, "robot_config"), envSection(meta, "family_config"));
+  return makeArtifactEnv(meta, artifactEnvSection(meta, "robot_config"),
+                         artifactEnvSection(meta, "family_config"));
 }
 
 std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta, const YAML::Node& rc,

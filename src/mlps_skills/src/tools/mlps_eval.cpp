@@ -1,6 +1,6 @@
 // mlps_eval --artifact DIR [--tasks N] [--seed S] [--episodes K] [--bounds] [--repeats R]
 //           [--percent T] [--z-csv FILE] [--write-bounds] [--sweep G]
-//           [--trace FILE] [--trace-tasks N] [--smoothness]
+//           [--trace FILE] [--trace-tasks N] [--smoothness] [--family-set KEY=VALUE ...]
 // Meta-test of a skill artifact on tasks from its training distribution (per task and overall
 // return and success), and optionally the parameter bounds: R meta-tests over the run's training
 // tasks (re-drawn from the artifact's seed exactly as mlps_train drew them), the T% central range
@@ -12,12 +12,16 @@
 // --smoothness: one deterministic episode per meta-test task with its inferred z, and how well
 // the latent distances match the DTW distances of those episodes over the artifact's DTW dims
 // (the paper's Eq. dtw; normalised and raw: mlps_skills/embedding_smoothness.h).
+// --family-set KEY=VALUE changes one key of the artifact's stored family config for every
+// episode of this call (e.g. near_mug_fraction=1: another start); the observation layout must
+// stay the artifact's. Validated by the family, so an unknown key fails naming it.
 #include <torch/torch.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -25,6 +29,7 @@
 
 #include "mlps_sim/common/command_line.h"
 #include "mlps_sim/common/threads.h"
+#include "mlps_sim/config_layers.h"
 #include "mlps_skills/analysis/embedding_smoothness.h"
 #include "mlps_skills/analysis/trace.h"
 #include "mlps_skills/analysis/z_sweep.h"
@@ -69,6 +74,7 @@ void printSmoothness(mlps_sim::Env& env, EigenTanhGaussianPolicy& policy, const 
 int main(int argc, char** argv) {
   mlps_sim::configureComputeProcess();
   std::string dir, zcsv, trace;
+  std::vector<std::string> family_set;
   int tasks = -1, episodes = -1, repeats = -1, sweep = 0, trace_tasks = 5;
   double percent = -1;
   long seed = 12345;
@@ -81,7 +87,8 @@ int main(int argc, char** argv) {
       "usage: mlps_eval --artifact DIR [--tasks N in [0, 100000]] [--seed S >= 0] "
       "[--episodes K in [1, 1000]] [--bounds] [--repeats R in [1, 1000]] "
       "[--percent T in [90, 99.999]] [--z-csv FILE] [--write-bounds] [--sweep G in [0, 1000]]\n"
-      "  [--trace FILE] [--trace-tasks N in [1, 1000]] [--smoothness]\n"
+      "  [--trace FILE] [--trace-tasks N in [1, 1000]] [--smoothness] [--family-set KEY=VALUE "
+      "...]\n"
       "  --tasks 0: as many as the run's training tasks; --z-csv needs --bounds or "
       "--write-bounds; --sweep and --smoothness need a parameterized skill");
   cli.text("--artifact", &dir, /*required=*/true);
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
   cli.text("--trace", &trace);
   cli.number("--trace-tasks", &trace_tasks, 1, 1000);
   cli.flag("--smoothness", &smoothness);
+  cli.texts("--family-set", &family_set);
   if (auto status = cli.parseOrExitStatus(argc, argv)) return *status;
   if (!zcsv.empty() && !bounds && !write_bounds) {
     std::fprintf(stderr, "mlps_eval: --z-csv '%s' needs --bounds or --write-bounds\n",
@@ -120,7 +128,20 @@ int main(int argc, char** argv) {
     if (episodes >= 1) m.meta_test.context_episodes = episodes;
     if (repeats >= 1) m.bounds.repeats = repeats;
     if (percent > 0) m.bounds.percent = percent;
-    auto env = makeArtifactEnv(meta);  // throws if its layout differs from the artifact's
+    YAML::Node family = artifactEnvSection(meta, "family_config");
+    try {
+      mlps_sim::applyOverrides(family, family_set);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("--family-set: ") + e.what());
+    }
+    // Throws if its layout differs from the artifact's; an unknown key names itself.
+    std::unique_ptr<mlps_sim::Env> env;
+    try {
+      env = makeArtifactEnv(meta, artifactEnvSection(meta, "robot_config"), family);
+    } catch (const std::exception& e) {
+      if (family_set.empty()) throw;
+      throw std::runtime_error(std::string("the family config with --family-set: ") + e.what());
+    }
     EigenTanhGaussianPolicy policy(art.weights);
     const ArtifactEncoder enc = loadArtifactEncoder(art);
     const ContextSpec& spec = enc.spec;

@@ -23,6 +23,9 @@ MlpsConfig artifactMlpsConfig(const SkillMeta& meta);
 // The env of the artifact's robot and family with its stored robot/family configs (reset once,
 // so its layout is known). Throws if its observation layout differs from the artifact's.
 std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta);
+// The artifact's stored `env.robot_config` / `env.family_config` section (key), a copy; an empty
+// map if it has none.
+YAML::Node artifactEnvSection(const SkillMeta& meta, const char* key);
 // The same robot and family with other configs (e.g. a wider task range); the layout must match.
 std::unique_ptr<mlps_sim::Env> makeArtifactEnv(const SkillMeta& meta,
                                                const YAML::Node& robot_config,
